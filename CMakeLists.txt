@@ -55,6 +55,7 @@ add_library(rotorad_core STATIC
   core/parameters.cpp
   core/quadrature.cpp
   core/layout.cpp
+  core/mixer.cpp
   core/model.cpp
   core/helicopter.cpp
 )
@@ -73,9 +74,14 @@ target_link_libraries(rotorad_ad PUBLIC rotorad_core ${COLPACK_LIBRARY} ${UMFPAC
                       ${SUITESPARSECONFIG_LIBRARY})
 
 add_library(rotorad_trim STATIC
+  trim/flight_condition.cpp
   trim/harmonic_balance.cpp
+  trim/ipopt_trim.cpp
+  trim/trim_jacobian.cpp
+  trim/trim_report.cpp
+  trim/trim_run.cpp
 )
-target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad)
+target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
 
 add_library(rotorad_io STATIC
   io/atomic_file.cpp
@@ -93,6 +99,7 @@ add_executable(rotorad
   cli/command_check_derivatives.cpp
   cli/command_downwash.cpp
   cli/command_trim.cpp
+  cli/trim_options.cpp
 )
 target_link_libraries(rotorad PRIVATE rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
 

@@ -36,7 +36,9 @@ int run_check(const CheckOptions& o) {
   } else if (o.at == "random") {
     X = random_state(model, o.seed, 0.08);
   } else {  // trim: harmonic balance with the case's trim selection, blade 1 at psi = 0
-    const trim::HarmonicBalance hb(model, c.trim, {o.speed, 0.0});
+    trim::FlightCondition flight;
+    flight.speed = o.speed;
+    const trim::HarmonicBalance hb(model, c.trim, flight);
     const trim::TrimResult t = trim::solve_hybrid(hb, true, 1e-9, 400);
     if (!t.converged) {
       fmt::print(stderr, "rotorad: error: trim did not converge ({}); no derivatives checked\n", t.message);

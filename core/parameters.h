@@ -6,6 +6,8 @@
 // WL up, as in the seed's figure 2) and converted once to the body frame F at load.
 #pragma once
 
+#include "core/mixer.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -241,6 +243,7 @@ struct HelicopterParameters {
   TailWakeParameters tail_wake;
   std::vector<TailSurfaceParameters> tail_surfaces;  // up to five; inputs i_TS1.. follow them
   int tail_surface_count = 0;  // = tail_surfaces.size() (kept for the input layout)
+  MixerParameters mixer;       // optional pilot-control mixer (empty: none)
 };
 
 const char* to_string(UnitSystem u);

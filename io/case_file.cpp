@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -828,6 +829,108 @@ void read_tail(const Table& t, HelicopterParameters& h) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Mixer: pilot inputs in inches to model controls (core/mixer.h). Either gain_deg_per_in and
+// bias_deg directly, or the GEN HEL chain of the notional UH-60A data (docs/case-format.md):
+//   servos = mix * diag(link) * inches
+//   [c1, c2, c3] = swash * servos[0..2] + swash_bias_deg,   c4 = tail_gain * servos[3] + tail_bias_deg
+// and outputs names the model control of each c_k, with a leading '-' for a sign change.
+
+Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std::string& key, size_t rows,
+                                size_t cols) {
+  const std::string what = fmt::format("a {}x{} array of floats", rows, cols);
+  const toml::array& a = to_array(c, n, key, what);
+  if (a.size() != rows) c.fail(key, fmt::format("expected {}, got {} rows", what, a.size()));
+  Eigen::MatrixXd m(rows, cols);
+  for (size_t i = 0; i < rows; ++i) {
+    const auto row = to_floats(c, *a.get(i), indexed(key, i), cols, cols);
+    for (size_t j = 0; j < cols; ++j) m(i, j) = row[j];
+  }
+  return m;
+}
+
+Eigen::VectorXd to_float_vector(const Table& t, std::string_view k, size_t n) {
+  const auto v = to_floats(t.checker(), t.require(k), t.key(k), n, n);
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
+}
+
+void read_mixer(const Table& t, HelicopterParameters& h) {
+  const Checker& c = t.checker();
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  MixerParameters& m = h.mixer;
+  {
+    const std::string key = t.key("inputs");
+    const toml::array& a = to_array(c, t.require("inputs"), key, "an array of names");
+    if (a.empty()) c.fail(key, "expected at least one input name");
+    for (size_t i = 0; i < a.size(); ++i) {
+      m.inputs.push_back(to_str(c, *a.get(i), indexed(key, i)));
+      if (std::count(m.inputs.begin(), m.inputs.end(), m.inputs.back()) > 1)
+        c.fail(indexed(key, i), fmt::format("repeated name {}", in_quotes(m.inputs.back())));
+    }
+  }
+  const size_t n = m.inputs.size();
+  m.travel = to_float_vector(t, "travel_in", n);
+  for (size_t i = 0; i < n; ++i)
+    if (!(m.travel(i) > 0.0)) c.fail(indexed(t.key("travel_in"), i), fmt::format("must be > 0 (got {})", m.travel(i)));
+  // model control names the mixer may drive
+  std::vector<std::string> known;
+  for (const auto& type : blade_control_type_names())
+    for (const auto& comp : multiblade_component_names(h.rotor.blade_count)) known.push_back(type + "_" + comp);
+  for (const auto& f : fixed_control_names(h.tail_surface_count)) known.push_back(f);
+  std::vector<double> sign;
+  auto read_controls = [&](std::string_view k, bool signed_names) {
+    const std::string key = t.key(k);
+    const Table& holder = t;
+    const toml::array& a = to_array(c, holder.require(k), key, "an array of control names");
+    if (a.size() != n) c.fail(key, fmt::format("expected {} names (one per input), got {}", n, a.size()));
+    for (size_t i = 0; i < a.size(); ++i) {
+      std::string name = to_str(c, *a.get(i), indexed(key, i));
+      double s = 1.0;
+      if (signed_names && !name.empty() && name[0] == '-') s = -1.0, name = name.substr(1);
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        c.fail(indexed(key, i), fmt::format("unknown control {}; expected one of {}", in_quotes(name), join(known)));
+      if (std::find(m.controls.begin(), m.controls.end(), name) != m.controls.end())
+        c.fail(indexed(key, i), fmt::format("repeated control {}", in_quotes(name)));
+      m.controls.push_back(name);
+      sign.push_back(s);
+    }
+  };
+  const bool direct = t.has("gain_deg_per_in");
+  const std::optional<Table> chain =
+      t.opt_table("genhel", {"link", "mix", "swash", "swash_bias_deg", "tail_gain", "tail_bias_deg"});
+  if (direct == chain.has_value())
+    c.fail(t.path(), "give either gain_deg_per_in with bias_deg, or a genhel table (exactly one)");
+  if (direct && t.has("outputs")) c.fail(t.key("outputs"), "only with a genhel chain; a direct gain uses controls");
+  if (!direct && t.has("controls")) c.fail(t.key("controls"), "not with a genhel chain, which names its outputs");
+  if (direct) {
+    read_controls("controls", false);
+    m.gain = kDeg * to_float_matrix(c, t.require("gain_deg_per_in"), t.key("gain_deg_per_in"), n, n);
+    m.bias = kDeg * to_float_vector(t, "bias_deg", n);
+  } else {
+    if (n != 4) c.fail(t.key("inputs"), fmt::format("the genhel chain has four inputs, got {}", n));
+    read_controls("outputs", true);
+    const Table& g = *chain;
+    const Eigen::VectorXd link = to_float_vector(g, "link", 4);
+    const Eigen::MatrixXd mix = to_float_matrix(c, g.require("mix"), g.key("mix"), 4, 4);
+    const Eigen::MatrixXd swash = to_float_matrix(c, g.require("swash"), g.key("swash"), 3, 3);
+    const Eigen::VectorXd swash_bias = to_float_vector(g, "swash_bias_deg", 3);
+    const double tail_gain = g.req_float("tail_gain"), tail_bias = g.req_float("tail_bias_deg");
+    const Eigen::MatrixXd servos = mix * link.asDiagonal();  // servo per inch
+    Eigen::MatrixXd out(4, 4);
+    out.topRows(3) = swash * servos.topRows(3);
+    out.row(3) = tail_gain * servos.row(3);
+    Eigen::VectorXd bias(4);
+    bias << swash_bias, tail_bias;
+    m.gain = kDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).asDiagonal() * out;
+    m.bias = kDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).cwiseProduct(bias);
+  }
+  if (m.controls.size() != n) c.fail(t.path(), "one control per input");
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(m.gain);
+  if (lu.rank() < static_cast<int>(n) || !m.gain.allFinite())
+    c.fail(direct ? t.key("gain_deg_per_in") : t.key("genhel"),
+           "the mixer gain matrix is singular: stick positions could not be recovered from the controls");
+}
+
+// ---------------------------------------------------------------------------------------------
 // Selections of the operation tables.
 
 struct SelectionContext {
@@ -898,7 +1001,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
   const Checker c(source);
   const Table root(
       c, doc, "",
-      {"case", "environment", "rotor", "fuselage", "tail", "trim", "linearization", "integration"});
+      {"case", "environment", "rotor", "fuselage", "tail", "mixer", "trim", "linearization", "integration"});
   Case out;
   out.source = source;
   HelicopterParameters& h = out.helicopter;
@@ -927,6 +1030,9 @@ Case build_case(const toml::table& doc, const std::string& source) {
                                             "aero", "mount"}),
                 h.fuselage);
   if (auto t = root.opt_table("tail", {"surfaces", "rotor", "wake"})) read_tail(*t, h);
+  if (auto t = root.opt_table("mixer", {"inputs", "travel_in", "controls", "outputs", "gain_deg_per_in", "bias_deg",
+                                        "genhel"}))
+    read_mixer(*t, h);
 
   const SelectionContext ctx{h.rotor.blade_count, h.tail_surface_count, h.rotor.inflow.model};
   if (auto t = operation_table(root, "trim", "harmonics", "azimuth_points")) {

@@ -8,10 +8,18 @@
 
 using namespace rotorad;
 
+namespace {
+trim::FlightCondition airspeed(double v) {
+  trim::FlightCondition f;
+  f.speed = v;
+  return f;
+}
+}  // namespace
+
 TEST_CASE("trim residual Jacobian: AD against central differences", "[trim]") {
   const Case c = load_case("bousman");
   const Model model = build_model(c);
-  const trim::HarmonicBalance hb(model, c.trim, {0.0, 0.0});
+  const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   REQUIRE(hb.unknowns() == hb.equations());
   Eigen::VectorXd V = hb.initial_guess();
   for (int i = 0; i < V.size(); ++i) V(i) += 0.01 * std::sin(1.3 * i + 0.2);
@@ -32,7 +40,7 @@ TEST_CASE("trim residual Jacobian: AD against central differences", "[trim]") {
 TEST_CASE("Bousman rotor trims in hover, axisymmetric", "[trim][physics]") {
   const Case c = load_case("bousman");
   const Model model = build_model(c);
-  const trim::HarmonicBalance hb(model, c.trim, {0.0, 0.0});
+  const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   for (const bool ad : {true, false}) {
     const trim::TrimResult r = trim::solve_hybrid(hb, ad, 1e-10);
     INFO(r.message);
@@ -49,7 +57,7 @@ TEST_CASE("Bousman rotor trims in hover, axisymmetric", "[trim][physics]") {
 TEST_CASE("UH-60A trims in hover with thrust balancing the weight", "[trim][physics]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
-  const trim::HarmonicBalance hb(model, c.trim, {0.5, 0.0});  // 0.5 ft/s: near hover
+  const trim::HarmonicBalance hb(model, c.trim, airspeed(0.5));  // 0.5 ft/s: near hover
   const trim::TrimResult r = trim::solve_hybrid(hb, true, 1e-9, 400);
   INFO(r.message);
   REQUIRE(r.converged);

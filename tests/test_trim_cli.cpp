@@ -1,6 +1,6 @@
 // rotorad trim: a converged UH-60A trim at 100 kt with the documented JSON fields, the
 // hybrid-fd baseline agreeing with hybrid-ad, and an impossible trim (no air) reported as not
-// converged with its unsatisfied equations and exit status 1.
+// converged with its unsatisfied equations and exit status 1, by the hybrid method and by Ipopt.
 #include "tests/support.h"
 
 #include <catch2/catch.hpp>
@@ -34,6 +34,8 @@ TEST_CASE("an impossible trim is not reported as converged", "[cli][trim]") {
   const auto j = nlohmann::json::parse(r.output);
   CHECK(j["converged"] == false);
   CHECK(j["unsatisfied_equations"].size() > 0);
-  const auto ip = test::run_cli("trim uh60a --solver ipopt");
-  CHECK(ip.exit_code == 2);
+  const auto ip = test::run_cli("trim uh60a --json --solver ipopt --set environment.air_density=0.0");
+  INFO(ip.output);
+  CHECK(ip.exit_code == 1);
+  CHECK(nlohmann::json::parse(ip.output)["converged"] == false);
 }

@@ -2,6 +2,7 @@
 
 #include "core/layout.h"
 #include "core/multiblade.h"
+#include "core/rotation.h"
 
 #include <unsupported/Eigen/NonLinearOptimization>
 
@@ -72,13 +73,13 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   const auto& s = settings.selection;
   base_ = Eigen::VectorXd::Zero(L.size_x());
   base_(L.fd() + kPsi) = P.rotor.omega;
-  // level heading north: horizontal speed along x_I, climb along -z_I
-  const double horizontal = std::sqrt(std::max(0.0, flight.airspeed * flight.airspeed - flight.climb_rate * flight.climb_rate));
-  base_(L.fd() + kRmx) = horizontal;
-  base_(L.fd() + kRmz) = -flight.climb_rate;
+  apply_flight_condition(L, flight, base_);
 
   const auto dof_names = fixed_dof_names();
   for (int i : s.fixed_dofs) fixed_x_.push_back(L.f() + i), unknown_names_.push_back(dof_names[i]);
+  sideslip_equation_ = flight.sideslip.has_value();
+  if (sideslip_equation_ && std::find(s.fixed_dofs.begin(), s.fixed_dofs.end(), int(kThetaZ)) == s.fixed_dofs.end())
+    fixed_x_.push_back(L.f() + kThetaZ), unknown_names_.push_back(dof_names[kThetaZ]);
   for (int i : s.fixed_rate_dofs) fixed_x_.push_back(L.fd() + i), unknown_names_.push_back(dof_names[i] + "_dot");
   const auto aug = augmented_state_names(L.nx);
   for (int i : s.augmented) {
@@ -112,6 +113,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   const double I_type[3] = {I_flap, I_lag, I_tors};
   for (int t : rotor_types_) {
     const std::string base = rotor_dof_type_names()[t] + "_eq";
+    groups_.push_back({rotor_dof_type_names()[t], static_cast<int>(equation_names_.size()), 2 * nh + 1});
     equation_names_.push_back(base + "_0");
     for (int n = 1; n <= nh; ++n) {
       equation_names_.push_back(base + "_" + std::to_string(n) + "c");
@@ -122,19 +124,48 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   const double mass = P.fuselage.mass + r.blade_count * r.blade_mass + r.hub_mass;
   const double g = P.environment.gravity;
   const double weight = mass * (g > 0.0 ? g : omega2 * r.radius);
+  auto add_to_group = [&](const std::string& name) {
+    const int k = static_cast<int>(equation_names_.size()) - 1;
+    if (groups_.empty() || groups_.back().name != name || groups_.back().first + groups_.back().count != k)
+      groups_.push_back({name, k, 0});
+    ++groups_.back().count;
+  };
   for (int i : s.fixed_equations) {
     equation_fixed_.push_back(L.f_eq() + i);
     equation_names_.push_back(dof_names[i] + "_eq");
-    scale_fixed_.push_back(i >= kRmx && i <= kRmz ? 1.0 / weight : 1.0 / (weight * r.radius));
+    const bool force = i >= kRmx && i <= kRmz;
+    scale_fixed_.push_back(force ? 1.0 / weight : 1.0 / (weight * r.radius));
+    add_to_group(force ? "forces" : i == kPsi ? "rotor_speed" : "moments");
   }
   for (int i : s.augmented) {
     equation_augmented_.push_back(L.x_eq() + i);
     equation_names_.push_back(aug[i] + "_eq");
     scale_augmented_.push_back(100.0);
+    add_to_group("inflow");
+  }
+  if (sideslip_equation_) {
+    equation_names_.push_back("sideslip_eq");
+    add_to_group("sideslip");
   }
   if (settings.azimuth_points < 2 * nh + 1)
     throw std::invalid_argument("trim: azimuth points must be at least 2 harmonics + 1");
 }
+
+namespace {
+
+// Body-axis side-slip residual v_F / |V_F| - sin(beta), V_F the air-relative velocity of m.
+template <typename T>
+T sideslip_residual(const Layout& L, const VectorX<T>& X, double beta) {
+  using std::sqrt;
+  const Mat3<T> C_IF = rotation_about(Axis::kZ, X(L.f() + kThetaZ)) * rotation_about(Axis::kY, X(L.f() + kThetaY)) *
+                       rotation_about(Axis::kX, X(L.f() + kThetaX));
+  Vec3<T> v_I;
+  for (int i = 0; i < 3; ++i) v_I(i) = X(L.fd() + kRmx + i) - X(L.u() + kGustX + i);
+  const Vec3<T> v_F = C_IF.transpose() * v_I;
+  return v_F(1) / sqrt(T(v_F.squaredNorm())) - std::sin(beta);
+}
+
+}  // namespace
 
 Eigen::VectorXd HarmonicBalance::initial_guess() const {
   const Layout& L = model_->layout();
@@ -160,7 +191,8 @@ Eigen::VectorXd HarmonicBalance::initial_guess() const {
 }
 
 template <typename T>
-void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F) const {
+void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F, T* mean_shaft_torque,
+                               T* mean_tail_rotor_torque) const {
   using std::cos;
   using std::sin;
   const Layout& L = model_->layout();
@@ -175,11 +207,17 @@ void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F) const {
   for (int i = 0; i < equations(); ++i) F(i) = T(0.0) + 0.0 * V(0);
   const int n_rotor_eq = static_cast<int>(rotor_types_.size()) * nc;
   const Representation rep = representation();
+  const bool summary = mean_shaft_torque || mean_tail_rotor_torque;
+  RotorSummary<T> s;
+  if (mean_shaft_torque) *mean_shaft_torque = T(0.0) + 0.0 * V(0);
+  if (mean_tail_rotor_torque) *mean_tail_rotor_torque = T(0.0) + 0.0 * V(0);
   for (int m = 0; m < M; ++m) {
     const double psi = 2.0 * kPi * m / M;
     X(L.f() + kPsi) = T(psi);
     set_rotor_state(L, rotor_types_, V, n_fixed, nh, psi, omega, X);
-    evaluate<T>(*model_, rep, X, E, Y);
+    evaluate<T>(*model_, rep, X, E, Y, summary ? &s : nullptr);
+    if (mean_shaft_torque) *mean_shaft_torque += s.shaft_torque / double(M);
+    if (mean_tail_rotor_torque) *mean_tail_rotor_torque += s.tail_rotor_torque / double(M);
     for (size_t jt = 0; jt < rotor_types_.size(); ++jt) {
       const T e = E(L.r_eq() + L.blade_index(rotor_types_[jt], 0));  // blade 1 (eq. 215)
       const int off = static_cast<int>(jt) * nc;
@@ -193,6 +231,7 @@ void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F) const {
     for (size_t i = 0; i < equation_augmented_.size(); ++i)
       F(n_rotor_eq + equation_fixed_.size() + i) += E(equation_augmented_[i]) / double(M);
   }
+  if (sideslip_equation_) F(equations() - 1) = sideslip_residual(L, X, *flight_.sideslip);
   for (int i = 0; i < n_rotor_eq; ++i) F(i) *= scale_rotor_[i];
   for (size_t i = 0; i < scale_fixed_.size(); ++i) F(n_rotor_eq + i) *= scale_fixed_[i];
   for (size_t i = 0; i < scale_augmented_.size(); ++i) F(n_rotor_eq + scale_fixed_.size() + i) *= scale_augmented_[i];
@@ -230,8 +269,9 @@ Eigen::MatrixXd HarmonicBalance::jacobian(const Eigen::VectorXd& V) const {
   return J;
 }
 
-template void HarmonicBalance::residual<double>(const VectorX<double>&, VectorX<double>&) const;
-template void HarmonicBalance::residual<AutoDiffN<8>>(const VectorX<AutoDiffN<8>>&, VectorX<AutoDiffN<8>>&) const;
+template void HarmonicBalance::residual<double>(const VectorX<double>&, VectorX<double>&, double*, double*) const;
+template void HarmonicBalance::residual<AutoDiffN<8>>(const VectorX<AutoDiffN<8>>&, VectorX<AutoDiffN<8>>&,
+                                                      AutoDiffN<8>*, AutoDiffN<8>*) const;
 
 namespace {
 
@@ -269,7 +309,18 @@ struct HybridFunctor {
 
 }  // namespace
 
-TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance, int max_iterations) {
+std::vector<std::pair<std::string, double>> group_residual_norms(const HarmonicBalance& hb, const Eigen::VectorXd& F) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const EquationGroup& g : hb.equation_groups()) {
+    double m = 0.0;
+    for (int i = g.first; i < g.first + g.count; ++i) m = std::isfinite(F(i)) ? std::max(m, std::abs(F(i))) : INFINITY;
+    out.emplace_back(g.name, m);
+  }
+  return out;
+}
+
+TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance, int max_iterations,
+                        const Eigen::VectorXd* V0) {
   TrimResult r;
   if (hb.unknowns() != hb.equations()) {
     r.message = "the trim selection is not square: " + std::to_string(hb.unknowns()) + " unknowns, " +
@@ -281,7 +332,13 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance
   Eigen::HybridNonLinearSolver<HybridFunctor> solver(f);
   solver.parameters.xtol = 1e-14;
   solver.parameters.maxfev = max_iterations;
-  r.V = hb.initial_guess();
+  r.V = V0 ? *V0 : hb.initial_guess();
+  if (r.V.size() != hb.unknowns()) {
+    r.message = "the starting point has " + std::to_string(r.V.size()) + " unknowns, the trim " +
+                std::to_string(hb.unknowns());
+    r.V.resize(0);
+    return r;
+  }
   solver.hybrj1(r.V, 1e-14);
   Eigen::VectorXd F;
   hb.residual<double>(r.V, F);
@@ -292,6 +349,8 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance
   const int chunks = (hb.unknowns() + kChunk - 1) / kChunk;
   // each residual evaluates the model at every trim azimuth; an AD Jacobian once per chunk
   r.model_evaluations = (residual_calls + (use_ad ? jacobian_calls * chunks : 0)) * hb.azimuth_points();
+  r.residual_evaluations = residual_calls;
+  r.jacobian_evaluations = jacobian_calls;
   return r;
 }
 

@@ -8,11 +8,14 @@
 // then the Fourier coefficients (a_0, a_1c, a_1s, a_2c, ...) of each selected rotor DOF type.
 // Residuals F (eq. 214), scaled to comparable sizes: the blade equations' coefficients per
 // rotor DOF type, then the averaged fixed equations and augmented equations. Everything not
-// adjusted keeps its value from the base state (e.g. a set climb rate).
+// adjusted keeps its value from the base state (e.g. a set climb rate). A prescribed side-slip
+// angle (FlightCondition::sideslip) adds theta_z to the unknowns (unless selected already) and
+// the equation v_F / |V_F| - sin(beta) = 0 at the end.
 #pragma once
 
 #include "core/helicopter.h"
 #include "io/case_file.h"
+#include "trim/flight_condition.h"
 
 #include <Eigen/Core>
 #include <string>
@@ -20,10 +23,11 @@
 
 namespace rotorad::trim {
 
-// Straight flight at constant speed; heading north, so the flight path is in the x_I-z_I plane.
-struct FlightCondition {
-  double airspeed = 0.0;    // speed of the fuselage reference point m relative to the air
-  double climb_rate = 0.0;  // positive up
+// A contiguous block of equations, for per-group residual norms.
+struct EquationGroup {
+  std::string name;  // flap, lag, torsion, forces, moments, inflow, sideslip
+  int first = 0;
+  int count = 0;
 };
 
 class HarmonicBalance {
@@ -34,15 +38,24 @@ class HarmonicBalance {
   int equations() const { return static_cast<int>(equation_names_.size()); }
   const std::vector<std::string>& unknown_names() const { return unknown_names_; }
   const std::vector<std::string>& equation_names() const { return equation_names_; }
+  const std::vector<EquationGroup>& equation_groups() const { return groups_; }
+  // X index that unknown i sets, or -1 for a Fourier coefficient.
+  int unknown_x_index(int i) const { return i < static_cast<int>(fixed_x_.size()) ? fixed_x_[i] : -1; }
+  const Model& model() const { return *model_; }
+  const TrimSettings& settings() const { return settings_; }
+  const FlightCondition& flight() const { return flight_; }
   int azimuth_points() const { return settings_.azimuth_points; }
 
   // The base state (flight condition applied) and the initial guess taken from it.
   const Eigen::VectorXd& base_state() const { return base_; }
   Eigen::VectorXd initial_guess() const;
 
-  // F(V), scaled; T is double or an AD type.
+  // F(V), scaled; T is double or an AD type. Optionally the revolution averages of the
+  // main-rotor shaft torque (eq. 134) and of the tail-rotor torque, for power objectives and
+  // reports.
   template <typename T>
-  void residual(const VectorX<T>& V, VectorX<T>& F) const;
+  void residual(const VectorX<T>& V, VectorX<T>& F, T* mean_shaft_torque = nullptr,
+                T* mean_tail_rotor_torque = nullptr) const;
   // The model input X (rotating rotor DOF, nonrotating controls) at blade-1 azimuth psi.
   Eigen::VectorXd state_at(const Eigen::VectorXd& V, double psi) const;
   // dF/dV exactly, by AD in fixed-size chunks.
@@ -60,7 +73,9 @@ class HarmonicBalance {
   std::vector<int> equation_fixed_;   // selected fixed equations (E indices)
   std::vector<int> equation_augmented_;
   std::vector<double> scale_rotor_, scale_fixed_, scale_augmented_;
+  bool sideslip_equation_ = false;
   std::vector<std::string> unknown_names_, equation_names_;
+  std::vector<EquationGroup> groups_;
 };
 
 struct TrimResult {
@@ -68,12 +83,18 @@ struct TrimResult {
   Eigen::VectorXd V;
   double residual_norm = 0.0;   // max |F| (scaled)
   int iterations = 0;
-  int model_evaluations = 0;
+  int model_evaluations = 0;    // model evaluations (an AD chunk counts as one)
+  int residual_evaluations = 0; // calls of F(V)
+  int jacobian_evaluations = 0; // calls of dF/dV
   std::string message;
 };
 
+// max |F_i| over each equation group.
+std::vector<std::pair<std::string, double>> group_residual_norms(const HarmonicBalance& hb, const Eigen::VectorXd& F);
+
 // Powell's hybrid method (MINPACK hybrj, Eigen's HybridNonLinearSolver), the seed's solver,
-// with the exact AD Jacobian (use_ad) or central differences.
-TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance = 1e-10, int max_iterations = 200);
+// with the exact AD Jacobian (use_ad) or central differences, from V0 (default: the initial guess).
+TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance = 1e-10, int max_iterations = 200,
+                        const Eigen::VectorXd* V0 = nullptr);
 
 }  // namespace rotorad::trim

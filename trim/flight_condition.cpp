@@ -1,0 +1,83 @@
+#include "trim/flight_condition.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rotorad::trim {
+
+namespace {
+
+void require_finite(double v, const char* what) {
+  if (!std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be a finite number");
+}
+
+}  // namespace
+
+Eigen::Vector3d FlightCondition::wind_I() const {
+  // blowing from wind_from: the air moves toward wind_from + pi
+  return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0);
+}
+
+Eigen::Vector3d FlightCondition::air_velocity_I() const {
+  if (speed_kind == Speed::kGroundSpeed) return ground_velocity_I() - wind_I();
+  const double horizontal = std::sqrt(speed * speed - climb_rate * climb_rate);
+  return {horizontal * std::cos(track), horizontal * std::sin(track), -climb_rate};
+}
+
+Eigen::Vector3d FlightCondition::ground_velocity_I() const {
+  if (speed_kind == Speed::kAirspeed) return air_velocity_I() + wind_I();
+  return {speed * std::cos(track), speed * std::sin(track), -climb_rate};
+}
+
+void validate(const FlightCondition& f) {
+  const char* speed_name = f.speed_kind == FlightCondition::Speed::kAirspeed ? "airspeed" : "ground speed";
+  require_finite(f.speed, speed_name);
+  require_finite(f.climb_rate, "climb rate");
+  require_finite(f.track, "track");
+  require_finite(f.wind_speed, "wind speed");
+  require_finite(f.wind_from, "wind direction");
+  require_finite(f.heading_offset, "heading");
+  require_finite(f.turn_rate, "turn rate");
+  if (f.speed < 0.0)
+    throw std::invalid_argument(std::string(speed_name) +
+                                " must be >= 0 (fly backwards or sideways with the track angle)");
+  if (f.wind_speed < 0.0) throw std::invalid_argument("wind speed must be >= 0");
+  if (f.speed_kind == FlightCondition::Speed::kAirspeed && std::abs(f.climb_rate) > f.speed)
+    throw std::invalid_argument("climb rate " + std::to_string(f.climb_rate) + " exceeds the airspeed " +
+                                std::to_string(f.speed) + " (the airspeed is the speed along the flight path)");
+  if (f.sideslip) {
+    require_finite(*f.sideslip, "side-slip angle");
+    if (std::abs(*f.sideslip) >= 1.5)
+      throw std::invalid_argument("side-slip angle must be within +-86 deg");
+    const Eigen::Vector3d v = f.air_velocity_I();
+    if (v.head<2>().norm() < 1e-6 * (1.0 + f.speed))
+      throw std::invalid_argument("a side-slip angle needs horizontal motion through the air (the airspeed is zero)");
+  }
+}
+
+void apply_flight_condition(const Layout& L, const FlightCondition& f, Eigen::VectorXd& X) {
+  validate(f);
+  const Eigen::Vector3d v_ground = f.ground_velocity_I();
+  const Eigen::Vector3d v_air = f.air_velocity_I();
+  const Eigen::Vector3d wind = f.wind_I();
+  const Eigen::Vector3d turn(0.0, 0.0, f.turn_rate);
+  const Eigen::Vector3d a = turn.cross(v_air);
+  for (int i = 0; i < 3; ++i) {
+    X(L.fd() + kRmx + i) = v_ground(i);
+    X(L.fdd() + kRmx + i) = a(i);
+    X(L.fdd() + kThetaX + i) = 0.0;
+  }
+  X(L.fd() + kThetaX) = 0.0;
+  X(L.fd() + kThetaY) = 0.0;
+  X(L.fd() + kThetaZ) = f.turn_rate;
+  // heading: along the air-relative path (the track when there is no wind) plus the offset
+  const double path = v_air.head<2>().norm() > 0.0 ? std::atan2(v_air(1), v_air(0)) : f.track;
+  X(L.f() + kThetaZ) = path + f.heading_offset;
+  X(L.u() + kGustX) = wind(0);
+  X(L.u() + kGustY) = wind(1);
+  X(L.u() + kGustZ) = wind(2);
+}
+
+}  // namespace rotorad::trim

@@ -1,0 +1,54 @@
+// The harmonic-balance trim posed for Ipopt (interior point, Debian coinor-libipopt-dev):
+//
+//   minimise   f(V)                 (zero: the seed's square feasibility problem, the default)
+//   subject to F(V) = 0             (eq. 214, scaled as in HarmonicBalance)
+//              0 <= s(V) <= 100     (stick positions in percent of travel, when the case has a
+//                                    mixer; linear in the controls)
+//              lo <= V_i <= hi      (optional bounds on named unknowns)
+//
+// with the exact sparse constraint Jacobian of trim/trim_jacobian.h and a limited-memory
+// quasi-Newton Hessian of the Lagrangian. When the selection has more unknowns than equations
+// (for example the stabilator incidence or the heading freed as well), the objective picks one
+// of the many trims: minimum main-rotor power, or minimum weighted distance of the controls
+// from a reference point. The seed's Powell-hybrid solver cannot pose either.
+#pragma once
+
+#include "trim/harmonic_balance.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rotorad::trim {
+
+enum class TrimObjective { kNone, kMinimumPower, kMinimumControlDeviation };
+
+struct UnknownBound {
+  std::string name;  // an unknown of the trim (HarmonicBalance::unknown_names)
+  double lower = -1e19, upper = 1e19;
+};
+
+struct IpoptTrimOptions {
+  TrimObjective objective = TrimObjective::kNone;
+  // Reference controls for kMinimumControlDeviation (unknown name, value in rad); controls not
+  // listed are referred to the starting point.
+  std::vector<std::pair<std::string, double>> reference;
+  bool stick_travel_bounds = true;  // 0..100 % of travel when the case has a mixer
+  std::vector<UnknownBound> bounds;
+  double tolerance = 1e-9;          // on max |F| (scaled) and on the optimality error
+  int max_iterations = 200;
+  int print_level = 0;              // Ipopt's own output (0: none)
+};
+
+// Solves from V0 (default: the harmonic balance's initial guess). Throws std::invalid_argument
+// for options that name unknown variables.
+TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& options, const Eigen::VectorXd* V0 = nullptr);
+
+// Unknowns not fixed by a bound with lower == upper.
+int free_unknowns(const HarmonicBalance& hb, const IpoptTrimOptions& options);
+
+// Names of the objectives as the CLI spells them.
+TrimObjective objective_from_name(const std::string& name);  // none, power, control-deviation
+const char* to_string(TrimObjective o);
+
+}  // namespace rotorad::trim
