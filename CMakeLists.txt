@@ -107,6 +107,10 @@ target_link_libraries(rotorad PRIVATE rotorad_trim rotorad_io rotorad_ad CLI11::
 add_executable(flat_wake_profile benchmarks/flat_wake_profile.cpp)
 target_link_libraries(flat_wake_profile PRIVATE rotorad_core)
 
+# Trim solver benchmark (plain executable): scripts/run_benchmarks.sh.
+add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
+target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
+
 # Derivative benchmarks (Google Benchmark from Debian): scripts/run_benchmarks.sh.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
