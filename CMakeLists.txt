@@ -99,9 +99,16 @@ add_executable(rotorad
   cli/command_check_derivatives.cpp
   cli/command_downwash.cpp
   cli/command_trim.cpp
+  cli/command_sweep.cpp
   cli/trim_options.cpp
 )
 target_link_libraries(rotorad PRIVATE rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
+# `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(rotorad PRIVATE ROTORAD_HAVE_MPI)
+  target_link_libraries(rotorad PRIVATE MPI::MPI_CXX)
+endif()
 
 # Flat-wake downwash profile for the seed's figure 32 (CSV to stdout).
 add_executable(flat_wake_profile benchmarks/flat_wake_profile.cpp)

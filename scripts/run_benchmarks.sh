@@ -1,13 +1,40 @@
 #!/usr/bin/env bash
-# Runs the derivative benchmarks (needs a build: scripts/setup.sh) and writes
-# benchmarks/RESULTS.md with the machine, the date and the ratios measured in this one run.
+# Runs the benchmarks (needs a build: scripts/setup.sh) and writes, with the machine, the date and
+# the ratios measured in this one run:
+#   benchmarks/RESULTS.md       derivatives (Google Benchmark): AD, ADOL-C, colouring, differences
+#   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
+#                               differences) and sweep throughput with 1 and 2 worker processes
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
 [ -x "$BIN" ] || { echo "run scripts/setup.sh first ($BIN missing)" >&2; exit 1; }
 TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
 "$BIN" --accuracy_out="$TMP/accuracy.json" --benchmark_format=json --benchmark_min_time=0.5 \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$TMP/timing.json"
 /usr/bin/python3 benchmarks/make_results.py "$TMP/timing.json" "$TMP/accuracy.json" benchmarks/RESULTS.md
-rm -rf "$TMP"
 echo "wrote benchmarks/RESULTS.md"
+
+build/bench_trim_solvers --repeats=9 > "$TMP/trim.json"
+# sweep throughput: the same sweep with 1 and 2 workers (the downwash cache is warmed first)
+build/rotorad trim uh60a --speed 100 > /dev/null
+echo "[" > "$TMP/sweep.json"
+first=1
+for solver in hybrid-ad ipopt; do
+  for jobs in 1 2; do
+    start=$(date +%s.%N)
+    set +e
+    build/rotorad sweep uh60a --speed 0:5:150 --jobs "$jobs" --solver "$solver" --restart --out "$TMP/sweep.csv" 2> /dev/null
+    status=$?
+    set -e
+    end=$(date +%s.%N)
+    points=$(($(wc -l < "$TMP/sweep.csv") - 1))
+    converged=$(/usr/bin/python3 -c "import csv,sys; print(sum(r['converged'] in ('true','1','True') for r in csv.DictReader(open(sys.argv[1]))))" "$TMP/sweep.csv")
+    [ $first -eq 1 ] || echo "," >> "$TMP/sweep.json"
+    first=0
+    echo "{\"speeds\": \"0:5:150\", \"solver\": \"$solver\", \"jobs\": $jobs, \"points\": $points, \"converged\": $converged, \"status\": $status, \"seconds\": $(/usr/bin/python3 -c "print($end - $start)")}" >> "$TMP/sweep.json"
+  done
+done
+echo "]" >> "$TMP/sweep.json"
+/usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md
+echo "wrote benchmarks/TRIM_RESULTS.md"

@@ -1,0 +1,400 @@
+// rotorad sweep: one converged row per speed, the same numbers from --jobs 2 and from mpirun as
+// from one process, resume after an interrupted run (a deleted last row, and a run killed while
+// it works) that recomputes only the missing points, failed points as rows marked not converged
+// (exit 1, also when a worker process dies), and bad input with exit 2.
+#include "tests/support.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <signal.h>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+using namespace rotorad;
+
+namespace {
+
+// A fast case: the UH-60A at three speeds (its downwash tables are cached after the first run).
+const std::string kCase = "uh60a";
+const std::string kSpeeds = "--speed 60:20:100";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::string temp_path(const std::string& name) {
+  const std::string p = test::write_temp_file(name, "");
+  std::filesystem::remove(p);
+  return p;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(l);
+  return lines;
+}
+
+// One CSV line (quoted fields with doubled quotes).
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> f(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') f.back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else f.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      f.emplace_back();
+    } else {
+      f.back() += c;
+    }
+  }
+  return f;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+};
+
+Csv read_csv(const std::string& path) {
+  Csv csv;
+  const auto lines = lines_of(read_text(path));
+  REQUIRE(!lines.empty());
+  csv.header = fields_of(lines[0]);
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const auto f = fields_of(lines[i]);
+    REQUIRE(f.size() == csv.header.size());
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < f.size(); ++k) row[csv.header[k]] = f[k];
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + what.size())) ++n;
+  return n;
+}
+
+// Same rows and the same numbers, apart from the timing and solver-path columns.
+void check_same_numbers(const Csv& a, const Csv& b, double rel) {
+  REQUIRE(a.header == b.header);
+  REQUIRE(a.rows.size() == b.rows.size());
+  for (size_t i = 0; i < a.rows.size(); ++i)
+    for (const auto& col : a.header) {
+      if (col == "wall_seconds" || col == "iterations" || col == "model_evaluations" || col == "residual_norm" ||
+          col == "message")
+        continue;
+      INFO("row " << i << ", column " << col << ": " << a.rows[i].at(col) << " vs " << b.rows[i].at(col));
+      if (col == "converged") {
+        CHECK(a.rows[i].at(col) == b.rows[i].at(col));
+        continue;
+      }
+      const double x = std::stod(a.rows[i].at(col)), y = std::stod(b.rows[i].at(col));
+      CHECK(std::abs(x - y) <= rel * std::max(1.0, std::max(std::abs(x), std::abs(y))));
+    }
+}
+
+std::string sweep_args(const std::string& out, const std::string& extra = "") {
+  return "sweep " + kCase + " " + kSpeeds + " --out " + out + " " + extra;
+}
+
+// Runs a shell command line; exit code and output (stdout and, unless stdout_only, stderr).
+test::CommandResult run_shell(const std::string& cmd, bool stdout_only = false) {
+  test::CommandResult r;
+  FILE* pipe = popen((stdout_only ? cmd : cmd + " 2>&1").c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a sweep writes one converged row per speed", "[cli][sweep]") {
+  const std::string out = temp_path("sweep-basic.csv");
+  const auto r = test::run_cli(sweep_args(out));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(count_of(r.output, "kt converged") == 3);
+  CHECK(r.output.find("sweep: 3/3 points, 100 kt converged") != std::string::npos);
+  const Csv csv = read_csv(out);
+  REQUIRE(csv.rows.size() == 3);
+  for (const char* col : {"speed_kt", "converged", "residual_norm", "iterations", "model_evaluations", "wall_seconds",
+                          "roll_deg", "pitch_deg", "yaw_deg", "lambda_0", "main_rotor_power", "tail_rotor_power",
+                          "total_power", "main_rotor_thrust", "message"})
+    CHECK(std::find(csv.header.begin(), csv.header.end(), col) != csv.header.end());
+  CHECK(std::count_if(csv.header.begin(), csv.header.end(), [](const std::string& h) { return h.rfind("u:", 0) == 0; }) > 0);
+  CHECK(std::count_if(csv.header.begin(), csv.header.end(),
+                      [](const std::string& h) { return h.size() > 8 && h.substr(h.size() - 8) == "_percent"; }) > 0);
+  const double speeds[] = {60.0, 80.0, 100.0};
+  for (size_t i = 0; i < 3; ++i) {
+    CHECK(std::stod(csv.rows[i].at("speed_kt")) == speeds[i]);
+    CHECK(csv.rows[i].at("converged") == "true");
+    CHECK(std::stod(csv.rows[i].at("residual_norm")) <= 1e-9);
+    CHECK(std::stod(csv.rows[i].at("main_rotor_power")) > 0.0);
+  }
+
+  // without --out: the same CSV on stdout (the progress lines go to stderr)
+  const auto s = run_shell(std::string(ROTORAD_CLI) + " sweep " + kCase + " " + kSpeeds + " 2>/dev/null", true);
+  REQUIRE(s.exit_code == 0);
+  const std::string stdout_csv = temp_path("sweep-stdout.csv");
+  write_text(stdout_csv, s.output);
+  check_same_numbers(csv, read_csv(stdout_csv), 1e-12);
+
+  // the JSON form holds the case and the full trim report of every point
+  const std::string json_out = temp_path("sweep-basic.json");
+  REQUIRE(test::run_cli(sweep_args(json_out)).exit_code == 0);
+  const auto j = nlohmann::json::parse(read_text(json_out));
+  CHECK(j["case"].is_string());
+  REQUIRE(j["points"].size() == 3);
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& p = j["points"][i];
+    CHECK(p["speed_kt"].get<double>() == speeds[i]);
+    CHECK(p["converged"] == true);
+    for (const char* key : {"controls", "attitude", "inflow", "power", "unknowns", "residual_norms"}) CHECK(p.contains(key));
+    CHECK(p["power"]["main_rotor"].get<double>() == Approx(std::stod(csv.rows[i].at("main_rotor_power"))).epsilon(1e-12));
+  }
+  CHECK(j["points"][0]["start_speed_kt"].is_null());        // the first point from the initial guess
+  CHECK(j["points"][1]["start_speed_kt"].get<double>() == 60.0);  // then continuation
+  CHECK(j["points"][2]["start_speed_kt"].get<double>() == 80.0);
+}
+
+TEST_CASE("a sweep in two worker processes gives the same numbers", "[cli][sweep]") {
+  const std::string one = temp_path("sweep-jobs1.csv"), two = temp_path("sweep-jobs2.csv");
+  const auto r1 = test::run_cli(sweep_args(one, "--jobs 1"));
+  REQUIRE(r1.exit_code == 0);
+  const auto r2 = test::run_cli(sweep_args(two, "--jobs 2"));
+  INFO(r2.output);
+  REQUIRE(r2.exit_code == 0);
+  CHECK(count_of(r2.output, "kt converged") == 3);
+  check_same_numbers(read_csv(one), read_csv(two), 1e-8);
+}
+
+TEST_CASE("a sweep resumes after an interrupted run", "[cli][sweep]") {
+  SECTION("CSV with its last row lost") {
+    const std::string out = temp_path("sweep-resume.csv");
+    REQUIRE(test::run_cli(sweep_args(out)).exit_code == 0);
+    const std::string full = read_text(out);
+    auto lines = lines_of(full);
+    REQUIRE(lines.size() == 4);
+    std::string cut;
+    for (size_t i = 0; i + 1 < lines.size(); ++i) cut += lines[i] + "\n";
+    write_text(out, cut);
+
+    const auto r = test::run_cli(sweep_args(out));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output.find("2 of 3 points already done, skipping them; 1 to compute") != std::string::npos);
+    CHECK(count_of(r.output, "kt converged") == 1);
+    CHECK(r.output.find("3/3 points, 100 kt converged") != std::string::npos);
+    const auto again = lines_of(read_text(out));
+    REQUIRE(again.size() == 4);
+    for (size_t i = 0; i < 3; ++i) CHECK(again[i] == lines[i]);  // header and the old rows untouched
+    // the recomputed row (started from the 80 kt row's unknowns) agrees with the first run
+    const auto a = fields_of(lines[3]), b = fields_of(again[3]);
+    REQUIRE(a.size() == b.size());
+    CHECK(a[0] == b[0]);
+    CHECK(b[1] == "true");
+
+    // nothing left to do: no point computed, the file unchanged apart from nothing
+    const std::string before = read_text(out);
+    const auto done = test::run_cli(sweep_args(out));
+    CHECK(done.exit_code == 0);
+    CHECK(count_of(done.output, "kt converged") == 0);
+    CHECK(read_text(out) == before);
+
+    // other flight-condition options or overrides: refused, the file untouched
+    for (const char* other : {"--climb 200", "--set rotor.omega=26.0"}) {
+      const auto mixed = test::run_cli(sweep_args(out, other));
+      INFO(other << "\n" << mixed.output);
+      CHECK(mixed.exit_code == 2);
+      CHECK(mixed.output.find("settings_hash") != std::string::npos);
+      CHECK(read_text(out) == before);
+    }
+
+    // --restart recomputes everything
+    const auto restart = test::run_cli(sweep_args(out, "--restart"));
+    CHECK(restart.exit_code == 0);
+    CHECK(count_of(restart.output, "kt converged") == 3);
+  }
+
+  SECTION("JSON with its last point lost") {
+    const std::string out = temp_path("sweep-resume.json");
+    REQUIRE(test::run_cli(sweep_args(out)).exit_code == 0);
+    auto j = nlohmann::json::parse(read_text(out));
+    const auto first = j["points"][0], second = j["points"][1];
+    j["points"].erase(j["points"].size() - 1);
+    write_text(out, j.dump(2));
+    const auto r = test::run_cli(sweep_args(out, "--jobs 2"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output.find("1 to compute") != std::string::npos);
+    CHECK(count_of(r.output, "kt converged") == 1);
+    const auto k = nlohmann::json::parse(read_text(out));
+    REQUIRE(k["points"].size() == 3);
+    CHECK(k["points"][0] == first);
+    CHECK(k["points"][1] == second);
+    CHECK(k["points"][2]["converged"] == true);
+    CHECK(k["points"][2]["start_speed_kt"].get<double>() == 80.0);  // from the resumed neighbour
+  }
+
+  SECTION("a run killed while it works") {
+    const std::string out = temp_path("sweep-killed.csv");
+    const std::string reference = temp_path("sweep-killed-reference.csv");
+    const std::string speeds = "--speed 0:10:70";  // 8 points
+    REQUIRE(test::run_cli("sweep " + kCase + " " + speeds + " --out " + reference).exit_code == 0);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stderr);
+      execl(ROTORAD_CLI, ROTORAD_CLI, "sweep", kCase.c_str(), "--speed", "0:10:70", "--jobs", "2", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // wait for some finished rows, then kill the sweep (its workers follow it)
+    const auto t0 = std::chrono::steady_clock::now();
+    size_t rows = 0;
+    int status = 0;
+    bool exited = false;
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+      if (std::filesystem::exists(out)) rows = lines_of(read_text(out)).size();
+      if (rows >= 3) break;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        exited = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (!exited) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+    }
+    const size_t kept = lines_of(read_text(out)).size() - 1;  // a valid file with the finished points
+    INFO("rows kept by the killed run: " << kept);
+    CHECK(kept >= 2);
+    const Csv partial = read_csv(out);
+    for (const auto& row : partial.rows) CHECK(row.at("converged") == "true");
+
+    const auto r = test::run_cli("sweep " + kCase + " " + speeds + " --jobs 2 --out " + out);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(count_of(r.output, "kt converged") == static_cast<int>(8 - kept));
+    CHECK(r.output.find(std::to_string(kept) + " of 8 points already done") != std::string::npos);
+    check_same_numbers(read_csv(reference), read_csv(out), 1e-8);
+  }
+}
+
+TEST_CASE("failed points are rows marked not converged and never stop the sweep", "[cli][sweep]") {
+  const std::string out = temp_path("sweep-fail.csv");
+  const auto r = test::run_cli("sweep uh60a --speed 40:20:60 --jobs 2 --set environment.air_density=0.0 --out " + out);
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(count_of(r.output, "NOT CONVERGED") == 2);
+  const Csv csv = read_csv(out);
+  REQUIRE(csv.rows.size() == 2);
+  for (const auto& row : csv.rows) {
+    CHECK(row.at("converged") == "false");
+    CHECK(!row.at("message").empty());
+  }
+
+  // an impossible flight condition at one speed (climb faster than the airspeed) fails that row only
+  const std::string climb = temp_path("sweep-climb.csv");
+  const auto c = test::run_cli("sweep uh60a --speed 0:60:60 --climb 500 --out " + climb);
+  INFO(c.output);
+  CHECK(c.exit_code == 1);
+  const Csv cc = read_csv(climb);
+  REQUIRE(cc.rows.size() == 2);
+  CHECK(cc.rows[0].at("converged") == "false");
+  CHECK(cc.rows[0].at("message").find("climb") != std::string::npos);
+  CHECK(cc.rows[1].at("converged") == "true");
+
+  // a worker that dies: its remaining points become failed rows, and the sweep ends
+  const std::string died = temp_path("sweep-died.csv");
+  const auto k = run_shell("ROTORAD_SWEEP_TEST_ABORT_AT_KT=100 " + std::string(ROTORAD_CLI) +
+                           " sweep uh60a --speed 60:20:120 --jobs 2 --out " + died);
+  INFO(k.output);
+  CHECK(k.exit_code == 1);
+  const Csv dc = read_csv(died);
+  REQUIRE(dc.rows.size() == 4);
+  CHECK(dc.rows[0].at("converged") == "true");
+  CHECK(dc.rows[1].at("converged") == "true");
+  CHECK(dc.rows[2].at("converged") == "false");  // the worker of 100 and 120 kt died at 100 kt
+  CHECK(dc.rows[3].at("converged") == "false");
+  CHECK(dc.rows[2].at("message").find("worker process") != std::string::npos);
+}
+
+TEST_CASE("bad sweep input ends with exit status 2", "[cli][sweep]") {
+  for (const char* speed : {"abc", "10:0:20", "20:5:10", "-5:5:10", "1:2", "0:1e-6:100", "0:x:10"}) {
+    const auto r = test::run_cli(std::string("sweep uh60a --speed ") + speed);
+    INFO(speed << ": " << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("--speed") != std::string::npos);
+  }
+  const auto ext = test::run_cli("sweep uh60a --speed 0:10:20 --out " + temp_path("sweep.txt"));
+  CHECK(ext.exit_code == 2);
+  CHECK(ext.output.find("--out") != std::string::npos);
+
+  // an existing file that is not a sweep of this case is reported and left alone
+  const std::string garbage = test::write_temp_file("sweep-garbage.csv", "this,is\nnot,a sweep\n");
+  const auto g = test::run_cli("sweep uh60a --speed 60:20:100 --out " + garbage);
+  INFO(g.output);
+  CHECK(g.exit_code == 2);
+  CHECK(g.output.find(garbage) != std::string::npos);
+  CHECK(read_text(garbage) == "this,is\nnot,a sweep\n");
+  const std::string bad_json = test::write_temp_file("sweep-garbage.json", "{\"points\": [");
+  const auto b = test::run_cli("sweep uh60a --speed 60:20:100 --out " + bad_json);
+  CHECK(b.exit_code == 2);
+  CHECK(read_text(bad_json) == "{\"points\": [");
+  const std::string other = test::write_temp_file("sweep-other.json", R"({"case": "bousman", "points": []})");
+  const auto o = test::run_cli("sweep uh60a --speed 60:20:100 --out " + other);
+  CHECK(o.exit_code == 2);
+  CHECK(o.output.find("bousman") != std::string::npos);
+}
+
+TEST_CASE("a sweep under mpirun writes the same file as one process", "[cli][sweep][mpi]") {
+  if (run_shell("command -v mpirun").exit_code != 0) {
+    WARN("mpirun is not on PATH: the MPI sweep is not tested");
+    return;
+  }
+  const std::string one = temp_path("sweep-mpi-reference.csv"), mpi = temp_path("sweep-mpi.csv");
+  REQUIRE(test::run_cli(sweep_args(one)).exit_code == 0);
+  const auto r = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
+                           "mpirun --oversubscribe -np 2 " + std::string(ROTORAD_CLI) + " " + sweep_args(mpi));
+  INFO(r.output);
+  if (r.output.find("built without MPI") != std::string::npos) {
+    WARN("rotorad was built without MPI: the MPI sweep is not tested");
+    return;
+  }
+  REQUIRE(r.exit_code == 0);
+  CHECK(count_of(r.output, "kt converged") == 3);
+  check_same_numbers(read_csv(one), read_csv(mpi), 1e-8);
+}
