@@ -398,3 +398,17 @@ TEST_CASE("a sweep under mpirun writes the same file as one process", "[cli][swe
   CHECK(count_of(r.output, "kt converged") == 3);
   check_same_numbers(read_csv(one), read_csv(mpi), 1e-8);
 }
+
+TEST_CASE("the UH-60A sweep 0 to 150 kt in 5 kt steps converges everywhere, with and without the wake",
+          "[cli][sweep][physics]") {
+  for (const char* wake : {"", "--set tail.wake.enabled=false"}) {
+    const std::string out = temp_path(std::string("sweep-full") + (*wake ? "-no-wake" : "") + ".csv");
+    const auto r = test::run_cli("sweep uh60a --speed 0:5:150 --jobs 2 --restart --out " + out + " " + wake);
+    INFO(wake << "\n" << r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(count_of(r.output, "kt converged") == 31);
+    const auto lines = lines_of(read_text(out));
+    REQUIRE(lines.size() == 32);
+    for (size_t i = 1; i < lines.size(); ++i) CHECK(fields_of(lines[i])[1] == "true");
+  }
+}
