@@ -82,6 +82,12 @@ add_library(rotorad_trim STATIC
   trim/trim_run.cpp
 )
 target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
+# Debian's MUMPS (inside Ipopt) uses OpenMP; trim/ipopt_trim.cpp limits it to one thread.
+find_package(OpenMP QUIET)
+if(OpenMP_CXX_FOUND)
+  target_compile_definitions(rotorad_trim PRIVATE ROTORAD_HAVE_OPENMP)
+  target_link_libraries(rotorad_trim PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 add_library(rotorad_io STATIC
   io/atomic_file.cpp

@@ -40,7 +40,9 @@ for r in rows:
 lines.append("")
 if sweep:
     lines.append("Sweep throughput (`rotorad sweep uh60a`, continuation from the neighbouring point, "
-                 "wall time of the whole command including start-up and the downwash-table cache load):")
+                 "wall time of the whole command including start-up and the downwash-table cache load; "
+                 "Ipopt with `--no-stick-bounds`, since the built-in case needs more than full forward stick "
+                 "above about 115 kt and Ipopt would otherwise, correctly, report those points as not converged):")
     lines.append("")
     lines.append("| speeds (kt) | solver | workers | points | converged | wall time (s) | points per second |")
     lines.append("|---|---|---|---|---|---|---|")

@@ -24,7 +24,11 @@ for solver in hybrid-ad ipopt; do
   for jobs in 1 2; do
     start=$(date +%s.%N)
     set +e
-    build/rotorad sweep uh60a --speed 0:5:150 --jobs "$jobs" --solver "$solver" --restart --out "$TMP/sweep.csv" 2> /dev/null
+    # the built-in case needs more than full forward stick above about 115 kt: Ipopt, which keeps
+    # the sticks within their travel, would report those points as not converged
+    extra=""
+    [ "$solver" = ipopt ] && extra="--no-stick-bounds"
+    build/rotorad sweep uh60a --speed 0:5:150 --jobs "$jobs" --solver "$solver" $extra --restart --out "$TMP/sweep.csv" 2> /dev/null
     status=$?
     set -e
     end=$(date +%s.%N)

@@ -10,7 +10,11 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <optional>
+#ifdef ROTORAD_HAVE_OPENMP
+#include <omp.h>
+#endif
 #include <cmath>
 #include <stdexcept>
 
@@ -291,6 +295,12 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
                 std::to_string(hb.equations()) + "): choose an objective (power or control-deviation)";
     return r;
   }
+#ifdef ROTORAD_HAVE_OPENMP
+  // Debian's MUMPS factorises with OpenMP threads. For trim systems of tens of unknowns they only
+  // add overhead, and parallel sweeps run one process per core, where extra threads contend:
+  // one thread unless the user set OMP_NUM_THREADS.
+  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
+#endif
   Ipopt::SmartPtr<TrimNlp> nlp = new TrimNlp(hb, options, start);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
