@@ -18,6 +18,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # ColPack (column colouring) and SuiteSparse UMFPACK have no CMake configs on Debian.
 pkg_check_modules(ADOLC REQUIRED IMPORTED_TARGET adolc)
 find_path(COLPACK_INCLUDE_DIR ColPack/ColPackHeaders.h REQUIRED)
@@ -82,6 +83,14 @@ add_library(rotorad_trim STATIC
   trim/trim_run.cpp
 )
 target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
+add_library(rotorad_linear STATIC
+  linear/linearizer.cpp
+  linear/modes.cpp
+  linear/reduced_models.cpp
+  linear/trim_linearization.cpp
+)
+target_link_libraries(rotorad_linear PUBLIC rotorad_trim rotorad_ad)
+
 # Debian's MUMPS (inside Ipopt) uses OpenMP; trim/ipopt_trim.cpp limits it to one thread.
 find_package(OpenMP QUIET)
 if(OpenMP_CXX_FOUND)
@@ -93,10 +102,12 @@ add_library(rotorad_io STATIC
   io/atomic_file.cpp
   io/case_file.cpp
   io/downwash_tables.cpp
+  io/matrix_export.cpp
   io/model_from_case.cpp
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(rotorad_io PRIVATE PkgConfig::MATIO)
 
 add_executable(rotorad
   cli/main.cpp
@@ -105,10 +116,12 @@ add_executable(rotorad
   cli/command_check_derivatives.cpp
   cli/command_downwash.cpp
   cli/command_trim.cpp
+  cli/command_linearize.cpp
+  cli/linear_output.cpp
   cli/command_sweep.cpp
   cli/trim_options.cpp
 )
-target_link_libraries(rotorad PRIVATE rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
+target_link_libraries(rotorad PRIVATE rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
 # `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

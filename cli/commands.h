@@ -24,6 +24,7 @@ Runner register_eval(CLI::App& app);
 Runner register_check_derivatives(CLI::App& app);
 Runner register_downwash(CLI::App& app);
 Runner register_trim(CLI::App& app);
+Runner register_linearize(CLI::App& app);
 Runner register_sweep(CLI::App& app);
 
 // Formats a double so that it reads back to the same value (full precision).

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       {"check-derivatives", cli::register_check_derivatives(app)},
       {"downwash", cli::register_downwash(app)},
       {"trim", cli::register_trim(app)},
+      {"linearize", cli::register_linearize(app)},
       {"sweep", cli::register_sweep(app)},
   };
   try {

@@ -1,0 +1,91 @@
+#include "cli/linear_output.h"
+
+#include "io/atomic_file.h"
+#include "io/case_file.h"
+#include "io/matrix_export.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace rotorad::cli {
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < M.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
+    a.push_back(row);
+  }
+  return a;
+}
+
+nlohmann::json signals_json(const std::vector<linear::Signal>& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : s) a.push_back({{"name", x.name}, {"unit", x.unit}, {"frame", x.frame}});
+  return a;
+}
+
+nlohmann::json state_space_json(const linear::StateSpace& ss, const std::vector<linear::Mode>& modes) {
+  nlohmann::json j;
+  j["frame"] = ss.frame;
+  j["states"] = signals_json(ss.states);
+  j["inputs"] = signals_json(ss.inputs);
+  j["outputs"] = signals_json(ss.outputs);
+  j["A"] = matrix_json(ss.A);
+  j["B"] = matrix_json(ss.B);
+  j["C"] = matrix_json(ss.C);
+  j["D"] = matrix_json(ss.D);
+  j["eigenvalues"] = nlohmann::json::array();
+  for (const auto& m : modes)
+    j["eigenvalues"].push_back({{"re", m.eigenvalue.real()}, {"im", m.eigenvalue.imag()}, {"frequency", m.frequency},
+                                {"damping", m.damping}, {"label", m.label}});
+  return j;
+}
+
+ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss) {
+  ExportSet e;
+  e.matrices = {{"A", ss.A}, {"B", ss.B}, {"C", ss.C}, {"D", ss.D}};
+  auto names = [](const std::vector<linear::Signal>& s, bool units) {
+    std::vector<std::string> out;
+    for (const auto& x : s) out.push_back(units ? x.unit : x.name);
+    return out;
+  };
+  e.name_lists = {{"states", names(ss.states, false)},        {"inputs", names(ss.inputs, false)},
+                  {"outputs", names(ss.outputs, false)},      {"state_units", names(ss.states, true)},
+                  {"input_units", names(ss.inputs, true)},    {"output_units", names(ss.outputs, true)}};
+  // eigenvalues as an n x 4 matrix: re, im, frequency, damping
+  if (j.contains("eigenvalues")) {
+    const auto& ev = j["eigenvalues"];
+    Eigen::MatrixXd E(ev.size(), 4);
+    std::vector<std::string> labels;
+    for (size_t k = 0; k < ev.size(); ++k) {
+      E(k, 0) = ev[k]["re"], E(k, 1) = ev[k]["im"], E(k, 2) = ev[k]["frequency"], E(k, 3) = ev[k]["damping"];
+      labels.push_back(ev[k]["label"]);
+    }
+    e.matrices.emplace_back("eigenvalues", E);
+    e.name_lists.emplace_back("mode_labels", labels);
+  }
+  e.strings = {{"frame", ss.frame}};
+  if (j.contains("case")) e.strings.emplace_back("case_name", j["case"].get<std::string>());
+  if (j.contains("time_unit")) e.strings.emplace_back("time_unit", j["time_unit"].get<std::string>());
+  e.scalars = {{"azimuth_rad", ss.azimuth}};
+  if (j.contains("flight") && j["flight"].contains("airspeed_kt")) e.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
+  return e;
+}
+
+void write_linear_output(const std::string& path, const nlohmann::json& j, const linear::StateSpace& ss) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".json" && ext != ".mat" && ext != ".csv")
+    throw CaseError(path, "--out", "the output file must end in .json, .mat or .csv");
+  try {
+    if (ext == ".json") write_file_atomically(path, j.dump(2) + "\n");
+    else if (ext == ".mat") write_mat(path, export_set(j, ss));
+    else
+      write_csv(path, export_set(j, ss), {{"A", "states"}, {"B", "states"}, {"C", "outputs"}, {"D", "outputs"}},
+                {{"A", "states"}, {"B", "inputs"}, {"C", "states"}, {"D", "inputs"}});
+  } catch (const std::exception& e) {
+    throw CaseError(path, "--out", std::string("cannot write file: ") + e.what());
+  }
+}
+
+}  // namespace rotorad::cli

@@ -1,0 +1,237 @@
+#include "linear/linearizer.h"
+
+#include "ad/jacobian.h"
+#include "core/layout.h"
+#include "core/multiblade.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rotorad::linear {
+
+int index_of(const std::vector<Signal>& signals, const std::string& name) {
+  for (size_t i = 0; i < signals.size(); ++i)
+    if (signals[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+const char* to_string(Frame f) { return f == Frame::kRotating ? "rotating" : "nonrotating"; }
+
+namespace {
+
+struct Units {
+  std::string length, force, time;
+};
+
+Units units_of(UnitSystem u) {
+  switch (u) {
+    case UnitSystem::kFtSlugS: return {"ft", "lb", "s"};
+    case UnitSystem::kSI: return {"m", "N", "s"};
+    case UnitSystem::kNondimensional: return {"R", "M_b Omega^2 R", "1/Omega"};
+  }
+  return {"?", "?", "?"};
+}
+
+template <typename T>
+bool contains(const std::vector<T>& v, const T& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+}  // namespace
+
+Representation Linearizer::representation() const {
+  Representation rep;
+  rep.rotor_nonrotating = frame_ == Frame::kNonrotating;
+  rep.outputs_nonrotating = frame_ == Frame::kNonrotating;
+  rep.controls_nonrotating = true;
+  return rep;
+}
+
+Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : model_(&model), frame_(frame) {
+  const Layout& L = model.layout();
+  const Representation rep = representation();
+  const auto names = layout_names(L, rep.rotor_nonrotating, rep.controls_nonrotating, rep.outputs_nonrotating);
+  const Units un = units_of(model.parameters().units);
+  const std::string rotor_frame = frame == Frame::kNonrotating ? "nonrotating" : "rotating";
+  const std::string rate = "/" + un.time;
+  for (int i : s.fixed_dofs)
+    if (!contains(s.fixed_rate_dofs, i))
+      throw std::invalid_argument("linearization: " + fixed_dof_names()[i] +
+                                  " is a displacement state without its rate (add it to fixed_rate_dofs)");
+  for (int i : s.fixed_dofs)
+    if (i >= kRmx && i <= kRmz)
+      throw std::invalid_argument("linearization: the position " + fixed_dof_names()[i] +
+                                  " is not a state of the flight dynamics (nothing depends on it); select its rate only");
+  if (contains(s.fixed_dofs, int(kPsi)))
+    throw std::invalid_argument("linearization: the azimuth psi is not a state; select the rotor-speed DOF by its rate "
+                                "(fixed_rate_dofs psi, with fixed_equations psi)");
+  // displacement states
+  for (int t : s.rotor_dofs)
+    for (int k = 0; k < L.nb; ++k) q_.push_back(L.r() + L.blade_index(t, k));
+  for (int i : s.fixed_dofs) q_.push_back(L.f() + i);
+  // rate states and the matching accelerations
+  for (int t : s.rotor_dofs)
+    for (int k = 0; k < L.nb; ++k) {
+      v_.push_back(L.rd() + L.blade_index(t, k));
+      a_.push_back(L.rdd() + L.blade_index(t, k));
+    }
+  for (int i : s.fixed_rate_dofs) v_.push_back(L.fd() + i), a_.push_back(L.fdd() + i);
+  for (int i : s.augmented) {
+    if (i >= L.nx) throw std::invalid_argument("linearization: augmented states need Pitt/Peters inflow");
+    x_.push_back(L.x() + i), xd_.push_back(L.xd() + i);
+  }
+  for (int t : s.blade_control_types)
+    for (const auto& c : s.blade_control_components) {
+      const auto comps = multiblade_component_names(L.nb);
+      const int j = static_cast<int>(std::find(comps.begin(), comps.end(), c) - comps.begin());
+      if (j >= L.nb) throw std::invalid_argument("linearization: unknown blade control component " + c);
+      u_.push_back(L.theta() + t * L.nb + j);
+    }
+  for (int i : s.fixed_controls) u_.push_back(L.u() + i);
+  // equations: one per rate state and augmented state
+  for (int t : s.rotor_dofs)
+    for (int k = 0; k < L.nb; ++k) equations_.push_back(L.r_eq() + L.blade_index(t, k));
+  for (int i : s.fixed_equations) equations_.push_back(L.f_eq() + i);
+  for (int i : s.augmented) equations_.push_back(L.x_eq() + i);
+  if (equations_.size() != v_.size() + x_.size())
+    throw std::invalid_argument("linearization: " + std::to_string(equations_.size()) + " equations for " +
+                                std::to_string(v_.size()) + " rate states and " + std::to_string(x_.size()) +
+                                " augmented states; select one fixed equation per fixed rate DOF");
+  for (int qi : q_) {
+    // the rate of displacement X(qi) sits nf (fixed) or nr (rotor) entries later
+    const int rate_index = qi < L.f() ? qi + L.nr : qi + L.nf;
+    q_in_v_.push_back(static_cast<int>(std::find(v_.begin(), v_.end(), rate_index) - v_.begin()));
+  }
+
+  auto signal_of = [&](int xi) {
+    Signal sg;
+    sg.name = names.x[xi];
+    const bool is_rate = (xi >= L.rd() && xi < L.rdd()) || (xi >= L.fd() && xi < L.fdd()) || (xi >= L.xd() && xi < L.theta());
+    if (xi < L.f()) {
+      sg.unit = is_rate ? "rad" + rate : "rad";
+      sg.frame = rotor_frame;
+    } else if (xi < L.x()) {
+      const int i = (xi - L.f()) % L.nf;
+      const bool translation = i >= kRmx && i <= kRmz;
+      sg.unit = translation ? (is_rate ? un.length + rate : un.length) : (is_rate ? "rad" + rate : "rad");
+      sg.frame = translation ? "inertial" : i == kPsi ? "rotor" : "euler";
+    } else if (xi < L.theta()) {
+      sg.unit = is_rate ? "1" + rate : "1";
+      sg.frame = "disk";
+    } else if (xi < L.u()) {
+      sg.unit = "rad";
+      sg.frame = "nonrotating";
+    } else {
+      const int i = xi - L.u();
+      sg.unit = i == kTorque ? un.force + "-" + un.length : (i >= kGustX && i <= kGustZ) ? un.length + rate : "rad";
+      sg.frame = (i >= kGustX && i <= kGustZ) ? "inertial" : "control";
+    }
+    return sg;
+  };
+  for (int xi : q_) states_.push_back(signal_of(xi));
+  for (int xi : v_) states_.push_back(signal_of(xi));
+  for (int xi : x_) states_.push_back(signal_of(xi));
+  for (int xi : u_) inputs_.push_back(signal_of(xi));
+  const int blade_outputs = L.nw;
+  for (int i = 0; i < L.size_y(); ++i) {
+    Signal sg;
+    sg.name = names.y[i];
+    if (i < blade_outputs) {
+      const bool accel = i < L.n_blade_accelerometers * L.nb;
+      sg.unit = accel ? un.length + "/" + un.time + "^2" : un.force + "-" + un.length;
+      sg.frame = rotor_frame;
+    } else {
+      const int j = i - L.y();
+      if (j < L.n_fuselage_accelerometers) sg.unit = un.length + "/" + un.time + "^2";
+      else if (j < L.n_fuselage_accelerometers + 3) sg.unit = un.length + rate;
+      else sg.unit = "rad" + rate;
+      sg.frame = "body";
+    }
+    outputs_.push_back(sg);
+  }
+}
+
+Eigen::VectorXd Linearizer::from_rotating(const Eigen::VectorXd& XR) const {
+  const Layout& L = model_->layout();
+  Eigen::VectorXd X = XR;
+  if (frame_ == Frame::kRotating) return X;
+  const int nb = L.nb;
+  const double psi = XR(L.f() + kPsi), w = XR(L.fd() + kPsi), wd = XR(L.fdd() + kPsi);
+  // T_RN and its azimuth derivatives at the blade azimuths (eq. 194-197)
+  Eigen::MatrixXd T(nb, nb), dT(nb, nb), ddT(nb, nb);
+  for (int k = 0; k < nb; ++k) {
+    Eigen::RowVectorXd row(nb), drow(nb), ddrow(nb);
+    multiblade::transform_row(nb, psi + multiblade::blade_azimuth_offset(nb, k), &row, &drow, &ddrow, k);
+    T.row(k) = row, dT.row(k) = drow, ddT.row(k) = ddrow;
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(T);
+  for (int t = 0; t < kRotorDofTypes; ++t) {
+    const Eigen::VectorXd xR = XR.segment(L.r() + t * nb, nb), xRd = XR.segment(L.rd() + t * nb, nb),
+                          xRdd = XR.segment(L.rdd() + t * nb, nb);
+    // inverting x_R = T x_N, x_R' = T x_N' + w dT x_N, x_R'' = T x_N'' + 2 w dT x_N' + (wd dT + w^2 ddT) x_N
+    const Eigen::VectorXd xN = lu.solve(xR);
+    const Eigen::VectorXd xNd = lu.solve(xRd - w * dT * xN);
+    const Eigen::VectorXd xNdd = lu.solve(xRdd - 2.0 * w * dT * xNd - (wd * dT + w * w * ddT) * xN);
+    X.segment(L.r() + t * nb, nb) = xN;
+    X.segment(L.rd() + t * nb, nb) = xNd;
+    X.segment(L.rdd() + t * nb, nb) = xNdd;
+  }
+  return X;
+}
+
+Eigen::VectorXd Linearizer::state_of(const Eigen::VectorXd& X) const {
+  Eigen::VectorXd z(q_.size() + v_.size() + x_.size());
+  int k = 0;
+  for (int i : q_) z(k++) = X(i);
+  for (int i : v_) z(k++) = X(i);
+  for (int i : x_) z(k++) = X(i);
+  return z;
+}
+
+StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double step) const {
+  const Layout& L = model_->layout();
+  if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
+  const Representation rep = representation();
+  std::vector<int> columns;
+  for (const auto* block : {&q_, &v_, &x_, &u_, &a_, &xd_}) columns.insert(columns.end(), block->begin(), block->end());
+  Eigen::MatrixXd dE, dY;
+  if (d == Derivatives::kAD) {
+    ad::jacobian(*model_, rep, X, columns, dE, dY);
+  } else {
+    std::vector<double> h(columns.size());
+    for (size_t j = 0; j < columns.size(); ++j) h[j] = step * (1.0 + std::abs(X(columns[j])));
+    ad::central_difference(*model_, rep, X, columns, h, dE, dY);
+  }
+  const int nq = static_cast<int>(q_.size()), nv = static_cast<int>(v_.size()), nx = static_cast<int>(x_.size());
+  const int nz = nq + nv + nx, nu = static_cast<int>(u_.size()), neq = static_cast<int>(equations_.size());
+  Eigen::MatrixXd Ez(neq, nz), Eu(neq, nu), Macc(neq, nv + nx);
+  for (int r = 0; r < neq; ++r) {
+    const auto row = dE.row(equations_[r]);
+    Ez.row(r) = row.segment(0, nz);
+    Eu.row(r) = row.segment(nz, nu);
+    Macc.row(r) = row.segment(nz + nu, nv + nx);
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Macc);
+  if (lu.rank() < nv + nx)
+    throw std::runtime_error("linearize: the mass matrix of the selected equations is singular (rank " +
+                             std::to_string(lu.rank()) + " of " + std::to_string(nv + nx) +
+                             "); a selected DOF has no inertia (e.g. torsion with zero torsional inertia)");
+  const Eigen::MatrixXd lower_z = -lu.solve(Ez), lower_u = -lu.solve(Eu);
+  StateSpace ss;
+  ss.frame = to_string(frame_);
+  ss.azimuth = X(L.f() + kPsi);
+  ss.states = states_, ss.inputs = inputs_, ss.outputs = outputs_;
+  ss.A = Eigen::MatrixXd::Zero(nz, nz);
+  ss.B = Eigen::MatrixXd::Zero(nz, nu);
+  for (int i = 0; i < nq; ++i) ss.A(i, nq + q_in_v_[i]) = 1.0;  // q' = v
+  ss.A.bottomRows(nv + nx) = lower_z;
+  ss.B.bottomRows(nv + nx) = lower_u;
+  const Eigen::MatrixXd Yz = dY.leftCols(nz), Yu = dY.middleCols(nz, nu), Yacc = dY.rightCols(nv + nx);
+  ss.C = Yz + Yacc * lower_z;
+  ss.D = Yu + Yacc * lower_u;
+  return ss;
+}
+
+}  // namespace rotorad::linear

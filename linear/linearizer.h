@@ -1,0 +1,73 @@
+// Linearization of a selected subset of the model about an operating point (seed eq. 225-226),
+// with exact AD derivatives or the seed's central differences, in rotating or nonrotating
+// (multiblade) rotor coordinates.
+//
+// The model is implicit and second order, E(q'', q', q, x', x, u) = 0 (eq. 200-209). With the
+// selection of a case's [linearization] table:
+//   displacement states q: the selected rotor DOF (every blade or multiblade component) and the
+//                          selected fixed DOF (fixed_dofs);
+//   rate states v:         the selected rotor DOF and fixed_rate_dofs (a fixed DOF may have only
+//                          its rate as a state, e.g. the velocity R_mx' without the position);
+//   augmented states x:    the selected inflow states;
+//   inputs u:              the selected blade controls (nonrotating components) and fixed controls;
+//   equations:             the selected rotor, fixed and augmented equations, one per rate state
+//                          and augmented state.
+// Linearizing E gives  M_a dv' + M_x dx' = -(E_q dq + E_v dv + E_x dx + E_u du),  with M_a, M_x
+// the Jacobians with respect to the accelerations and augmented rates (the mass matrix, eq. 186),
+// so that with z = [q, v, x]:
+//   A = [ S   ;  -Mbar^-1 [E_q E_v E_x] ],   B = [ 0 ; -Mbar^-1 E_u ],   Mbar = [M_a M_x],
+// where S picks each displacement's rate (q' = v). The outputs Y (blade outputs, fuselage
+// accelerometers, c.g. velocity, body rates) depend on the states, inputs and accelerations:
+//   C = Y_z + Y_acc A_lower,  D = Y_u + Y_acc B_lower.
+// In nonrotating coordinates the multiblade transform is part of the model evaluation (eq.
+// 194-199), so A includes its Omega-dependent terms exactly.
+#pragma once
+
+#include "core/helicopter.h"
+#include "core/selection.h"
+#include "linear/state_space.h"
+
+#include <vector>
+
+namespace rotorad::linear {
+
+enum class Frame { kRotating, kNonrotating };
+enum class Derivatives { kAD, kCentralDifference };
+
+const char* to_string(Frame f);
+
+class Linearizer {
+ public:
+  // Throws std::invalid_argument when the selection does not define a state-space model (a
+  // displacement without its rate, equations not matching the rate and augmented states).
+  Linearizer(const Model& model, const Selection& selection, Frame frame);
+
+  Frame frame() const { return frame_; }
+  // The representation the model is evaluated in: rotor DOF and blade outputs in the frame,
+  // blade controls always nonrotating.
+  Representation representation() const;
+  const std::vector<Signal>& states() const { return states_; }
+  const std::vector<Signal>& inputs() const { return inputs_; }
+  const std::vector<Signal>& outputs() const { return outputs_; }
+
+  // The model input in this linearizer's representation from one in the trim representation
+  // (rotating rotor DOF with rates and accelerations, nonrotating controls).
+  Eigen::VectorXd from_rotating(const Eigen::VectorXd& X_rotating) const;
+
+  // The linear model at X (this linearizer's representation). The central-difference step is
+  // relative: h = step (1 + |x|).
+  StateSpace linearize(const Eigen::VectorXd& X, Derivatives d = Derivatives::kAD, double step = 1e-5) const;
+
+  // The state vector z = [q, v, x] of an input X (for comparisons with simulations).
+  Eigen::VectorXd state_of(const Eigen::VectorXd& X) const;
+
+ private:
+  const Model* model_;
+  Frame frame_;
+  std::vector<int> q_, v_, a_, x_, xd_, u_;  // X indices
+  std::vector<int> equations_;               // E indices
+  std::vector<int> q_in_v_;                  // position in v of each displacement state
+  std::vector<Signal> states_, inputs_, outputs_;
+};
+
+}  // namespace rotorad::linear

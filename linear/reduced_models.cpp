@@ -1,0 +1,120 @@
+#include "linear/reduced_models.h"
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rotorad::linear {
+
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+bool is_fast(const Signal& s) { return s.frame == "rotating" || s.frame == "nonrotating" || s.frame == "disk"; }
+
+}  // namespace
+
+StateSpace quasi_static(const StateSpace& m) {
+  std::vector<int> f, r;
+  for (int i = 0; i < static_cast<int>(m.states.size()); ++i) (is_fast(m.states[i]) ? r : f).push_back(i);
+  auto pick = [](const Eigen::MatrixXd& M, const std::vector<int>& rows, const std::vector<int>& cols) {
+    Eigen::MatrixXd out(rows.size(), cols.size());
+    for (size_t i = 0; i < rows.size(); ++i)
+      for (size_t j = 0; j < cols.size(); ++j) out(i, j) = M(rows[i], cols[j]);
+    return out;
+  };
+  std::vector<int> all_u(m.inputs.size()), all_y(m.outputs.size());
+  for (size_t i = 0; i < all_u.size(); ++i) all_u[i] = static_cast<int>(i);
+  for (size_t i = 0; i < all_y.size(); ++i) all_y[i] = static_cast<int>(i);
+  const Eigen::MatrixXd Aff = pick(m.A, f, f), Afr = pick(m.A, f, r), Arf = pick(m.A, r, f), Arr = pick(m.A, r, r);
+  const Eigen::MatrixXd Bf = pick(m.B, f, all_u), Br = pick(m.B, r, all_u);
+  const Eigen::MatrixXd Cf = pick(m.C, all_y, f), Cr = pick(m.C, all_y, r);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Arr);
+  if (!r.empty() && lu.rank() < static_cast<int>(r.size()))
+    throw std::runtime_error("quasi-static reduction: the rotor and inflow block A_rr is singular");
+  StateSpace out;
+  out.frame = m.frame;
+  out.azimuth = m.azimuth;
+  for (int i : f) out.states.push_back(m.states[i]);
+  out.inputs = m.inputs;
+  out.outputs = m.outputs;
+  if (r.empty()) {
+    out.A = Aff, out.B = Bf, out.C = Cf, out.D = m.D;
+    return out;
+  }
+  const Eigen::MatrixXd X_f = lu.solve(Arf), X_u = lu.solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
+  out.A = Aff - Afr * X_f;  // eq. 235
+  out.B = Bf - Afr * X_u;   // eq. 236
+  out.C = Cf - Cr * X_f;    // eq. 237
+  out.D = m.D - Cr * X_u;   // eq. 238
+  return out;
+}
+
+StateSpace body8(const StateSpace& m) {
+  const char* needed[] = {"theta_x", "theta_y", "theta_z", "theta_x_dot", "theta_y_dot", "theta_z_dot",
+                          "R_mx_dot", "R_my_dot", "R_mz_dot"};
+  if (m.states.size() != 9)
+    throw std::invalid_argument("body8: the quasi-static model must have the nine fuselage states "
+                                "(Euler angles, their rates, R_m rates); it has " +
+                                std::to_string(m.states.size()));
+  for (const char* n : needed)
+    if (index_of(m.states, n) < 0) throw std::invalid_argument(std::string("body8: state ") + n + " missing");
+  // rows of the transform to (u, w, q, theta, v, p, phi, r, psi), eq. 239
+  struct Row { const char* output; const char* state; };
+  const Row rows[] = {{"u_cg", nullptr}, {"w_cg", nullptr}, {"q", nullptr}, {nullptr, "theta_y"}, {"v_cg", nullptr},
+                      {"p", nullptr},    {nullptr, "theta_x"}, {"r", nullptr}, {nullptr, "theta_z"}};
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(9, 9);
+  for (int k = 0; k < 9; ++k) {
+    if (rows[k].output) {
+      const int y = index_of(m.outputs, rows[k].output);
+      if (y < 0) throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " missing");
+      if (m.D.rows() > 0 && m.D.row(y).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + m.C.row(y).cwiseAbs().maxCoeff()))
+        throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " depends on the inputs");
+      T.row(k) = m.C.row(y);
+    } else {
+      T(k, index_of(m.states, rows[k].state)) = 1.0;
+    }
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
+  if (lu.rank() < 9) throw std::invalid_argument("body8: the body-axis states do not determine the fuselage states");
+  const Eigen::MatrixXd F9 = T * m.A * lu.inverse(), G9 = T * m.B;
+  // drop the heading (eq. 240); scale angles and rates to degrees
+  const double scale[8] = {1.0, 1.0, kDeg, kDeg, 1.0, kDeg, kDeg, kDeg};
+  StateSpace out;
+  out.frame = "body";
+  out.azimuth = m.azimuth;
+  out.A.resize(8, 8);
+  out.B.resize(8, m.B.cols());
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) out.A(i, j) = scale[i] * F9(i, j) / scale[j];
+    out.B.row(i) = scale[i] * G9.row(i);
+  }
+  const std::string length = m.states[index_of(m.states, "R_mx_dot")].unit;  // e.g. ft/s
+  const char* names[8] = {"u", "w", "q", "theta", "v", "p", "phi", "r"};
+  const std::string units[8] = {length, length, "deg/s", "deg", length, "deg/s", "deg", "deg/s"};
+  for (int i = 0; i < 8; ++i) out.states.push_back({names[i], units[i], i == 3 || i == 6 ? "euler" : "body"});
+  out.inputs = m.inputs;
+  out.outputs = out.states;
+  out.C = Eigen::MatrixXd::Identity(8, 8);
+  out.D = Eigen::MatrixXd::Zero(8, m.B.cols());
+  return out;
+}
+
+StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer) {
+  if (mixer.empty()) throw std::invalid_argument("the case has no mixer: pilot inputs are not defined");
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m.inputs.size(), mixer.inputs.size());  // d(controls)/d(inches)
+  for (size_t k = 0; k < mixer.controls.size(); ++k) {
+    const int i = index_of(m.inputs, mixer.controls[k]);
+    if (i < 0) throw std::invalid_argument("pilot inputs: the mixer drives " + mixer.controls[k] + ", which is not an input of the linear model");
+    S.row(i) = mixer.gain.row(k);
+  }
+  StateSpace out = m;
+  out.B = m.B * S;
+  out.D = m.D * S;
+  out.inputs.clear();
+  for (size_t k = 0; k < mixer.inputs.size(); ++k) out.inputs.push_back({mixer.inputs[k], "in", "pilot"});
+  return out;
+}
+
+}  // namespace rotorad::linear

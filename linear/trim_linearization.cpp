@@ -1,0 +1,51 @@
+#include "linear/trim_linearization.h"
+
+#include "core/layout.h"
+#include "core/quadrature.h"
+
+#include <cmath>
+#include <limits>
+
+namespace rotorad::linear {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double fundamental_period(Frame frame, int nb) {
+  if (frame == Frame::kRotating) return 2.0 * kPi;
+  return nb % 2 == 1 ? 2.0 * kPi / nb : 4.0 * kPi / nb;
+}
+
+Eigen::VectorXd trim_point(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                           double psi) {
+  return lin.from_rotating(hb.state_at(V, psi));
+}
+
+StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                          double psi, Derivatives d, double step) {
+  return lin.linearize(trim_point(lin, hb, V, psi), d, step);
+}
+
+StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                          int points, Derivatives d, double step) {
+  std::vector<double> nodes, weights;
+  gauss_legendre(points, nodes, weights);
+  const double period = fundamental_period(lin.frame(), hb.model().layout().nb);
+  StateSpace avg;
+  for (int k = 0; k < points; ++k) {
+    const double psi = 0.5 * period * (nodes[k] + 1.0);
+    const StateSpace s = linearize_trim(lin, hb, V, psi, d, step);
+    const double w = 0.5 * weights[k];  // weights sum to 2 on [-1, 1]
+    if (k == 0) {
+      avg = s;
+      avg.A *= w, avg.B *= w, avg.C *= w, avg.D *= w;
+    } else {
+      avg.A += w * s.A, avg.B += w * s.B, avg.C += w * s.C, avg.D += w * s.D;
+    }
+  }
+  avg.azimuth = std::numeric_limits<double>::quiet_NaN();
+  return avg;
+}
+
+}  // namespace rotorad::linear

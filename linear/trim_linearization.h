@@ -1,0 +1,29 @@
+// Linear models about a harmonic-balance trim: at a blade azimuth, or the constant-coefficient
+// model averaged over the fundamental period (the seed's A_0 of eq. 227, exact in hover in
+// nonrotating coordinates).
+#pragma once
+
+#include "linear/linearizer.h"
+#include "trim/harmonic_balance.h"
+
+namespace rotorad::linear {
+
+// The fundamental period in blade-1 azimuth (seed, Linearization): nonrotating coordinates
+// 2 pi / nb for odd nb and 4 pi / nb for even nb (omega_f = nb Omega or nb Omega / 2); rotating
+// coordinates one revolution.
+double fundamental_period(Frame frame, int blade_count);
+
+// The trimmed model input at blade-1 azimuth psi in the linearizer's representation.
+Eigen::VectorXd trim_point(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                           double psi);
+
+// The linear model at blade-1 azimuth psi.
+StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                          double psi, Derivatives d = Derivatives::kAD, double step = 1e-5);
+
+// The average of A, B, C, D over one fundamental period by Gauss-Legendre quadrature with
+// `points` azimuths (MPTLIN).
+StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                          int points, Derivatives d = Derivatives::kAD, double step = 1e-5);
+
+}  // namespace rotorad::linear
