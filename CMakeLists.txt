@@ -85,6 +85,7 @@ add_library(rotorad_trim STATIC
 target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
 add_library(rotorad_linear STATIC
   linear/linearizer.cpp
+  linear/frequency_response.cpp
   linear/modes.cpp
   linear/reduced_models.cpp
   linear/trim_linearization.cpp

@@ -6,6 +6,7 @@
 #include "cli/linear_output.h"
 #include "cli/trim_options.h"
 #include "io/model_from_case.h"
+#include "linear/frequency_response.h"
 #include "linear/modes.h"
 #include "linear/reduced_models.h"
 #include "linear/trim_linearization.h"
@@ -34,6 +35,9 @@ struct LinearizeOptions {
   std::string reduce = "none";
   std::string derivatives = "ad";
   std::string inputs = "auto";
+  std::vector<std::string> bode;            // INPUT:OUTPUT
+  std::vector<double> bode_range{0.1, 100.0};  // rad/s
+  int bode_points = 200;
   bool json = false;
   std::string out;
 };
@@ -43,7 +47,8 @@ int run(const LinearizeOptions& o) {
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  const trim::HarmonicBalance hb(model, c.trim, flight);
+  trim::HarmonicBalance hb(model, c.trim, flight);
+  apply_holds(o.flight, hb);
   const trim::TrimRun trimmed = trim::run_trim(hb, trim_run_options(o.solver, hb, c.source));
   if (!trimmed.converged) {
     fmt::print(stderr, "rotorad: error: the trim did not converge ({}); no linear model\n",
@@ -89,6 +94,25 @@ int run(const LinearizeOptions& o) {
   j["azimuth_deg"] = o.azimuth_deg ? nlohmann::json(*o.azimuth_deg) : nlohmann::json(nullptr);
   j["time_unit"] = P.units == UnitSystem::kNondimensional ? "1/Omega" : "s";
   j["wall_seconds"] = wall;
+  if (!o.bode.empty()) {
+    if (o.bode_range.size() != 2 || !(o.bode_range[0] > 0.0) || !(o.bode_range[1] > o.bode_range[0]))
+      throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
+    const auto omega = linear::log_frequencies(o.bode_range[0], o.bode_range[1], o.bode_points);
+    j["frequency_response"] = nlohmann::json::array();
+    for (const std::string& pair : o.bode) {
+      const auto colon = pair.find(':');
+      if (colon == std::string::npos)
+        throw CaseError("command line", "--bode", "expected INPUT:OUTPUT, got \"" + pair + "\"");
+      linear::FrequencyResponse fr;
+      try {
+        fr = linear::frequency_response(ss, pair.substr(0, colon), pair.substr(colon + 1), omega);
+      } catch (const std::invalid_argument& e) {
+        throw CaseError("command line", "--bode", e.what());
+      }
+      j["frequency_response"].push_back({{"input", fr.input}, {"output", fr.output}, {"omega", fr.omega},
+                                         {"magnitude_db", fr.magnitude_db}, {"phase_deg", fr.phase_deg}});
+    }
+  }
   if (!o.out.empty()) write_linear_output(o.out, j, ss);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -125,6 +149,10 @@ Runner register_linearize(CLI::App& app) {
   cmd->add_option("--inputs", o->inputs,
                   "controls (blade and fixed controls, rad), pilot (the mixer's stick inches) or auto (pilot for body8)")
       ->check(CLI::IsMember({"auto", "controls", "pilot"}));
+  cmd->add_option("--bode", o->bode, "frequency response of INPUT:OUTPUT (names as in the model), repeatable");
+  cmd->add_option("--bode-range", o->bode_range, "frequency range LO HI in rad per time unit (default 0.1 100)")
+      ->expected(2);
+  cmd->add_option("--bode-points", o->bode_points, "log-spaced frequencies (default 200)")->check(CLI::Range(2, 100000));
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the model to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
   return [o] { return run(*o); };

@@ -146,6 +146,7 @@ json flight_settings(const FlightOptions& f) {
   if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
   else j["heading_offset_deg"] = f.heading_deg;
   j["turn_rate_deg_per_s"] = f.turn_rate_deg_s;
+  if (!f.holds.empty()) j["hold"] = f.holds;
   return j;
 }
 
@@ -351,7 +352,8 @@ json compute_point(const Sweep& s, double speed, const Eigen::VectorXd* V0, std:
   json row;
   try {
     const trim::FlightCondition flight = flight_condition(s.o->flight, s.c->helicopter, speed);
-    const trim::HarmonicBalance hb(*s.model, s.c->trim, flight);
+    trim::HarmonicBalance hb(*s.model, s.c->trim, flight);
+    apply_holds(s.o->flight, hb);
     if (hb.unknown_names() != s.unknown_names)
       throw std::runtime_error("the trim unknowns at this speed differ from those of the sweep");
     const trim::TrimRun run = trim::run_trim(hb, s.run_options, V0 && V0->size() == hb.unknowns() ? V0 : nullptr);
@@ -1004,7 +1006,8 @@ int run(const SweepOptions& o) {
     }
   }
   if (!reference) throw *first_error;
-  const trim::HarmonicBalance hb(model, c.trim, *reference);
+  trim::HarmonicBalance hb(model, c.trim, *reference);
+  apply_holds(o.flight, hb);
   s.run_options = trim_run_options(o.solver, hb, c.source);
   s.unknown_names = hb.unknown_names();
   trim::TrimResult guess;

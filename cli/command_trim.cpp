@@ -62,7 +62,8 @@ int run(const TrimOptions& o) {
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  const trim::HarmonicBalance hb(model, c.trim, flight);
+  trim::HarmonicBalance hb(model, c.trim, flight);
+  apply_holds(o.flight, hb);
   const trim::TrimRunOptions run_options = trim_run_options(o.solver, hb, c.source);
   std::optional<Eigen::VectorXd> V0;
   if (!o.initial.empty()) V0 = read_initial(o.initial, hb);

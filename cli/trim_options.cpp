@@ -1,5 +1,8 @@
 #include "cli/trim_options.h"
 
+#include "core/layout.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,6 +82,24 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
                             "prescribed body-axis side slip, deg (frees the heading theta_z)");
   h->excludes(b);
   cmd->add_option("--turn-rate", o.turn_rate_deg_s, "steady turn rate, deg/s, positive to the right");
+  cmd->add_option("--hold", o.holds,
+                  "set a model input the trim does not adjust, NAME=VALUE (deg for angles), e.g. pitch_0=9; repeatable");
+}
+
+void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb) {
+  const Layout& L = hb.model().layout();
+  const auto names = layout_names(L, false, true, false).x;
+  for (const auto& text : o.holds) {
+    const auto [name, value] = split_at(text, '=', "--hold");
+    const auto it = std::find(names.begin() + L.f(), names.end(), name);
+    if (it == names.end()) throw CaseError(kCommandLine, "--hold", "\"" + name + "\" is not a model input");
+    const double v = parse_number(value, "--hold");
+    try {
+      hb.hold(static_cast<int>(it - names.begin()), is_angle(name) ? v * kRad : v);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(kCommandLine, "--hold", name + ": " + e.what());
+    }
+  }
 }
 
 double option_speed_kt(const FlightOptions& o) {

@@ -22,6 +22,7 @@ struct FlightOptions {
   double heading_deg = 0.0;
   std::optional<double> sideslip_deg;
   double turn_rate_deg_s = 0.0;
+  std::vector<std::string> holds;         // --hold NAME=VALUE (deg for angles)
 };
 
 // with_speed: add --speed/--ground-speed (the sweep sets the speed itself).
@@ -31,6 +32,9 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed);
 // speed as the options say). Throws CaseError("command line", option, reason) for an impossible
 // condition.
 trim::FlightCondition flight_condition(const FlightOptions& o, const HelicopterParameters& P, double speed_kt);
+// Applies --hold NAME=VALUE to the inputs the trim does not adjust (CaseError "command line" for
+// unknown names or adjusted unknowns).
+void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb);
 // The speed of the options in knots (0 without --speed or --ground-speed).
 double option_speed_kt(const FlightOptions& o);
 

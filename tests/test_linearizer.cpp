@@ -2,6 +2,7 @@
 // frequency with a spring), the multiblade shift of the cyclic roots by one per rev, the
 // nonrotating hover model constant over azimuth and equal to its average, AD against central
 // differences about the UH-60A 100 kt trim, named states with units, and selection errors.
+#include "linear/frequency_response.h"
 #include "linear/modes.h"
 #include "linear/trim_linearization.h"
 #include "io/model_from_case.h"
@@ -186,4 +187,27 @@ TEST_CASE("selections that are not state-space models are refused", "[linear]") 
   s.rotor_dofs.push_back(kTorsion);  // the UH-60A data have no torsional inertia
   const linear::Linearizer lin(model, s, linear::Frame::kNonrotating);
   CHECK_THROWS_WITH(lin.linearize(lin.from_rotating(rest_state(model))), Catch::Contains("singular"));
+}
+
+TEST_CASE("frequency response of a known system", "[linear]") {
+  // a lightly damped second-order system x'' + 2 z w x' + w^2 x = u, output x
+  linear::StateSpace s;
+  const double w = 2.0, z = 0.1;
+  s.A.resize(2, 2);
+  s.A << 0.0, 1.0, -w * w, -2.0 * z * w;
+  s.B = Eigen::Vector2d(0.0, 1.0);
+  s.C = Eigen::RowVector2d(1.0, 0.0);
+  s.D = Eigen::MatrixXd::Zero(1, 1);
+  s.states = {{"x", "m", "body"}, {"x_dot", "m/s", "body"}};
+  s.inputs = {{"u", "N", "control"}};
+  s.outputs = {{"x", "m", "body"}};
+  const auto omega = linear::log_frequencies(0.01, 100.0, 401);
+  const auto fr = linear::frequency_response(s, "u", "x", omega);
+  for (size_t k = 0; k < omega.size(); ++k) {
+    const cd h = 1.0 / cd(w * w - omega[k] * omega[k], 2.0 * z * w * omega[k]);
+    CHECK(fr.magnitude_db[k] == Approx(20.0 * std::log10(std::abs(h))).margin(1e-9));
+    CHECK(fr.phase_deg[k] == Approx(std::arg(h) * 180.0 / kPi).margin(1e-7));  // 0 to -180, no wrap
+  }
+  CHECK(fr.phase_deg.back() < -179.0);
+  CHECK_THROWS_WITH(linear::frequency_response(s, "u", "y", omega), Catch::Contains("no output y"));
 }

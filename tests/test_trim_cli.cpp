@@ -39,3 +39,19 @@ TEST_CASE("an impossible trim is not reported as converged", "[cli][trim]") {
   CHECK(ip.exit_code == 1);
   CHECK(nlohmann::json::parse(ip.output)["converged"] == false);
 }
+
+TEST_CASE("rotorad trim --hold sets inputs the trim does not adjust", "[cli][trim]") {
+  auto coning = [](const std::string& extra) {
+    const auto r = test::run_cli("trim bousman --json " + extra);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    return nlohmann::json::parse(r.output)["harmonics"]["flap_0"].get<double>();
+  };
+  // Bousman's rotor trims only its blades and gimbal: more collective, more coning
+  CHECK(coning("--hold pitch_0=9") > coning("") + 0.01);
+  const auto adjusted = test::run_cli("trim uh60a --hold pitch_0=9");
+  CHECK(adjusted.exit_code == 2);
+  CHECK(adjusted.output.find("adjusts") != std::string::npos);
+  const auto unknown = test::run_cli("trim uh60a --hold nothing=1");
+  CHECK(unknown.exit_code == 2);
+}

@@ -167,6 +167,17 @@ T sideslip_residual(const Layout& L, const VectorX<T>& X, double beta) {
 
 }  // namespace
 
+void HarmonicBalance::hold(int xi, double value) {
+  const Layout& L = model_->layout();
+  if (xi < 0 || xi >= L.size_x()) throw std::invalid_argument("hold: no such model input");
+  if (xi < L.f()) throw std::invalid_argument("hold: rotor DOF come from the trim's Fourier coefficients");
+  if (xi == L.f() + kPsi) throw std::invalid_argument("hold: the azimuth is not an input");
+  if (std::find(fixed_x_.begin(), fixed_x_.end(), xi) != fixed_x_.end())
+    throw std::invalid_argument("hold: the trim adjusts this input");
+  if (!std::isfinite(value)) throw std::invalid_argument("hold: the value must be finite");
+  base_(xi) = value;
+}
+
 Eigen::VectorXd HarmonicBalance::initial_guess() const {
   const Layout& L = model_->layout();
   const auto& P = model_->parameters();

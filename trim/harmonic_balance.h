@@ -46,6 +46,11 @@ class HarmonicBalance {
   const FlightCondition& flight() const { return flight_; }
   int azimuth_points() const { return settings_.azimuth_points; }
 
+  // Sets the value of a model input the trim does not adjust (e.g. the blade collective when only
+  // the rotor is trimmed, a stabilator incidence, a fixed roll angle). Throws
+  // std::invalid_argument for an adjusted unknown, a rotor DOF or the azimuth.
+  void hold(int x_index, double value);
+
   // The base state (flight condition applied) and the initial guess taken from it.
   const Eigen::VectorXd& base_state() const { return base_; }
   Eigen::VectorXd initial_guess() const;
