@@ -137,6 +137,8 @@ target_link_libraries(flat_wake_profile PRIVATE rotorad_core)
 # Trim solver benchmark (plain executable): scripts/run_benchmarks.sh.
 add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
 target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
+add_executable(bench_linearization benchmarks/linearization.cpp)
+target_link_libraries(bench_linearization PRIVATE rotorad_linear rotorad_io)
 
 # Derivative benchmarks (Google Benchmark from Debian): scripts/run_benchmarks.sh.
 find_package(benchmark QUIET)

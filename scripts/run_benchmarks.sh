@@ -4,6 +4,7 @@
 #   benchmarks/RESULTS.md       derivatives (Google Benchmark): AD, ADOL-C, colouring, differences
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
 #                               differences) and sweep throughput with 1 and 2 worker processes
+#   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
@@ -42,3 +43,7 @@ done
 echo "]" >> "$TMP/sweep.json"
 /usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md
 echo "wrote benchmarks/TRIM_RESULTS.md"
+
+build/bench_linearization --repeats=9 > "$TMP/linear.json"
+/usr/bin/python3 benchmarks/make_linear_results.py "$TMP/linear.json" benchmarks/LINEAR_RESULTS.md
+echo "wrote benchmarks/LINEAR_RESULTS.md"
