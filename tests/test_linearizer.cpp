@@ -101,18 +101,25 @@ TEST_CASE("hover flap roots: damping gamma/16 per rev, frequency one per rev", "
   }
 }
 
-TEST_CASE("vacuum flap frequency with a hinge spring", "[linear][physics]") {
-  const double omega = 20.0, K = 30.0;
-  const HelicopterParameters p = hover_rotor(omega, 0.0, K);
-  const Model model(p);
-  const auto& r = p.rotor;
-  const double I = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
-  const double nu = std::sqrt(1.0 + K / (I * omega * omega));  // e = 0
-  const linear::Linearizer lin(model, flap_only(), linear::Frame::kRotating);
-  const auto s = lin.linearize(test::spinning_state(model));
-  std::vector<cd> expected;
-  for (int k = 0; k < 3; ++k) expected.push_back(cd(0.0, nu * omega)), expected.push_back(cd(0.0, -nu * omega));
-  check_roots(eigenvalues(s), expected, 1e-9 * omega);
+TEST_CASE("vacuum flap frequency with a hinge offset and a spring", "[linear][physics]") {
+  // nu^2 = 1 + e S_b / I_b + K / (I_b Omega^2), S_b and I_b the blade's first and second mass
+  // moments about the flap hinge
+  const double omega = 20.0;
+  for (const auto& [e, K] : {std::pair{0.0, 30.0}, std::pair{0.08, 0.0}, std::pair{0.05, 12.0}}) {
+    HelicopterParameters p = hover_rotor(omega, 0.0, K);
+    p.rotor.first_offset = e;
+    const Model model(p);
+    const auto& r = p.rotor;
+    const double S = r.blade_mass * r.blade_cg.x();
+    const double I = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+    const double nu = std::sqrt(1.0 + e * S / I + K / (I * omega * omega));
+    const linear::Linearizer lin(model, flap_only(), linear::Frame::kRotating);
+    const auto s = lin.linearize(test::spinning_state(model));
+    std::vector<cd> expected;
+    for (int k = 0; k < 3; ++k) expected.push_back(cd(0.0, nu * omega)), expected.push_back(cd(0.0, -nu * omega));
+    INFO("e " << e << ", K " << K << ", nu " << nu);
+    check_roots(eigenvalues(s), expected, 1e-9 * omega);
+  }
 }
 
 TEST_CASE("UH-60A linear models about trim", "[linear][physics]") {
