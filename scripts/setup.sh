@@ -33,4 +33,5 @@ if [ "${1:-}" != "--no-run" ]; then
   ./build/rotorad info uh60a
   ./build/rotorad eval uh60a --at-rest
   ./build/rotorad trim uh60a --speed 100
+  ./build/rotorad linearize uh60a --speed 100 --reduce body8
 fi
