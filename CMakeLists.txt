@@ -91,6 +91,10 @@ add_library(rotorad_linear STATIC
   linear/trim_linearization.cpp
 )
 target_link_libraries(rotorad_linear PUBLIC rotorad_trim rotorad_ad)
+add_library(rotorad_sim STATIC
+  sim/integrator.cpp
+)
+target_link_libraries(rotorad_sim PUBLIC rotorad_linear)
 
 # Debian's MUMPS (inside Ipopt) uses OpenMP; trim/ipopt_trim.cpp limits it to one thread.
 find_package(OpenMP QUIET)
@@ -139,6 +143,8 @@ add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
 target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
 add_executable(bench_linearization benchmarks/linearization.cpp)
 target_link_libraries(bench_linearization PRIVATE rotorad_linear rotorad_io)
+add_executable(bench_simulation benchmarks/simulation.cpp)
+target_link_libraries(bench_simulation PRIVATE rotorad_sim rotorad_io)
 
 # Derivative benchmarks (Google Benchmark from Debian): scripts/run_benchmarks.sh.
 find_package(benchmark QUIET)

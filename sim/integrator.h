@@ -1,0 +1,178 @@
+// Time integration of a selected subset of the model (the seed's block G, issue 7) in rotating
+// blade coordinates with nonrotating blade controls, from an initial model input X0 (usually a
+// trim, trim::HarmonicBalance::state_at).
+//
+// The model is implicit, E(q'', q', q, x', x, u) = 0, and linear in the accelerations (q'', x').
+// With the selection of a case's [integration] table (the same rules as linear::Linearizer):
+//   displacement states q: the selected rotor DOF of every blade and the selected fixed DOF;
+//   rate states v:         the selected rotor DOF and fixed_rate_dofs;
+//   augmented states x:    the selected inflow states;
+//   equations:             the selected rotor, fixed and augmented equations (one per rate and
+//                          augmented state);
+//   inputs u:              the selected blade controls (nonrotating components) and fixed
+//                          controls, as deltas about X0's values.
+// The state is z = [q, v, x] and z' = [v(q), a, x'] where the accelerations a (and augmented
+// rates x') solve  Mbar [a; x'] = -E_sel(a = 0, x' = 0),  Mbar = dE_sel/d[a, x'] the exact AD
+// Jacobian (minus the mass matrix of eq. 186) at the current state. Everything not selected
+// keeps its X0 value (displacement, rate and acceleration), except the azimuth psi: without the
+// rotor-speed DOF (psi not in fixed_rate_dofs) it advances as psi = psi0 + psi0' t; with it, psi'
+// is a rate state and psi a displacement state (added automatically).
+//
+// The time integrator is explicit Runge-Kutta with error control: Dormand-Prince 5(4) with
+// Shampine's dense output (default: the output grid does not limit its steps) or Verner's 6(5)
+// pair of the seed's DVERK (steps end on the output times, as the seed calls DVERK from output
+// to output), with Hairer's step-size control; relative and absolute tolerance TOLINT, outputs at
+// NPTINT equally spaced times.
+#pragma once
+
+#include "core/helicopter.h"
+#include "core/selection.h"
+#include "io/case_file.h"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rotorad::sim {
+
+// ---------------------------------------------------------------------------------------------
+// Explicit Runge-Kutta pairs with error control: Dormand-Prince 5(4) (dense output) and Verner 6(5).
+
+using OdeRhs = std::function<void(double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz)>;
+
+enum class RkMethod {
+  // Verner's 8-stage 6(5) pair as in DVERK (Hull, Enright & Jackson 1976, the seed's IMSL
+  // routine): 6th-order solution, 5th-order error estimate, steps end on the output times.
+  kVerner65,
+  // Dormand-Prince 5(4) (FSAL, 6 evaluations per step) with a free 4th-order dense output.
+  kDormandPrince54,
+};
+const char* to_string(RkMethod m);
+RkMethod rk_method_from_name(const std::string& name);  // verner65, dopri54
+
+struct RkOptions {
+  RkMethod method = RkMethod::kDormandPrince54;
+  double rtol = 1e-3;
+  double atol = 1e-3;
+  double initial_step = 0.0;  // 0: Hairer's automatic initial step
+  double max_step = 0.0;      // 0: unlimited (the output interval does not limit the step)
+  long max_steps = 10000000;
+};
+
+struct RkStats {
+  long steps = 0;           // accepted steps
+  long rejected = 0;        // rejected steps
+  long rhs_evaluations = 0;
+};
+
+struct OdeSolution {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> z;  // at each t
+  RkStats stats;
+};
+
+// Integrates z' = f(t, z) from (t0, z0) and returns z at the given output times (increasing,
+// the first may equal t0), interpolated by the dense output. Throws std::runtime_error when the
+// step size underflows, the step limit is reached or the solution is not finite.
+// The error test per step is the RMS over components of err_i / (atol + rtol max(|z_i|, |z_i,new|))
+// <= 1, as in Hairer's codes.
+OdeSolution integrate(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, const std::vector<double>& output_times,
+                      const RkOptions& options = {});
+OdeSolution dormand_prince(const OdeRhs& f, double t0, const Eigen::VectorXd& z0,
+                           const std::vector<double>& output_times, const RkOptions& options = {});
+OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, const std::vector<double>& output_times,
+                     const RkOptions& options = {});
+
+// n equally spaced times from t0 to tf (n >= 2; n = 1 gives tf only).
+std::vector<double> output_grid(double t0, double tf, int n);
+
+// ---------------------------------------------------------------------------------------------
+// The helicopter as an ODE.
+
+// Accumulated wall time of the parts of z' (seconds) and their counts.
+struct SimulatorTimings {
+  double ad_jacobian = 0.0;   // ad::jacobian: E at zero acceleration and Mbar (one AD pass per 8 columns)
+  double linear_solve = 0.0;  // LU of Mbar and the solve
+  double assembly = 0.0;      // building X from (t, z, u), inputs u(t)
+  long evaluations = 0;       // calls of derivative()
+};
+
+struct SimulationResult {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> z;  // state at each t
+  std::vector<Eigen::VectorXd> u;  // input deltas at each t
+  RkStats stats;
+  double wall_seconds = 0.0;
+};
+
+class Simulator {
+ public:
+  // Input deltas about X0's selected controls as a function of time (empty: zero input).
+  using Input = std::function<Eigen::VectorXd(double t)>;
+
+  // X0 is in the trim representation (rotating rotor DOF, nonrotating controls). Throws
+  // std::invalid_argument for a selection that is not a state-space model.
+  Simulator(const Model& model, const Selection& selection, const Eigen::VectorXd& X0);
+
+  // Rotating rotor DOF and blade outputs, nonrotating blade controls.
+  static Representation representation();
+
+  int size() const { return static_cast<int>(q_.size() + v_.size() + x_.size()); }
+  int inputs() const { return static_cast<int>(u_.size()); }
+  const std::vector<std::string>& state_names() const { return state_names_; }
+  const std::vector<std::string>& input_names() const { return input_names_; }
+  // X indices of the states z and of the inputs.
+  std::vector<int> state_indices() const;
+  const std::vector<int>& input_indices() const { return u_; }
+  const std::vector<int>& equations() const { return equations_; }
+  // X indices of the solved accelerations (rate states' accelerations, then augmented rates).
+  std::vector<int> acceleration_indices() const;
+
+  const Eigen::VectorXd& initial_input() const { return X0_; }
+  // z of a model input X (e.g. X0, or a trim state at another azimuth).
+  Eigen::VectorXd state_of(const Eigen::VectorXd& X) const;
+  Eigen::VectorXd initial_state() const { return state_of(X0_); }
+  // The azimuth at time t (the state's psi with the rotor-speed DOF).
+  double azimuth(double t, const Eigen::VectorXd& z) const;
+
+  // The model input at (t, z, du) with the selected accelerations set to zero.
+  Eigen::VectorXd model_input_zero_acceleration(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du) const;
+  // z' at (t, z, du); optionally the full model input with the solved accelerations.
+  void derivative(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du, Eigen::VectorXd& dz,
+                  Eigen::VectorXd* X_solved = nullptr) const;
+
+  // Integrates from t = 0, z = initial_state() to final_time with tolerance TOLINT and
+  // output_points equally spaced outputs (including t = 0 and final_time).
+  SimulationResult simulate(double final_time, double tolerance, int output_points, const Input& u = {},
+                            RkMethod method = RkMethod::kDormandPrince54) const;
+  SimulationResult simulate(const IntegrationSettings& settings, const Input& u = {},
+                            RkMethod method = RkMethod::kDormandPrince54) const {
+    return simulate(settings.final_time, settings.tolerance, settings.output_points, u, method);
+  }
+
+  // Timings accumulated by derivative(), which also keeps work space: a Simulator is not
+  // thread-safe (use one per thread).
+  const SimulatorTimings& timings() const { return timings_; }
+  void reset_timings() const { timings_ = {}; }
+
+ private:
+  const Model* model_;
+  Eigen::VectorXd X0_;
+  std::vector<int> q_, v_, a_, x_, xd_, u_;  // X indices
+  std::vector<int> equations_;               // E indices
+  std::vector<int> q_in_v_;                  // position in v of each displacement state
+  std::vector<int> columns_;                 // a_ then xd_
+  int psi_in_q_ = -1;                        // position of psi in q (rotor-speed DOF), or -1
+  std::vector<std::string> state_names_, input_names_;
+  mutable SimulatorTimings timings_;
+  struct Buffers {
+    Eigen::MatrixXd dE, dY, M;
+    Eigen::VectorXd E, rhs, acc;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  };
+  mutable Buffers buffers_;  // work space of derivative()
+};
+
+}  // namespace rotorad::sim
