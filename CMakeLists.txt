@@ -91,7 +91,13 @@ add_library(rotorad_linear STATIC
   linear/trim_linearization.cpp
 )
 target_link_libraries(rotorad_linear PUBLIC rotorad_trim rotorad_ad)
+add_library(rotorad_periodic STATIC
+  periodic/harmonics.cpp
+  periodic/floquet.cpp
+)
+target_link_libraries(rotorad_periodic PUBLIC rotorad_linear)
 add_library(rotorad_sim STATIC
+  sim/input_signals.cpp
   sim/integrator.cpp
 )
 target_link_libraries(rotorad_sim PUBLIC rotorad_linear)
@@ -124,9 +130,10 @@ add_executable(rotorad
   cli/command_linearize.cpp
   cli/linear_output.cpp
   cli/command_sweep.cpp
+  cli/command_periodic.cpp
   cli/trim_options.cpp
 )
-target_link_libraries(rotorad PRIVATE rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
+target_link_libraries(rotorad PRIVATE rotorad_periodic rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
 # `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

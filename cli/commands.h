@@ -26,6 +26,7 @@ Runner register_downwash(CLI::App& app);
 Runner register_trim(CLI::App& app);
 Runner register_linearize(CLI::App& app);
 Runner register_sweep(CLI::App& app);
+Runner register_periodic(CLI::App& app);
 
 // Formats a double so that it reads back to the same value (full precision).
 std::string full_precision(double v);

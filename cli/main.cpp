@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
       {"trim", cli::register_trim(app)},
       {"linearize", cli::register_linearize(app)},
       {"sweep", cli::register_sweep(app)},
+      {"periodic", cli::register_periodic(app)},
   };
   try {
     app.parse(argc, argv);

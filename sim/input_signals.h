@@ -1,0 +1,45 @@
+// Control inputs for simulations, as perturbations about trim: step, pulse, doublet, ramp,
+// frequency sweep, or a sampled time series from a CSV file (flight-test inputs). Parsed from
+// the command line's `--input` specifications:
+//
+//   NAME:step:AMP@T0              AMP from T0 on
+//   NAME:pulse:AMP@T0+WIDTH       AMP from T0 to T0 + WIDTH
+//   NAME:doublet:AMP@T0+WIDTH     +AMP for WIDTH, then -AMP for WIDTH
+//   NAME:ramp:AMP@T0+DURATION     linear from 0 at T0 to AMP at T0 + DURATION, then held
+//   NAME:sweep:AMP@T0+DURATION:F0-F1
+//                                 AMP sin(phase), frequency rising linearly from F0 to F1 Hz
+//   NAME:csv:FILE                 columns time (s), value (in the input's unit); linear
+//                                 interpolation, zero before the first and held after the last
+//
+// NAME is a pilot input of the case's mixer (longitudinal, lateral, collective, pedal: AMP in
+// inches, "in", or percent of travel, "%") or a model control (pitch_0, pitch_1s, theta_0TR, ...:
+// AMP in degrees, "deg", or radians, "rad"; bare numbers are inches or degrees). Times in
+// seconds, with an optional "s".
+#pragma once
+
+#include "core/mixer.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rotorad::sim {
+
+struct InputSignal {
+  std::string name;          // as given
+  bool pilot = false;        // a mixer input (value in inches) or a model control (value in rad)
+  std::string description;   // normalised, for metadata
+  std::function<double(double t)> value;  // inches or rad
+};
+
+// Throws std::invalid_argument with the specification and the reason.
+InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
+                        const std::vector<std::string>& control_names);
+
+// The deltas of the model controls at time t (the order of control_names) from a set of signals:
+// pilot inputs go through the mixer gain.
+Eigen::VectorXd control_deltas(const std::vector<InputSignal>& signals, const MixerParameters& mixer,
+                               const std::vector<std::string>& control_names, double t);
+
+}  // namespace rotorad::sim
