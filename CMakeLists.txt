@@ -128,12 +128,13 @@ add_executable(rotorad
   cli/command_downwash.cpp
   cli/command_trim.cpp
   cli/command_linearize.cpp
+  cli/command_simulate.cpp
   cli/linear_output.cpp
   cli/command_sweep.cpp
   cli/command_periodic.cpp
   cli/trim_options.cpp
 )
-target_link_libraries(rotorad PRIVATE rotorad_periodic rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
+target_link_libraries(rotorad PRIVATE rotorad_sim rotorad_periodic rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
 # `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

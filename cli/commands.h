@@ -25,6 +25,7 @@ Runner register_check_derivatives(CLI::App& app);
 Runner register_downwash(CLI::App& app);
 Runner register_trim(CLI::App& app);
 Runner register_linearize(CLI::App& app);
+Runner register_simulate(CLI::App& app);
 Runner register_sweep(CLI::App& app);
 Runner register_periodic(CLI::App& app);
 

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       {"downwash", cli::register_downwash(app)},
       {"trim", cli::register_trim(app)},
       {"linearize", cli::register_linearize(app)},
+      {"simulate", cli::register_simulate(app)},
       {"sweep", cli::register_sweep(app)},
       {"periodic", cli::register_periodic(app)},
   };

@@ -1,0 +1,129 @@
+// rotorad simulate and its input signals: every input kind's value over time and its errors;
+// small steps give nonlinear and linearized responses that agree, and 1-inch steps responses that
+// separate; the CSV and metadata files; exit codes.
+#include "io/case_file.h"
+#include "sim/input_signals.h"
+#include "tests/support.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace rotorad;
+
+namespace {
+
+constexpr double kRad = 3.14159265358979323846 / 180.0;
+
+const std::vector<std::string> kControls = {"pitch_0", "pitch_1s", "pitch_1c", "theta_0TR"};
+
+std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    size_t k = 0;
+    for (std::string cell; std::getline(ls, cell, ','); ++k) row[header.at(k)] = std::stod(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// max |nonlinear - linear| / max |linear| of an output's change from t = 0
+double relative_difference(const std::vector<std::map<std::string, double>>& rows, const std::string& y) {
+  double peak = 0.0, diff = 0.0;
+  for (const auto& r : rows) {
+    const double nl = r.at(y) - rows[0].at(y), li = r.at("linear_" + y) - rows[0].at("linear_" + y);
+    peak = std::max(peak, std::abs(li));
+    diff = std::max(diff, std::abs(nl - li));
+  }
+  return diff / peak;
+}
+
+}  // namespace
+
+TEST_CASE("input signals over time", "[sim][inputs]") {
+  const MixerParameters mixer = load_case("uh60a").helicopter.mixer;
+  auto value = [&](const std::string& spec, double t) { return sim::parse_input(spec, mixer, kControls).value(t); };
+  CHECK(value("collective:step:1in@0.5s", 0.49) == 0.0);
+  CHECK(value("collective:step:1in@0.5s", 0.5) == 1.0);
+  CHECK(value("collective:step:10%@0", 1.0) == Approx(1.0));     // 10 % of 10 in
+  CHECK(value("pedal:step:10%@0", 1.0) == Approx(0.538));       // 10 % of 5.38 in
+  CHECK(value("pitch_0:step:1deg@0", 1.0) == Approx(kRad));
+  CHECK(value("pitch_0:step:0.01rad@0", 1.0) == Approx(0.01));
+  CHECK(value("lateral:pulse:2@1+0.5", 1.2) == 2.0);
+  CHECK(value("lateral:pulse:2@1+0.5", 1.6) == 0.0);
+  CHECK(value("lateral:doublet:1@1+0.5", 1.25) == 1.0);
+  CHECK(value("lateral:doublet:1@1+0.5", 1.75) == -1.0);
+  CHECK(value("lateral:doublet:1@1+0.5", 2.1) == 0.0);
+  CHECK(value("longitudinal:ramp:1in@1+2", 2.0) == Approx(0.5));
+  CHECK(value("longitudinal:ramp:1in@1+2", 5.0) == 1.0);
+  // a linear chirp: phase 2 pi (f0 tau + (f1 - f0) tau^2 / (2 T))
+  const double tau = 1.3;
+  CHECK(value("pedal:sweep:0.5@1+10:0.1-2", 1.0 + tau) ==
+        Approx(0.5 * std::sin(2.0 * 3.14159265358979323846 * (0.1 * tau + 0.5 * 1.9 * tau * tau / 10.0))));
+  CHECK(value("pedal:sweep:0.5@1+10:0.1-2", 11.5) == 0.0);
+  const std::string csv = test::write_temp_file("input.csv", "time,inches\n0.0,0.0\n1.0,2.0\n2.0,2.0\n");
+  CHECK(value("collective:csv:" + csv, 0.5) == Approx(1.0));
+  CHECK(value("collective:csv:" + csv, 9.0) == Approx(2.0));
+  CHECK(value("collective:csv:" + csv, -1.0) == 0.0);
+  // pilot inputs go through the mixer
+  const auto du = sim::control_deltas({sim::parse_input("collective:step:1in@0", mixer, kControls)}, mixer, kControls, 1.0);
+  CHECK(du(0) == Approx(mixer.gain(2, 2)));  // pitch_0 per inch of collective
+  for (const char* bad : {"nothing:step:1@0", "collective:wobble:1@0", "collective:step:1deg@0", "pitch_0:step:1in@0",
+                          "collective:pulse:1@0", "collective:pulse:1@0+0", "collective:step:x@0", "collective:step:1@-1",
+                          "collective:csv:/no/such/file"})
+    CHECK_THROWS_AS(sim::parse_input(bad, mixer, kControls), std::invalid_argument);
+}
+
+TEST_CASE("small steps: nonlinear and linearized responses agree; 1-inch steps separate", "[cli][sim][physics]") {
+  std::map<double, double> q_diff;
+  for (const double inches : {0.2, 1.0}) {
+    const std::string out = test::write_temp_file("step.csv", "");
+    const auto r = test::run_cli(
+        "simulate uh60a --speed 100 --tf 2 --points 201 --linear --out " + out +
+        " --input longitudinal:step:" + std::to_string(inches) + "in@0.2");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto rows = read_csv(out);
+    REQUIRE(rows.size() == 201);
+    CHECK(rows.back().at("t") == Approx(2.0));
+    // forward stick pitches the nose down
+    CHECK(rows.back().at("q") - rows[0].at("q") < -0.01 * inches);
+    q_diff[inches] = relative_difference(rows, "q");
+    if (inches < 0.5) {
+      CHECK(q_diff[inches] < 0.06);  // the rest is the rotor's 4/rev vibration the linear model lacks
+      CHECK(relative_difference(rows, "w_cg") < 0.03);
+    }
+  }
+  CHECK(q_diff[1.0] > 2.0 * q_diff[0.2]);
+}
+
+TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
+  const std::string out = test::write_temp_file("hold.csv", "");
+  const auto r = test::run_cli("simulate uh60a --speed 60 --tf 0.5 --points 11 --out " + out);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream meta(out.substr(0, out.size() - 4) + ".json");
+  nlohmann::json j;
+  meta >> j;
+  CHECK(j["case"] == "uh60a");
+  CHECK(j["steps"].get<int>() > 0);
+  CHECK(j["real_time_factor"].get<double>() > 0.0);
+  CHECK(read_csv(out).size() == 11);
+  CHECK(test::run_cli("simulate uh60a --set environment.air_density=0.0 --tf 0.1").exit_code == 1);
+  CHECK(test::run_cli("simulate uh60a --input collective:wobble:1@0 --tf 0.1").exit_code == 2);
+  CHECK(test::run_cli("simulate uh60a --integrator cvode --tf 0.1").exit_code == 2);
+  CHECK(test::run_cli("simulate uh60a --tf 0.1 --out /tmp/x.txt").exit_code == 2);
+  CHECK(test::run_cli("simulate uh60a --tf -1").exit_code == 2);
+}
