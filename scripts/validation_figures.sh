@@ -12,4 +12,5 @@ echo "## figure 26"; $PY scripts/figure26_blade_response.py "$BIN" 0.3
 echo "## figures 27-31"; $PY scripts/figure27_air_resonance.py "$BIN" docs/figures
 echo "## figure 32"; build/flat_wake_profile > docs/figures/figure32_downwash.csv && $PY scripts/figure32_downwash.py docs/figures/figure32_downwash.csv
 echo "## figure 33"; $PY scripts/figure33_trim_sweep.py "$BIN" docs/figures
+echo "## figures 34-41"; $PY scripts/figure34_step_responses.py "$BIN" docs/figures
 echo "## figures 42-45"; $PY scripts/figure42_body_model.py "$BIN" docs/figures
