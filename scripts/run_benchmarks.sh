@@ -5,6 +5,7 @@
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
 #                               differences) and sweep throughput with 1 and 2 worker processes
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
+#   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation and its cost split
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
@@ -47,3 +48,7 @@ echo "wrote benchmarks/TRIM_RESULTS.md"
 build/bench_linearization --repeats=9 > "$TMP/linear.json"
 /usr/bin/python3 benchmarks/make_linear_results.py "$TMP/linear.json" benchmarks/LINEAR_RESULTS.md
 echo "wrote benchmarks/LINEAR_RESULTS.md"
+
+build/bench_simulation 2 1e-3 5 > "$TMP/sim.json"
+/usr/bin/python3 benchmarks/make_sim_results.py "$TMP/sim.json" benchmarks/SIM_RESULTS.md
+echo "wrote benchmarks/SIM_RESULTS.md"
