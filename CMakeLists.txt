@@ -27,6 +27,19 @@ find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+# SUNDIALS CVODE (sim/cvode_integrator.cpp): Debian's CMake config, else the plain libraries.
+find_package(SUNDIALS 6 CONFIG QUIET COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+if(SUNDIALS_FOUND)
+  set(ROTORAD_SUNDIALS_LIBRARIES SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+      SUNDIALS::sunlinsoldense)
+else()
+  find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+  set(ROTORAD_SUNDIALS_LIBRARIES)
+  foreach(lib sundials_cvode sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
+    find_library(${lib}_LIBRARY ${lib} REQUIRED)
+    list(APPEND ROTORAD_SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
+  endforeach()
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
@@ -99,8 +112,12 @@ target_link_libraries(rotorad_periodic PUBLIC rotorad_linear)
 add_library(rotorad_sim STATIC
   sim/input_signals.cpp
   sim/integrator.cpp
+  sim/cvode_integrator.cpp
 )
-target_link_libraries(rotorad_sim PUBLIC rotorad_linear)
+target_link_libraries(rotorad_sim PUBLIC rotorad_linear PRIVATE ${ROTORAD_SUNDIALS_LIBRARIES})
+if(NOT SUNDIALS_FOUND)
+  target_include_directories(rotorad_sim PRIVATE ${SUNDIALS_INCLUDE_DIR})
+endif()
 
 # Debian's MUMPS (inside Ipopt) uses OpenMP; trim/ipopt_trim.cpp limits it to one thread.
 find_package(OpenMP QUIET)

@@ -8,6 +8,7 @@
 #include "io/atomic_file.h"
 #include "io/model_from_case.h"
 #include "linear/trim_linearization.h"
+#include "sim/cvode_integrator.h"
 #include "sim/input_signals.h"
 #include "sim/integrator.h"
 
@@ -48,9 +49,9 @@ int run(const SimulateOptions& o) {
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const Layout& L = model.layout();
-  if (o.integrator == "cvode" || o.integrator == "ida")
-    throw CaseError("command line", "--integrator",
-                    o.integrator + " (SUNDIALS) is not available in this build yet; use dopri54 or dverk");
+  if (o.integrator == "ida")
+    throw CaseError("command line", "--integrator", "ida (SUNDIALS IDA) is not available yet; use cvode, dopri54 or dverk");
+  const bool cvode = o.integrator == "cvode";
   const sim::RkMethod method = o.integrator == "dverk" || o.integrator == "verner65" ? sim::RkMethod::kVerner65
                                                                                       : sim::RkMethod::kDormandPrince54;
   IntegrationSettings settings = c.integration;
@@ -109,7 +110,8 @@ int run(const SimulateOptions& o) {
   rk.method = method;
   rk.rtol = rk.atol = settings.tolerance;
   const auto grid = sim::output_grid(0.0, settings.final_time, settings.output_points);
-  const sim::OdeSolution sol = sim::integrate(f, 0.0, s.initial_state(), grid, rk);
+  const sim::OdeSolution sol =
+      cvode ? sim::cvode_bdf(f, 0.0, s.initial_state(), grid, rk) : sim::integrate(f, 0.0, s.initial_state(), grid, rk);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   // outputs Y at every output time, at the solved accelerations
@@ -175,7 +177,7 @@ int run(const SimulateOptions& o) {
   meta["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm}, {"attitude", trimmed.report["attitude"]}};
   meta["inputs"] = nlohmann::json::array();
   for (const auto& sg : signals) meta["inputs"].push_back({{"spec", sg.description}, {"pilot", sg.pilot}});
-  meta["integrator"] = sim::to_string(method);
+  meta["integrator"] = cvode ? "cvode-bdf" : sim::to_string(method);
   meta["final_time"] = settings.final_time;
   meta["tolerance"] = settings.tolerance;
   meta["output_points"] = settings.output_points;
@@ -218,7 +220,7 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--tf", o->final_time, "final time, s (default: the case's integration.final_time)");
   cmd->add_option("--tolint", o->tolerance, "integrator tolerance TOLINT (default: the case's integration.tolerance)");
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)");
-  cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode, ida")
+  cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS BDF, stiff), ida")
       ->check(CLI::IsMember({"dopri54", "dverk", "verner65", "cvode", "ida"}));
   cmd->add_flag("--linear", o->linear, "also the response of the linearized model (added to the trim values)");
   cmd->add_option("--out", o->out, "write the time histories to FILE.csv and the metadata to FILE.json");

@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev coinor-libipopt-dev libsuitesparse-dev catch2 libfmt-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libcolpack-dev libadolc-dev libboost-system-dev libbenchmark-dev python3
-  openmpi-bin libopenmpi-dev python3-matplotlib libmatio-dev
+  openmpi-bin libopenmpi-dev python3-matplotlib libmatio-dev libsundials-dev
 )
 
 SUDO=""
