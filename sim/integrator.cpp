@@ -434,7 +434,28 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
   timings_.assembly += seconds_since(t0);
   t0 = Clock::now();
   Buffers& b = buffers_;
-  ad::jacobian(*model_, representation(), X, columns_, b.dE, b.dY, &b.E, nullptr);
+  // The mass matrix dE/da: E is affine in the accelerations (d'Alembert inertia and apparent
+  // mass; tests/test_simulation.cpp checks it to 1e-11), so a column is also exactly
+  // E(a = e_j) - E(a = 0). AD in chunks of 8 gives E and the first 8k columns; up to three
+  // leftover columns come from one double evaluation each, which is cheaper than another AD pass.
+  const int n_cols = static_cast<int>(columns_.size());
+  const int leftover = n_cols % ad::kChunk <= 3 && n_cols > ad::kChunk ? n_cols % ad::kChunk : 0;
+  if (leftover == 0) {
+    ad::jacobian(*model_, representation(), X, columns_, b.dE, b.dY, &b.E, nullptr);
+  } else {
+    b.ad_columns.assign(columns_.begin(), columns_.end() - leftover);
+    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY, &b.E, nullptr);
+    b.dE.resize(b.dE_ad.rows(), n_cols);
+    b.dE.leftCols(n_cols - leftover) = b.dE_ad;
+    b.E_unit.resize(b.E.size());
+    b.Y_unit.resize(model_->layout().size_y());
+    for (int k = n_cols - leftover; k < n_cols; ++k) {
+      X(columns_[k]) = 1.0;
+      evaluate<double>(*model_, representation(), X, b.E_unit, b.Y_unit);
+      X(columns_[k]) = 0.0;
+      b.dE.col(k) = b.E_unit - b.E;
+    }
+  }
   timings_.ad_jacobian += seconds_since(t0);
   t0 = Clock::now();
   const int neq = static_cast<int>(equations_.size());

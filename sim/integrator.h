@@ -168,8 +168,9 @@ class Simulator {
   std::vector<std::string> state_names_, input_names_;
   mutable SimulatorTimings timings_;
   struct Buffers {
-    Eigen::MatrixXd dE, dY, M;
-    Eigen::VectorXd E, rhs, acc;
+    Eigen::MatrixXd dE, dE_ad, dY, M;
+    Eigen::VectorXd E, E_unit, Y_unit, rhs, acc;
+    std::vector<int> ad_columns;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   mutable Buffers buffers_;  // work space of derivative()
