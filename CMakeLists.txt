@@ -167,7 +167,7 @@ target_link_libraries(flat_wake_profile PRIVATE rotorad_core)
 add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
 target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
 add_executable(bench_linearization benchmarks/linearization.cpp)
-target_link_libraries(bench_linearization PRIVATE rotorad_linear rotorad_io)
+target_link_libraries(bench_linearization PRIVATE rotorad_periodic rotorad_linear rotorad_io)
 add_executable(bench_simulation benchmarks/simulation.cpp)
 target_link_libraries(bench_simulation PRIVATE rotorad_sim rotorad_io)
 

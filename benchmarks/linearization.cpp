@@ -4,6 +4,8 @@
 // reports how far the FD model is from the AD one. Median of --repeats runs; JSON to stdout.
 #include "io/model_from_case.h"
 #include "linear/trim_linearization.h"
+#include "periodic/floquet.h"
+#include "periodic/harmonics.h"
 #include "trim/trim_run.h"
 
 #include <nlohmann/json.hpp>
@@ -65,6 +67,24 @@ int main(int argc, char** argv) {
   out["averaged_fd_seconds"] = median_seconds(repeats, [&] {
     fd = linear::averaged_model(lin, hb, run.result.V, points, linear::Derivatives::kCentralDifference, step);
   });
+  // the periodic model: harmonics (2, from the 20 azimuths) and the Floquet monodromy with a fixed
+  // number of steps (64 Lobatto steps), so that AD and FD do the same work apart from derivatives
+  periodic::HarmonicModel h_ad, h_fd;
+  out["harmonics_ad_seconds"] = median_seconds(repeats, [&] { h_ad = periodic::harmonic_model(lin, hb, run.result.V, 2, points); });
+  out["harmonics_fd_seconds"] = median_seconds(repeats, [&] {
+    h_fd = periodic::harmonic_model(lin, hb, run.result.V, 2, points, linear::Derivatives::kCentralDifference, step);
+  });
+  periodic::MonodromyOptions mo;
+  mo.steps = 64;
+  const int floquet_repeats = std::max(1, repeats / 3);
+  periodic::FloquetAnalysis f_ad, f_fd;
+  out["floquet_steps"] = mo.steps;
+  out["floquet_ad_seconds"] =
+      median_seconds(floquet_repeats, [&] { f_ad = periodic::floquet(lin, hb, run.result.V, h_ad.constant(), mo); });
+  out["floquet_fd_seconds"] = median_seconds(floquet_repeats, [&] {
+    f_fd = periodic::floquet(lin, hb, run.result.V, h_fd.constant(), mo, linear::Derivatives::kCentralDifference, step);
+  });
+  out["floquet_max_monodromy_difference"] = (f_ad.monodromy.Phi - f_fd.monodromy.Phi).cwiseAbs().maxCoeff();
   std::cout << out.dump(2) << "\n";
   return 0;
 }
