@@ -26,4 +26,9 @@ struct Mode {
 // velocities compete on equal terms.
 std::vector<Mode> modes(const StateSpace& model, double reference_speed = 1.0);
 
+// The index of the dominant entry of a mode shape by that rule (also used for Floquet vectors);
+// `strip_rate` tells whether the label should drop the state's "_dot".
+int dominant_state(const Eigen::VectorXcd& v, const std::vector<Signal>& states, double frequency,
+                   double reference_speed, bool* strip_rate = nullptr);
+
 }  // namespace rotorad::linear

@@ -142,18 +142,6 @@ double relative_change(const Eigen::MatrixXd& fine, const Eigen::MatrixXd& coars
 
 bool is_rate(const std::string& n) { return n.size() > 4 && n.compare(n.size() - 4, 4, "_dot") == 0; }
 
-// Dominant state of a vector, rates counted as displacements (|v| / |lambda|), as linear::modes.
-int dominant_state(const Eigen::VectorXcd& v, const std::vector<linear::Signal>& states, double frequency) {
-  int dominant = 0;
-  double largest = -1.0;
-  for (int i = 0; i < v.size(); ++i) {
-    const bool rate = i < static_cast<int>(states.size()) && is_rate(states[i].name);
-    const double size = std::abs(v(i)) / (rate && frequency > 0.0 ? frequency : 1.0);
-    if (size > largest) largest = size, dominant = i;
-  }
-  return dominant;
-}
-
 std::string base_name(std::string n) {
   if (is_rate(n)) n.resize(n.size() - 4);
   return n;
@@ -268,7 +256,7 @@ std::vector<int> resolve_shifts(const std::vector<cd>& principal, const std::vec
 }
 
 FloquetAnalysis floquet(const std::function<Eigen::MatrixXd(double)>& A_at, const linear::StateSpace& constant,
-                        double omega, double period, const MonodromyOptions& options) {
+                        double omega, double period, const MonodromyOptions& options, double reference_speed) {
   FloquetAnalysis f;
   f.frame = constant.frame;
   f.states = constant.states;
@@ -281,7 +269,7 @@ FloquetAnalysis floquet(const std::function<Eigen::MatrixXd(double)>& A_at, cons
   if (constant.A.rows() != Phi.rows())
     throw std::invalid_argument("Floquet analysis: the constant-coefficient model has another state count");
   if (!Phi.allFinite()) throw std::runtime_error("Floquet analysis: the monodromy matrix is not finite");
-  f.constant_modes = linear::modes(constant);
+  f.constant_modes = linear::modes(constant, reference_speed);
   const int n = static_cast<int>(Phi.rows());
   if (n == 0) return f;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(Phi, true);
@@ -300,9 +288,11 @@ FloquetAnalysis floquet(const std::function<Eigen::MatrixXd(double)>& A_at, cons
     e.frequency = std::abs(e.exponent);
     e.damping = e.frequency > 0.0 ? -e.exponent.real() / e.frequency : 0.0;
     e.vector = es.eigenvectors().col(i);
-    const int d = dominant_state(e.vector, f.states, e.frequency);
+    bool strip = false;
+    const int d = linear::dominant_state(e.vector, f.states, e.frequency, reference_speed, &strip);
     if (std::abs(e.vector(d)) > 0.0) e.vector /= e.vector(d);
-    e.label = d < static_cast<int>(f.states.size()) ? base_name(f.states[d].name) : std::to_string(d);
+    e.label = d < static_cast<int>(f.states.size()) ? (strip ? base_name(f.states[d].name) : f.states[d].name)
+                                                    : std::to_string(d);
     e.constant_index = match[i];
     if (match[i] >= 0) {
       e.constant_coefficient = f.constant_modes[match[i]].eigenvalue;
@@ -322,8 +312,9 @@ FloquetAnalysis floquet(const linear::Linearizer& lin, const trim::HarmonicBalan
                         double step) {
   const double period = linear::fundamental_period(lin.frame(), hb.model().layout().nb);
   const double omega = hb.model().parameters().rotor.omega;
+  const double reference_speed = omega * hb.model().parameters().rotor.radius;  // labels: velocities per Omega R
   return floquet([&](double psi) { return linear::linearize_trim(lin, hb, V, psi, d, step).A; }, constant, omega,
-                 period, options);
+                 period, options, reference_speed);
 }
 
 std::vector<ExponentComparison> side_by_side(const FloquetAnalysis& f) {

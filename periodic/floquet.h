@@ -105,7 +105,8 @@ std::vector<int> resolve_shifts(const std::vector<std::complex<double>>& princip
 // The Floquet analysis of x' = A(psi) x with the constant-coefficient model `constant` (A_0 and
 // the state names; linear::averaged_model or HarmonicModel::constant()).
 FloquetAnalysis floquet(const std::function<Eigen::MatrixXd(double psi)>& A_at, const linear::StateSpace& constant,
-                        double omega, double period, const MonodromyOptions& options = {});
+                        double omega, double period, const MonodromyOptions& options = {},
+                        double reference_speed = 1.0);  // for the labels, as linear::modes
 
 // The Floquet analysis of the linear model about a harmonic-balance trim in the linearizer's
 // frame over its fundamental period, against `constant` (A_0 of the same linearizer).
