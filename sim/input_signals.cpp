@@ -42,6 +42,12 @@ double seconds(std::string text, const std::string& spec, const std::string& wha
   return v;
 }
 
+// Controls that are angles take degrees (or "rad"); the others (torque, gusts, blade moments)
+// take the case's units.
+bool is_angle_control(const std::string& n) {
+  return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
+}
+
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -88,7 +94,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       series->emplace_back(t, v);
     }
     if (series->empty()) throw std::invalid_argument(path + ": no samples");
-    const double scale = s.pilot ? 1.0 : kPi / 180.0;  // inches or degrees
+    const double scale = s.pilot || !is_angle_control(s.name) ? 1.0 : kPi / 180.0;  // inches, degrees or case units
     s.description = s.name + " from " + path;
     s.value = [series, scale](double t) {
       const auto& p = *series;
@@ -105,7 +111,8 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   const auto at = split(parts[2], '@');
   if (at.size() != 2) throw std::invalid_argument("input \"" + spec + "\": expected AMP@TIME");
   std::string amp_text = at[0];
-  double scale = s.pilot ? 1.0 : kPi / 180.0;
+  const bool angle = !s.pilot && is_angle_control(s.name);
+  double scale = angle ? kPi / 180.0 : 1.0;
   if (ends_with(amp_text, "in")) {
     if (!s.pilot) throw std::invalid_argument("input \"" + spec + "\": inches only for pilot inputs");
     amp_text.resize(amp_text.size() - 2);
@@ -114,10 +121,10 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     amp_text.resize(amp_text.size() - 1);
     scale = mixer.travel(in_mixer - mixer.inputs.begin()) / 100.0;
   } else if (ends_with(amp_text, "deg")) {
-    if (s.pilot) throw std::invalid_argument("input \"" + spec + "\": degrees only for model controls");
+    if (!angle) throw std::invalid_argument("input \"" + spec + "\": degrees only for angle controls");
     amp_text.resize(amp_text.size() - 3);
   } else if (ends_with(amp_text, "rad")) {
-    if (s.pilot) throw std::invalid_argument("input \"" + spec + "\": radians only for model controls");
+    if (!angle) throw std::invalid_argument("input \"" + spec + "\": radians only for angle controls");
     amp_text.resize(amp_text.size() - 3);
     scale = 1.0;
   }

@@ -12,9 +12,10 @@
 //                                 interpolation, zero before the first and held after the last
 //
 // NAME is a pilot input of the case's mixer (longitudinal, lateral, collective, pedal: AMP in
-// inches, "in", or percent of travel, "%") or a model control (pitch_0, pitch_1s, theta_0TR, ...:
-// AMP in degrees, "deg", or radians, "rad"; bare numbers are inches or degrees). Times in
-// seconds, with an optional "s".
+// inches, "in", or percent of travel, "%") or a model control: angle controls (pitch_0, pitch_1s,
+// theta_0TR, i_TS1, ...) take degrees, "deg", or radians, "rad"; the others (torque, gust_x, ...)
+// take the case's units. Bare numbers are inches, degrees or case units. Times in seconds, with
+// an optional "s".
 #pragma once
 
 #include "core/mixer.h"

@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kRad = 3.14159265358979323846 / 180.0;
 
-const std::vector<std::string> kControls = {"pitch_0", "pitch_1s", "pitch_1c", "theta_0TR"};
+const std::vector<std::string> kControls = {"pitch_0", "pitch_1s", "pitch_1c", "theta_0TR", "torque"};
 
 std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
   std::ifstream in(path);
@@ -61,6 +61,7 @@ TEST_CASE("input signals over time", "[sim][inputs]") {
   CHECK(value("pedal:step:10%@0", 1.0) == Approx(0.538));       // 10 % of 5.38 in
   CHECK(value("pitch_0:step:1deg@0", 1.0) == Approx(kRad));
   CHECK(value("pitch_0:step:0.01rad@0", 1.0) == Approx(0.01));
+  CHECK(value("torque:step:1000@0", 1.0) == Approx(1000.0));  // not an angle: the case's units
   CHECK(value("lateral:pulse:2@1+0.5", 1.2) == 2.0);
   CHECK(value("lateral:pulse:2@1+0.5", 1.6) == 0.0);
   CHECK(value("lateral:doublet:1@1+0.5", 1.25) == 1.0);
@@ -82,7 +83,7 @@ TEST_CASE("input signals over time", "[sim][inputs]") {
   CHECK(du(0) == Approx(mixer.gain(2, 2)));  // pitch_0 per inch of collective
   for (const char* bad : {"nothing:step:1@0", "collective:wobble:1@0", "collective:step:1deg@0", "pitch_0:step:1in@0",
                           "collective:pulse:1@0", "collective:pulse:1@0+0", "collective:step:x@0", "collective:step:1@-1",
-                          "collective:csv:/no/such/file"})
+                          "collective:csv:/no/such/file", "torque:step:1deg@0"})
     CHECK_THROWS_AS(sim::parse_input(bad, mixer, kControls), std::invalid_argument);
 }
 
