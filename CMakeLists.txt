@@ -101,6 +101,7 @@ add_library(rotorad_linear STATIC
   linear/frequency_response.cpp
   linear/modes.cpp
   linear/reduced_models.cpp
+  linear/state_selection.cpp
   linear/trim_linearization.cpp
 )
 target_link_libraries(rotorad_linear PUBLIC rotorad_trim rotorad_ad)

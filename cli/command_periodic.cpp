@@ -5,6 +5,7 @@
 // the multipliers and characteristic exponents beside the constant-coefficient eigenvalues
 // (periodic/harmonics.h, periodic/floquet.h, docs/periodic.md).
 #include "cli/commands.h"
+#include "cli/linear_output.h"
 #include "cli/trim_options.h"
 #include "io/atomic_file.h"
 #include "io/matrix_export.h"
@@ -46,51 +47,10 @@ struct PeriodicOptions {
   std::string out;
 };
 
-json flight_json(const FlightOptions& f) {
-  json j;
-  if (f.ground_speed_kt) j["ground_speed_kt"] = *f.ground_speed_kt;
-  else j["airspeed_kt"] = option_speed_kt(f);
-  j["climb_ft_per_min"] = f.climb_ft_min;
-  j["track_deg"] = f.track_deg;
-  if (!f.wind.empty()) j["wind"] = {{"speed_kt", f.wind[0]}, {"from_deg", f.wind[1]}};
-  if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
-  else j["heading_offset_deg"] = f.heading_deg;
-  j["turn_rate_deg_per_s"] = f.turn_rate_deg_s;
-  return j;
-}
-
-json signals_json(const std::vector<linear::Signal>& s) {
-  json a = json::array();
-  for (const auto& x : s) a.push_back({{"name", x.name}, {"unit", x.unit}, {"frame", x.frame}});
-  return a;
-}
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    json r = json::array();
-    for (int k = 0; k < m.cols(); ++k) r.push_back(m(i, k));
-    rows.push_back(std::move(r));
-  }
-  return rows;
-}
-
 std::string time_unit(UnitSystem u) { return u == UnitSystem::kNondimensional ? "1/Omega" : "s"; }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::vector<std::string> names_of(const std::vector<linear::Signal>& s) {
-  std::vector<std::string> out;
-  for (const auto& x : s) out.push_back(x.name);
-  return out;
-}
-
-std::vector<std::string> units_of(const std::vector<linear::Signal>& s) {
-  std::vector<std::string> out;
-  for (const auto& x : s) out.push_back(x.unit);
-  return out;
 }
 
 // .mat or .csv through io/matrix_export.h (names as `rotorad linearize` writes them): the harmonic
@@ -101,9 +61,9 @@ void write_export(const std::string& path, const json& j, const periodic::Harmon
                   const periodic::FloquetAnalysis* f) {
   ExportSet set;
   for (const auto& [name, m] : h.named()) set.matrices.emplace_back(name, *m);
-  set.name_lists = {{"states", names_of(h.states)},       {"inputs", names_of(h.inputs)},
-                    {"outputs", names_of(h.outputs)},     {"state_units", units_of(h.states)},
-                    {"input_units", units_of(h.inputs)},  {"output_units", units_of(h.outputs)}};
+  set.name_lists = {{"states", signal_names(h.states)},       {"inputs", signal_names(h.inputs)},
+                    {"outputs", signal_names(h.outputs)},     {"state_units", signal_units(h.states)},
+                    {"input_units", signal_units(h.inputs)},  {"output_units", signal_units(h.outputs)}};
   if (f) {
     set.matrices.emplace_back("Phi", f->monodromy.Phi);
     const int n = static_cast<int>(f->exponents.size());

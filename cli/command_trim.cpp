@@ -29,19 +29,6 @@ struct TrimOptions {
   std::string out;
 };
 
-nlohmann::json flight_json(const FlightOptions& f) {
-  nlohmann::json j;
-  if (f.ground_speed_kt) j["ground_speed_kt"] = *f.ground_speed_kt;
-  else j["airspeed_kt"] = option_speed_kt(f);
-  j["climb_ft_per_min"] = f.climb_ft_min;
-  j["track_deg"] = f.track_deg;
-  if (!f.wind.empty()) j["wind"] = {{"speed_kt", f.wind[0]}, {"from_deg", f.wind[1]}};
-  if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
-  else j["heading_offset_deg"] = f.heading_deg;
-  j["turn_rate_deg_per_s"] = f.turn_rate_deg_s;
-  return j;
-}
-
 Eigen::VectorXd read_initial(const std::string& path, const trim::HarmonicBalance& hb) {
   std::ifstream in(path);
   if (!in) throw CaseError(path, "--initial", "cannot open file");

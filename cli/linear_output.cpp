@@ -25,6 +25,18 @@ nlohmann::json signals_json(const std::vector<linear::Signal>& s) {
   return a;
 }
 
+std::vector<std::string> signal_names(const std::vector<linear::Signal>& s) {
+  std::vector<std::string> out;
+  for (const auto& x : s) out.push_back(x.name);
+  return out;
+}
+
+std::vector<std::string> signal_units(const std::vector<linear::Signal>& s) {
+  std::vector<std::string> out;
+  for (const auto& x : s) out.push_back(x.unit);
+  return out;
+}
+
 nlohmann::json state_space_json(const linear::StateSpace& ss, const std::vector<linear::Mode>& modes) {
   nlohmann::json j;
   j["frame"] = ss.frame;
@@ -45,14 +57,9 @@ nlohmann::json state_space_json(const linear::StateSpace& ss, const std::vector<
 ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss) {
   ExportSet e;
   e.matrices = {{"A", ss.A}, {"B", ss.B}, {"C", ss.C}, {"D", ss.D}};
-  auto names = [](const std::vector<linear::Signal>& s, bool units) {
-    std::vector<std::string> out;
-    for (const auto& x : s) out.push_back(units ? x.unit : x.name);
-    return out;
-  };
-  e.name_lists = {{"states", names(ss.states, false)},        {"inputs", names(ss.inputs, false)},
-                  {"outputs", names(ss.outputs, false)},      {"state_units", names(ss.states, true)},
-                  {"input_units", names(ss.inputs, true)},    {"output_units", names(ss.outputs, true)}};
+  e.name_lists = {{"states", signal_names(ss.states)},     {"inputs", signal_names(ss.inputs)},
+                  {"outputs", signal_names(ss.outputs)},   {"state_units", signal_units(ss.states)},
+                  {"input_units", signal_units(ss.inputs)}, {"output_units", signal_units(ss.outputs)}};
   // eigenvalues as an n x 4 matrix: re, im, frequency, damping
   if (j.contains("eigenvalues")) {
     const auto& ev = j["eigenvalues"];

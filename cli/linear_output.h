@@ -13,6 +13,9 @@ namespace rotorad::cli {
 // Row-major arrays of arrays in full precision.
 nlohmann::json matrix_json(const Eigen::MatrixXd& M);
 nlohmann::json signals_json(const std::vector<linear::Signal>& s);
+// The names and the units of a list of signals (the .mat and .csv name lists).
+std::vector<std::string> signal_names(const std::vector<linear::Signal>& s);
+std::vector<std::string> signal_units(const std::vector<linear::Signal>& s);
 // frame, azimuth, states, inputs, outputs, A, B, C, D, eigenvalues {re, im, frequency, damping, label}.
 nlohmann::json state_space_json(const linear::StateSpace& ss, const std::vector<linear::Mode>& modes);
 // The matrices, name lists (states, inputs, outputs and their units, mode labels), eigenvalues

@@ -87,19 +87,30 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
 }
 
 void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb) {
-  const Layout& L = hb.model().layout();
-  const auto names = layout_names(L, false, true, false).x;
   for (const auto& text : o.holds) {
     const auto [name, value] = split_at(text, '=', "--hold");
-    const auto it = std::find(names.begin() + L.f(), names.end(), name);
-    if (it == names.end()) throw CaseError(kCommandLine, "--hold", "\"" + name + "\" is not a model input");
+    const int xi = trim::input_index(hb.model().layout(), name);
+    if (xi < 0) throw CaseError(kCommandLine, "--hold", "\"" + name + "\" is not a model input");
     const double v = parse_number(value, "--hold");
     try {
-      hb.hold(static_cast<int>(it - names.begin()), is_angle(name) ? v * kRad : v);
+      hb.hold(xi, is_angle(name) ? v * kRad : v);
     } catch (const std::invalid_argument& e) {
       throw CaseError(kCommandLine, "--hold", name + ": " + e.what());
     }
   }
+}
+
+nlohmann::json flight_json(const FlightOptions& f) {
+  nlohmann::json j;
+  if (f.ground_speed_kt) j["ground_speed_kt"] = *f.ground_speed_kt;
+  else j["airspeed_kt"] = option_speed_kt(f);
+  j["climb_ft_per_min"] = f.climb_ft_min;
+  j["track_deg"] = f.track_deg;
+  if (!f.wind.empty()) j["wind"] = {{"speed_kt", f.wind[0]}, {"from_deg", f.wind[1]}};
+  if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
+  else j["heading_offset_deg"] = f.heading_deg;
+  j["turn_rate_deg_per_s"] = f.turn_rate_deg_s;
+  return j;
 }
 
 double option_speed_kt(const FlightOptions& o) {

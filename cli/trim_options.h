@@ -7,6 +7,8 @@
 #include "trim/harmonic_balance.h"
 #include "trim/trim_run.h"
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,9 @@ trim::FlightCondition flight_condition(const FlightOptions& o, const HelicopterP
 // Applies --hold NAME=VALUE to the inputs the trim does not adjust (CaseError "command line" for
 // unknown names or adjusted unknowns).
 void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb);
+// The flight options as given (knots, ft/min, deg) for results: airspeed_kt or ground_speed_kt,
+// climb_ft_per_min, track_deg, wind, sideslip_deg or heading_offset_deg, turn_rate_deg_per_s.
+nlohmann::json flight_json(const FlightOptions& o);
 // The speed of the options in knots (0 without --speed or --ground-speed).
 double option_speed_kt(const FlightOptions& o);
 

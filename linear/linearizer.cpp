@@ -34,11 +34,6 @@ Units units_of(UnitSystem u) {
   return {"?", "?", "?"};
 }
 
-template <typename T>
-bool contains(const std::vector<T>& v, const T& x) {
-  return std::find(v.begin(), v.end(), x) != v.end();
-}
-
 }  // namespace
 
 Representation Linearizer::representation() const {
@@ -56,54 +51,7 @@ Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : mo
   const Units un = units_of(model.parameters().units);
   const std::string rotor_frame = frame == Frame::kNonrotating ? "nonrotating" : "rotating";
   const std::string rate = "/" + un.time;
-  for (int i : s.fixed_dofs)
-    if (!contains(s.fixed_rate_dofs, i))
-      throw std::invalid_argument("linearization: " + fixed_dof_names()[i] +
-                                  " is a displacement state without its rate (add it to fixed_rate_dofs)");
-  for (int i : s.fixed_dofs)
-    if (i >= kRmx && i <= kRmz)
-      throw std::invalid_argument("linearization: the position " + fixed_dof_names()[i] +
-                                  " is not a state of the flight dynamics (nothing depends on it); select its rate only");
-  if (contains(s.fixed_dofs, int(kPsi)))
-    throw std::invalid_argument("linearization: the azimuth psi is not a state; select the rotor-speed DOF by its rate "
-                                "(fixed_rate_dofs psi, with fixed_equations psi)");
-  // displacement states
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) q_.push_back(L.r() + L.blade_index(t, k));
-  for (int i : s.fixed_dofs) q_.push_back(L.f() + i);
-  // rate states and the matching accelerations
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) {
-      v_.push_back(L.rd() + L.blade_index(t, k));
-      a_.push_back(L.rdd() + L.blade_index(t, k));
-    }
-  for (int i : s.fixed_rate_dofs) v_.push_back(L.fd() + i), a_.push_back(L.fdd() + i);
-  for (int i : s.augmented) {
-    if (i >= L.nx) throw std::invalid_argument("linearization: augmented states need Pitt/Peters inflow");
-    x_.push_back(L.x() + i), xd_.push_back(L.xd() + i);
-  }
-  for (int t : s.blade_control_types)
-    for (const auto& c : s.blade_control_components) {
-      const auto comps = multiblade_component_names(L.nb);
-      const int j = static_cast<int>(std::find(comps.begin(), comps.end(), c) - comps.begin());
-      if (j >= L.nb) throw std::invalid_argument("linearization: unknown blade control component " + c);
-      u_.push_back(L.theta() + t * L.nb + j);
-    }
-  for (int i : s.fixed_controls) u_.push_back(L.u() + i);
-  // equations: one per rate state and augmented state
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) equations_.push_back(L.r_eq() + L.blade_index(t, k));
-  for (int i : s.fixed_equations) equations_.push_back(L.f_eq() + i);
-  for (int i : s.augmented) equations_.push_back(L.x_eq() + i);
-  if (equations_.size() != v_.size() + x_.size())
-    throw std::invalid_argument("linearization: " + std::to_string(equations_.size()) + " equations for " +
-                                std::to_string(v_.size()) + " rate states and " + std::to_string(x_.size()) +
-                                " augmented states; select one fixed equation per fixed rate DOF");
-  for (int qi : q_) {
-    // the rate of displacement X(qi) sits nf (fixed) or nr (rotor) entries later
-    const int rate_index = qi < L.f() ? qi + L.nr : qi + L.nf;
-    q_in_v_.push_back(static_cast<int>(std::find(v_.begin(), v_.end(), rate_index) - v_.begin()));
-  }
+  sel_ = state_selection(L, s, "linearization", {});
 
   auto signal_of = [&](int xi) {
     Signal sg;
@@ -130,10 +78,10 @@ Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : mo
     }
     return sg;
   };
-  for (int xi : q_) states_.push_back(signal_of(xi));
-  for (int xi : v_) states_.push_back(signal_of(xi));
-  for (int xi : x_) states_.push_back(signal_of(xi));
-  for (int xi : u_) inputs_.push_back(signal_of(xi));
+  for (int xi : sel_.q) states_.push_back(signal_of(xi));
+  for (int xi : sel_.v) states_.push_back(signal_of(xi));
+  for (int xi : sel_.x) states_.push_back(signal_of(xi));
+  for (int xi : sel_.u) inputs_.push_back(signal_of(xi));
   const int blade_outputs = L.nw;
   for (int i = 0; i < L.size_y(); ++i) {
     Signal sg;
@@ -182,11 +130,11 @@ Eigen::VectorXd Linearizer::from_rotating(const Eigen::VectorXd& XR) const {
 }
 
 Eigen::VectorXd Linearizer::state_of(const Eigen::VectorXd& X) const {
-  Eigen::VectorXd z(q_.size() + v_.size() + x_.size());
+  Eigen::VectorXd z(sel_.q.size() + sel_.v.size() + sel_.x.size());
   int k = 0;
-  for (int i : q_) z(k++) = X(i);
-  for (int i : v_) z(k++) = X(i);
-  for (int i : x_) z(k++) = X(i);
+  for (int i : sel_.q) z(k++) = X(i);
+  for (int i : sel_.v) z(k++) = X(i);
+  for (int i : sel_.x) z(k++) = X(i);
   return z;
 }
 
@@ -195,7 +143,7 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
   const Representation rep = representation();
   std::vector<int> columns;
-  for (const auto* block : {&q_, &v_, &x_, &u_, &a_, &xd_}) columns.insert(columns.end(), block->begin(), block->end());
+  for (const auto* block : {&sel_.q, &sel_.v, &sel_.x, &sel_.u, &sel_.a, &sel_.xd}) columns.insert(columns.end(), block->begin(), block->end());
   Eigen::MatrixXd dE, dY;
   if (d == Derivatives::kAD) {
     ad::jacobian(*model_, rep, X, columns, dE, dY);
@@ -204,11 +152,11 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
     for (size_t j = 0; j < columns.size(); ++j) h[j] = step * (1.0 + std::abs(X(columns[j])));
     ad::central_difference(*model_, rep, X, columns, h, dE, dY);
   }
-  const int nq = static_cast<int>(q_.size()), nv = static_cast<int>(v_.size()), nx = static_cast<int>(x_.size());
-  const int nz = nq + nv + nx, nu = static_cast<int>(u_.size()), neq = static_cast<int>(equations_.size());
+  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
+  const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
   Eigen::MatrixXd Ez(neq, nz), Eu(neq, nu), Macc(neq, nv + nx);
   for (int r = 0; r < neq; ++r) {
-    const auto row = dE.row(equations_[r]);
+    const auto row = dE.row(sel_.equations[r]);
     Ez.row(r) = row.segment(0, nz);
     Eu.row(r) = row.segment(nz, nu);
     Macc.row(r) = row.segment(nz + nu, nv + nx);
@@ -225,7 +173,7 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   ss.states = states_, ss.inputs = inputs_, ss.outputs = outputs_;
   ss.A = Eigen::MatrixXd::Zero(nz, nz);
   ss.B = Eigen::MatrixXd::Zero(nz, nu);
-  for (int i = 0; i < nq; ++i) ss.A(i, nq + q_in_v_[i]) = 1.0;  // q' = v
+  for (int i = 0; i < nq; ++i) ss.A(i, nq + sel_.q_in_v[i]) = 1.0;  // q' = v
   ss.A.bottomRows(nv + nx) = lower_z;
   ss.B.bottomRows(nv + nx) = lower_u;
   const Eigen::MatrixXd Yz = dY.leftCols(nz), Yu = dY.middleCols(nz, nu), Yacc = dY.rightCols(nv + nx);

@@ -25,6 +25,7 @@
 
 #include "core/helicopter.h"
 #include "core/selection.h"
+#include "linear/state_selection.h"
 #include "linear/state_space.h"
 
 #include <vector>
@@ -64,9 +65,7 @@ class Linearizer {
  private:
   const Model* model_;
   Frame frame_;
-  std::vector<int> q_, v_, a_, x_, xd_, u_;  // X indices
-  std::vector<int> equations_;               // E indices
-  std::vector<int> q_in_v_;                  // position in v of each displacement state
+  StateSelection sel_;
   std::vector<Signal> states_, inputs_, outputs_;
 };
 

@@ -19,11 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-template <typename T>
-bool contains(const std::vector<T>& v, const T& x) {
-  return std::find(v.begin(), v.end(), x) != v.end();
-}
-
 // Dormand & Prince, "A family of embedded Runge-Kutta formulae", J. Comput. Appl. Math. 6 (1980)
 // 19-26, as tabulated in Hairer, Norsett & Wanner, Solving Ordinary Differential Equations I
 // (2nd ed., 1993), Table II.5.2 (DOPRI5), and coded in Hairer's dopri5.f: nodes c, stages a,
@@ -327,70 +322,19 @@ Simulator::Simulator(const Model& model, const Selection& s, const Eigen::Vector
   const Layout& L = model.layout();
   if (X0.size() != L.size_x()) throw std::invalid_argument("simulation: X0 has the wrong size");
   if (!X0.allFinite()) throw std::invalid_argument("simulation: X0 is not finite");
-  for (int t : s.rotor_dofs)
-    if (t < 0 || t >= kRotorDofTypes) throw std::invalid_argument("simulation: unknown rotor DOF type");
-  for (const auto* list : {&s.fixed_dofs, &s.fixed_rate_dofs, &s.fixed_equations})
-    for (int i : *list)
-      if (i < 0 || i >= L.nf) throw std::invalid_argument("simulation: unknown fixed DOF");
-  for (int i : s.fixed_dofs)
-    if (!contains(s.fixed_rate_dofs, i))
-      throw std::invalid_argument("simulation: " + fixed_dof_names()[i] +
-                                  " is a displacement state without its rate (add it to fixed_rate_dofs)");
-  // displacement states (R_m positions are allowed: they integrate the velocity)
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) q_.push_back(L.r() + L.blade_index(t, k));
-  for (int i : s.fixed_dofs) q_.push_back(L.f() + i);
-  // the rotor-speed DOF: psi' is a rate state, so psi is a displacement state
-  if (contains(s.fixed_rate_dofs, int(kPsi)) && !contains(s.fixed_dofs, int(kPsi))) q_.push_back(L.f() + kPsi);
-  for (size_t i = 0; i < q_.size(); ++i)
-    if (q_[i] == L.f() + kPsi) psi_in_q_ = static_cast<int>(i);
-  // rate states and their accelerations
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) {
-      v_.push_back(L.rd() + L.blade_index(t, k));
-      a_.push_back(L.rdd() + L.blade_index(t, k));
-    }
-  for (int i : s.fixed_rate_dofs) v_.push_back(L.fd() + i), a_.push_back(L.fdd() + i);
-  for (int i : s.augmented) {
-    if (i < 0 || i >= L.nx) throw std::invalid_argument("simulation: augmented states need Pitt/Peters inflow");
-    x_.push_back(L.x() + i), xd_.push_back(L.xd() + i);
-  }
-  const auto comps = multiblade_component_names(L.nb);
-  for (int t : s.blade_control_types)
-    for (const auto& c : s.blade_control_components) {
-      const int j = static_cast<int>(std::find(comps.begin(), comps.end(), c) - comps.begin());
-      if (j >= L.nb) throw std::invalid_argument("simulation: unknown blade control component " + c);
-      u_.push_back(L.theta() + t * L.nb + j);
-    }
-  for (int i : s.fixed_controls) {
-    if (i < 0 || i >= L.nu) throw std::invalid_argument("simulation: unknown fixed control");
-    u_.push_back(L.u() + i);
-  }
-  for (int t : s.rotor_dofs)
-    for (int k = 0; k < L.nb; ++k) equations_.push_back(L.r_eq() + L.blade_index(t, k));
-  for (int i : s.fixed_equations) equations_.push_back(L.f_eq() + i);
-  for (int i : s.augmented) equations_.push_back(L.x_eq() + i);
-  if (equations_.size() != v_.size() + x_.size())
-    throw std::invalid_argument("simulation: " + std::to_string(equations_.size()) + " equations for " +
-                                std::to_string(v_.size()) + " rate states and " + std::to_string(x_.size()) +
-                                " augmented states; select one fixed equation per fixed rate DOF");
-  for (int qi : q_) {
-    const int rate_index = qi < L.f() ? qi + L.nr : qi + L.nf;
-    q_in_v_.push_back(static_cast<int>(std::find(v_.begin(), v_.end(), rate_index) - v_.begin()));
-  }
-  columns_ = a_;
-  columns_.insert(columns_.end(), xd_.begin(), xd_.end());
+  linear::StateSelectionRules rules;
+  rules.allow_positions = true;  // R_m positions integrate the velocity
+  rules.psi_with_its_rate = true;
+  sel_ = linear::state_selection(L, s, "simulation", rules);
+  for (size_t i = 0; i < sel_.q.size(); ++i)
+    if (sel_.q[i] == L.f() + kPsi) psi_in_q_ = static_cast<int>(i);
+  columns_ = sel_.accelerations();
   const auto names = layout_names(L, false, true, false);
   for (int i : state_indices()) state_names_.push_back(names.x[i]);
-  for (int i : u_) input_names_.push_back(names.x[i]);
+  for (int i : sel_.u) input_names_.push_back(names.x[i]);
 }
 
-std::vector<int> Simulator::state_indices() const {
-  std::vector<int> idx = q_;
-  idx.insert(idx.end(), v_.begin(), v_.end());
-  idx.insert(idx.end(), x_.begin(), x_.end());
-  return idx;
-}
+std::vector<int> Simulator::state_indices() const { return sel_.states(); }
 
 std::vector<int> Simulator::acceleration_indices() const { return columns_; }
 
@@ -416,13 +360,13 @@ Eigen::VectorXd Simulator::model_input_zero_acceleration(double t, const Eigen::
     X(L.fdd() + kPsi) = 0.0;
   }
   int k = 0;
-  for (int i : q_) X(i) = z(k++);
-  for (int i : v_) X(i) = z(k++);
-  for (int i : x_) X(i) = z(k++);
+  for (int i : sel_.q) X(i) = z(k++);
+  for (int i : sel_.v) X(i) = z(k++);
+  for (int i : sel_.x) X(i) = z(k++);
   for (int i : columns_) X(i) = 0.0;
   if (du.size() > 0) {
     if (du.size() != inputs()) throw std::invalid_argument("simulation: the input has the wrong size");
-    for (int j = 0; j < inputs(); ++j) X(u_[j]) += du(j);
+    for (int j = 0; j < inputs(); ++j) X(sel_.u[j]) += du(j);
   }
   return X;
 }
@@ -458,20 +402,20 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
   }
   timings_.ad_jacobian += seconds_since(t0);
   t0 = Clock::now();
-  const int neq = static_cast<int>(equations_.size());
+  const int neq = static_cast<int>(sel_.equations.size());
   b.M.resize(neq, neq);
   b.rhs.resize(neq);
   for (int r = 0; r < neq; ++r) {
-    b.M.row(r) = b.dE.row(equations_[r]);
-    b.rhs(r) = -b.E(equations_[r]);
+    b.M.row(r) = b.dE.row(sel_.equations[r]);
+    b.rhs(r) = -b.E(sel_.equations[r]);
   }
   b.lu.compute(b.M);
   b.acc = b.lu.solve(b.rhs);
   const Eigen::VectorXd& acc = b.acc;
   timings_.linear_solve += seconds_since(t0);
-  const int nq = static_cast<int>(q_.size());
+  const int nq = static_cast<int>(sel_.q.size());
   dz.resize(size());
-  for (int i = 0; i < nq; ++i) dz(i) = z(nq + q_in_v_[i]);
+  for (int i = 0; i < nq; ++i) dz(i) = z(nq + sel_.q_in_v[i]);
   dz.tail(neq) = acc;
   ++timings_.evaluations;
   if (X_solved) {

@@ -28,6 +28,7 @@
 #include "core/helicopter.h"
 #include "core/selection.h"
 #include "io/case_file.h"
+#include "linear/state_selection.h"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -119,14 +120,14 @@ class Simulator {
   // Rotating rotor DOF and blade outputs, nonrotating blade controls.
   static Representation representation();
 
-  int size() const { return static_cast<int>(q_.size() + v_.size() + x_.size()); }
-  int inputs() const { return static_cast<int>(u_.size()); }
+  int size() const { return static_cast<int>(sel_.q.size() + sel_.v.size() + sel_.x.size()); }
+  int inputs() const { return static_cast<int>(sel_.u.size()); }
   const std::vector<std::string>& state_names() const { return state_names_; }
   const std::vector<std::string>& input_names() const { return input_names_; }
   // X indices of the states z and of the inputs.
   std::vector<int> state_indices() const;
-  const std::vector<int>& input_indices() const { return u_; }
-  const std::vector<int>& equations() const { return equations_; }
+  const std::vector<int>& input_indices() const { return sel_.u; }
+  const std::vector<int>& equations() const { return sel_.equations; }
   // X indices of the solved accelerations (rate states' accelerations, then augmented rates).
   std::vector<int> acceleration_indices() const;
 
@@ -160,10 +161,8 @@ class Simulator {
  private:
   const Model* model_;
   Eigen::VectorXd X0_;
-  std::vector<int> q_, v_, a_, x_, xd_, u_;  // X indices
-  std::vector<int> equations_;               // E indices
-  std::vector<int> q_in_v_;                  // position in v of each displacement state
-  std::vector<int> columns_;                 // a_ then xd_
+  linear::StateSelection sel_;               // the states, inputs and equations of the selection
+  std::vector<int> columns_;                 // the solved accelerations: sel_.a then sel_.xd
   int psi_in_q_ = -1;                        // position of psi in q (rotor-speed DOF), or -1
   std::vector<std::string> state_names_, input_names_;
   mutable SimulatorTimings timings_;

@@ -60,6 +60,12 @@ void set_rotor_state(const Layout& L, const std::vector<int>& types, const Vecto
 
 }  // namespace
 
+int input_index(const Layout& L, const std::string& name) {
+  const auto names = layout_names(L, false, true, false).x;
+  const auto it = std::find(names.begin() + L.f(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
 Representation HarmonicBalance::representation() {
   Representation rep;
   rep.controls_nonrotating = true;  // IINROT = 1, ISNROT = 0 (seed, Trim)

@@ -23,6 +23,11 @@
 
 namespace rotorad::trim {
 
+// The index in X (trim representation: rotating rotor DOF, nonrotating controls) of a fixed DOF,
+// rate, augmented state or control by its name (theta_y, R_mx_dot, lambda_0, pitch_1s, theta_0TR,
+// ...), or -1. Rotor DOF names are not searched.
+int input_index(const Layout& layout, const std::string& name);
+
 // A contiguous block of equations, for per-group residual norms.
 struct EquationGroup {
   std::string name;  // flap, lag, torsion, forces, moments, inflow, sideslip

@@ -42,7 +42,6 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
   const MixerParameters& mx = hb.model().parameters().mixer;
   if (mx.empty()) return std::nullopt;
   const Layout& L = hb.model().layout();
-  const auto x_names = layout_names(L, false, true, false).x;
   const int n = static_cast<int>(mx.inputs.size());
   // percent = P (c - bias), P = 100 diag(1 / travel) G^-1
   const Eigen::MatrixXd P = 100.0 * mx.travel.cwiseInverse().asDiagonal() * mx.gain.fullPivLu().inverse();
@@ -56,9 +55,9 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
       s.A.col(j) = P.col(k);
       any = true;
     } else {  // a control the trim does not adjust keeps its set value
-      const auto it = std::find(x_names.begin() + L.theta(), x_names.end(), mx.controls[k]);
-      if (it == x_names.end()) throw std::invalid_argument("mixer control " + mx.controls[k] + " is not a model input");
-      s.b += P.col(k) * hb.base_state()(static_cast<int>(it - x_names.begin()));
+      const int xi = input_index(L, mx.controls[k]);
+      if (xi < L.theta()) throw std::invalid_argument("mixer control " + mx.controls[k] + " is not a model input");
+      s.b += P.col(k) * hb.base_state()(xi);
     }
   }
   if (!any) return std::nullopt;

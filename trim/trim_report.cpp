@@ -13,13 +13,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 
-// The model input index of a control by its name (rotating DOF, nonrotating controls).
-int control_x_index(const Layout& L, const std::string& name) {
-  const auto x_names = layout_names(L, false, true, false).x;
-  const auto it = std::find(x_names.begin() + L.theta(), x_names.end(), name);
-  return it == x_names.end() ? -1 : static_cast<int>(it - x_names.begin());
-}
-
 }  // namespace
 
 std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V) {
@@ -28,7 +21,7 @@ std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance&
   if (mx.empty()) return out;
   const Eigen::VectorXd X = hb.state_at(V, 0.0);
   Eigen::VectorXd c(mx.controls.size());
-  for (size_t k = 0; k < mx.controls.size(); ++k) c(k) = X(control_x_index(hb.model().layout(), mx.controls[k]));
+  for (size_t k = 0; k < mx.controls.size(); ++k) c(k) = X(input_index(hb.model().layout(), mx.controls[k]));
   const Eigen::VectorXd p = mixer_percent(mx, c);
   for (size_t i = 0; i < mx.inputs.size(); ++i) out.emplace_back(mx.inputs[i], p(i));
   return out;
