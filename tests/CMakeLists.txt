@@ -13,3 +13,5 @@ foreach(src ${ROTORAD_TEST_SOURCES})
   add_dependencies(${name} rotorad)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+
+add_test(NAME validation_report_smoke COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/validation_report.py --smoke --bin $<TARGET_FILE:rotorad> --flat-wake-profile $<TARGET_FILE:flat_wake_profile> --out ${CMAKE_BINARY_DIR}/validation_smoke)
