@@ -111,6 +111,8 @@ add_library(rotorad_periodic STATIC
 )
 target_link_libraries(rotorad_periodic PUBLIC rotorad_linear)
 add_library(rotorad_sim STATIC
+  sim/blocks.cpp
+  sim/closed_loop.cpp
   sim/input_signals.cpp
   sim/integrator.cpp
   sim/cvode_integrator.cpp

@@ -1,7 +1,8 @@
 // rotorad linearize: the exact linear model of a case about its trim (seed eq. 225-226, 231-240):
 // at a blade azimuth or averaged over the fundamental period, in rotating or nonrotating rotor
 // coordinates, optionally reduced to quasi-static rotor and inflow or to the 8-state body model,
-// with the eigen-analysis. A trim that does not converge gives no model (exit 1).
+// with the eigen-analysis, or closed with the case's [[blocks]]. A trim that does not converge
+// gives no model (exit 1).
 #include "cli/commands.h"
 #include "cli/linear_output.h"
 #include "cli/trim_options.h"
@@ -10,6 +11,7 @@
 #include "linear/modes.h"
 #include "linear/reduced_models.h"
 #include "linear/trim_linearization.h"
+#include "sim/closed_loop.h"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -39,6 +41,7 @@ struct LinearizeOptions {
   std::vector<double> bode_range{0.1, 100.0};  // rad/s
   int bode_points = 200;
   bool json = false;
+  bool closed_loop = false;
   std::string out;
 };
 
@@ -68,7 +71,35 @@ int run(const LinearizeOptions& o) {
   linear::StateSpace ss = o.azimuth_deg
                               ? linear::linearize_trim(*lin, hb, trimmed.result.V, *o.azimuth_deg * kPi / 180.0, d, step)
                               : linear::averaged_model(*lin, hb, trimmed.result.V, c.linearization.azimuth_points, d, step);
-  const bool pilot = o.inputs == "pilot" || (o.inputs == "auto" && o.reduce == "body8" && !P.mixer.empty());
+  // the closed loop of the case's [[blocks]] (seed figure 22) around G's model, the blocks
+  // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
+  nlohmann::json closed_loop_json;
+  if (o.closed_loop) {
+    if (o.reduce != "none" || o.inputs == "pilot")
+      throw CaseError("command line", "--closed-loop", "works on the full model (no --reduce, no --inputs pilot)");
+    if (c.blocks.empty()) throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case");
+    const Eigen::VectorXd X = linear::trim_point(*lin, hb, trimmed.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
+    Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
+    evaluate<double>(model, lin->representation(), X, E, Y);
+    try {
+      const sim::BlockWiring w(sim::block_diagram(c.blocks), sim::plant_signals(ss));
+      Eigen::VectorXd u_G0(ss.inputs.size());
+      for (size_t j = 0; j < ss.inputs.size(); ++j) u_G0(j) = X(lin->input_indices()[j]);
+      const sim::BlockInitialConditions ic =
+          sim::block_initial_conditions(w, u_G0, sim::sensed_signals(w, lin->state_of(X), Y));
+      ss = sim::closed_loop_model(ss, w, ic);
+      closed_loop_json = {{"commands", w.command_names()},
+                          {"command_trim_values", std::vector<double>(ic.u_P.data(), ic.u_P.data() + ic.u_P.size())},
+                          {"block_states", w.state_names()},
+                          {"block_initial_states", std::vector<double>(ic.x_blocks.data(), ic.x_blocks.data() + ic.x_blocks.size())}};
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.source, "blocks", e.what());
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "rotorad: error: {}; no closed-loop model\n", e.what());
+      return 1;
+    }
+  }
+  const bool pilot = !o.closed_loop && (o.inputs == "pilot" || (o.inputs == "auto" && o.reduce == "body8" && !P.mixer.empty()));
   if (o.inputs == "pilot" && P.mixer.empty())
     throw CaseError(c.source, "mixer", "--inputs pilot needs a [mixer] in the case");
   if (pilot) ss = linear::with_pilot_inputs(ss, P.mixer);
@@ -94,6 +125,7 @@ int run(const LinearizeOptions& o) {
   j["azimuth_deg"] = o.azimuth_deg ? nlohmann::json(*o.azimuth_deg) : nlohmann::json(nullptr);
   j["time_unit"] = P.units == UnitSystem::kNondimensional ? "1/Omega" : "s";
   j["wall_seconds"] = wall;
+  if (o.closed_loop) j["closed_loop"] = closed_loop_json;
   if (!o.bode.empty()) {
     if (o.bode_range.size() != 2 || !(o.bode_range[0] > 0.0) || !(o.bode_range[1] > o.bode_range[0]))
       throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
@@ -153,6 +185,9 @@ Runner register_linearize(CLI::App& app) {
   cmd->add_option("--bode-range", o->bode_range, "frequency range LO HI in rad per time unit (default 0.1 100)")
       ->expected(2);
   cmd->add_option("--bode-points", o->bode_points, "log-spaced frequencies (default 200)")->check(CLI::Range(2, 100000));
+  cmd->add_flag("--closed-loop", o->closed_loop,
+                "close the loop of the case's [[blocks]] (P, A, S, C) around the model: states G's and the blocks', "
+                "inputs the commands, outputs G's and the driven controls");
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the model to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
   return [o] { return run(*o); };

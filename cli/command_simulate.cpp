@@ -1,17 +1,20 @@
 // rotorad simulate: time integration of the nonlinear model (block G, seed eq. 217-224) from its
 // trim, in rotating blade coordinates with nonrotating controls, with control inputs as
 // perturbations about trim; optionally the response of the linearized model to the same inputs
-// (the seed plots both), added to the trim values. CSV time histories plus JSON metadata.
+// (the seed plots both), added to the trim values. CSV time histories plus JSON metadata. With
+// the case's [[blocks]], the closed loop of the seed's figure 22 (sim/closed_loop.h).
 #include "cli/commands.h"
 #include "cli/trim_options.h"
 #include "core/layout.h"
 #include "io/atomic_file.h"
 #include "io/model_from_case.h"
 #include "linear/trim_linearization.h"
+#include "sim/closed_loop.h"
 #include "sim/cvode_integrator.h"
 #include "sim/input_signals.h"
 #include "sim/integrator.h"
 
+#include <Eigen/Eigenvalues>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -37,15 +40,32 @@ struct SimulateOptions {
   std::optional<int> points;
   std::string integrator = "dopri54";
   bool linear = false;
+  bool open_loop = false;
+  bool rotor_speed_dof = false;
   std::string out;
 };
+
+// Adds the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a
+// control, to the trim (which then balances the torque) and to the integration.
+void add_rotor_speed_dof(Case& c) {
+  auto add = [](std::vector<int>& v, int i) {
+    if (std::find(v.begin(), v.end(), i) == v.end()) v.push_back(i);
+  };
+  add(c.trim.selection.fixed_equations, kPsi);
+  add(c.trim.selection.fixed_controls, kTorque);
+  Selection& s = c.integration.selection;
+  add(s.fixed_rate_dofs, kPsi);
+  add(s.fixed_equations, kPsi);
+  add(s.fixed_controls, kTorque);
+}
 
 bool is_angle_name(const std::string& n) {
   return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
 }
 
 int run(const SimulateOptions& o) {
-  const Case c = load_case(o.c.name_or_path, o.c.overrides);
+  Case c = load_case(o.c.name_or_path, o.c.overrides);
+  if (o.rotor_speed_dof) add_rotor_speed_dof(c);
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const Layout& L = model.layout();
@@ -79,26 +99,64 @@ int run(const SimulateOptions& o) {
     throw CaseError(c.source, "integration", e.what());
   }
   const sim::Simulator& s = *simulator;
+  const auto names = layout_names(L, false, true, false);
+  const std::vector<std::string> output_names(names.y.begin(), names.y.end());
+
+  // the blocks of the case (seed figure 22), unless --open-loop
+  const sim::BlockDiagram diagram = o.open_loop ? sim::BlockDiagram{} : [&] {
+    try {
+      return sim::block_diagram(c.blocks);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.source, "blocks", e.what());
+    }
+  }();
+  std::optional<sim::ClosedLoopSimulator> closed;
+  if (!diagram.open_loop()) {
+    try {
+      closed.emplace(s, diagram, output_names);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.source, "blocks", e.what());
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "rotorad: error: {}; no simulation\n", e.what());
+      return 1;
+    }
+  }
+  // the inputs: perturbations of the commands (closed loop) or of G's controls (open loop)
+  const std::vector<std::string> input_names = closed ? closed->wiring().command_names() : s.input_names();
   std::vector<sim::InputSignal> signals;
   for (const auto& spec : o.inputs) {
     try {
-      signals.push_back(sim::parse_input(spec, P.mixer, s.input_names()));
+      signals.push_back(sim::parse_input(spec, P.mixer, input_names));
     } catch (const std::invalid_argument& e) {
       throw CaseError("command line", "--input", e.what());
     }
   }
-  const auto u = [&](double t) { return sim::control_deltas(signals, P.mixer, s.input_names(), t); };
+  const auto u = [&](double t) { return sim::control_deltas(signals, P.mixer, input_names, t); };
   try {
     u(0.0);
   } catch (const std::invalid_argument& e) {
-    throw CaseError(c.source, "integration", e.what());
+    throw CaseError(c.source, closed ? "blocks" : "integration", e.what());
   }
+  // w' of the open or closed loop; optionally G's control deltas and outputs Y
+  // (inputs at t_input: see sim::integrate_piecewise)
+  const auto derivative = [&](double t, double t_input, const Eigen::VectorXd& w, Eigen::VectorXd& dw,
+                              Eigen::VectorXd* du_G, Eigen::VectorXd* Y) {
+    if (closed) {
+      closed->derivative(t, w, u(t_input), dw, du_G, Y);
+    } else {
+      const Eigen::VectorXd du = u(t_input);
+      s.derivative(t, w, du, dw, nullptr, Y);
+      if (du_G) *du_G = du;
+    }
+  };
+  const Eigen::VectorXd w0 = closed ? closed->initial_state() : s.initial_state();
+  const std::vector<std::string> state_names = closed ? closed->state_names() : s.state_names();
 
   // the nonlinear model, with a progress line on stderr
   const auto t_start = std::chrono::steady_clock::now();
   double next_report = 0.1;
-  const sim::OdeRhs f = [&](double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
-    s.derivative(t, z, u(t), dz);
+  const sim::PiecewiseOdeRhs f = [&](double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
+    derivative(t, t_input, z, dz, nullptr, nullptr);
     if (!dz.allFinite()) throw std::runtime_error(fmt::format("the model state is not finite at t = {} s", t));
     if (t >= next_report * settings.final_time) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -110,38 +168,52 @@ int run(const SimulateOptions& o) {
   rk.method = method;
   rk.rtol = rk.atol = settings.tolerance;
   const auto grid = sim::output_grid(0.0, settings.final_time, settings.output_points);
-  const sim::OdeSolution sol =
-      cvode ? sim::cvode_bdf(f, 0.0, s.initial_state(), grid, rk) : sim::integrate(f, 0.0, s.initial_state(), grid, rk);
+  // restarted at every input break (step edges), so that no step straddles a jump
+  const sim::OdeIntegrator integrator = [&](const sim::OdeRhs& fk, double a, const Eigen::VectorXd& za,
+                                            const std::vector<double>& outs) {
+    return cvode ? sim::cvode_bdf(fk, a, za, outs, rk) : sim::integrate(fk, a, za, outs, rk);
+  };
+  const std::vector<double> breaks = sim::input_breaks(signals);
+  const sim::OdeSolution sol = sim::integrate_piecewise(integrator, f, 0.0, w0, grid, breaks);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
-  // outputs Y at every output time, at the solved accelerations
-  const auto names = layout_names(L, false, true, false);
-  std::vector<Eigen::VectorXd> Y(sol.t.size());
+  // outputs Y (at the solved accelerations) and G's control deltas at every output time
+  std::vector<Eigen::VectorXd> Y(sol.t.size()), du_G(sol.t.size());
   Eigen::VectorXd E(L.size_e()), dz;
-  for (size_t k = 0; k < sol.t.size(); ++k) {
-    Eigen::VectorXd X;
-    s.derivative(sol.t[k], sol.z[k], u(sol.t[k]), dz, &X);
-    Y[k].resize(L.size_y());
-    evaluate<double>(model, sim::Simulator::representation(), X, E, Y[k]);
-  }
+  for (size_t k = 0; k < sol.t.size(); ++k) derivative(sol.t[k], sol.t[k], sol.z[k], dz, &du_G[k], &Y[k]);
 
-  // the linearized model (nonrotating, averaged over the period) for the same inputs
+  // the linearized model (nonrotating, averaged over the period) for the same inputs; with
+  // blocks, the closed-loop linear model (blocks linearized at their initial conditions)
   std::vector<Eigen::VectorXd> y_lin;
+  nlohmann::json linear_meta;
   if (o.linear) {
     const linear::Linearizer lin(model, settings.selection, linear::Frame::kNonrotating);
-    const linear::StateSpace ss = linear::averaged_model(lin, hb, trimmed.result.V, c.linearization.azimuth_points);
+    linear::StateSpace ss = linear::averaged_model(lin, hb, trimmed.result.V, c.linearization.azimuth_points);
+    const int ny_G = static_cast<int>(ss.C.rows());
+    if (closed) {
+      try {
+        const sim::BlockWiring wiring(diagram, sim::plant_signals(ss));
+        ss = sim::closed_loop_model(ss, wiring, closed->initial_conditions());
+      } catch (const std::invalid_argument& e) {
+        throw CaseError(c.source, "blocks", std::string("the closed-loop linear model (nonrotating): ") + e.what());
+      }
+    }
     std::vector<int> to_sim(ss.inputs.size());
     for (size_t i = 0; i < ss.inputs.size(); ++i)
-      to_sim[i] = static_cast<int>(std::find(s.input_names().begin(), s.input_names().end(), ss.inputs[i].name) -
-                                   s.input_names().begin());
+      to_sim[i] = static_cast<int>(std::find(input_names.begin(), input_names.end(), ss.inputs[i].name) - input_names.begin());
     auto du_lin = [&](double t) {
       const Eigen::VectorXd du = u(t);
       Eigen::VectorXd d(ss.inputs.size());
       for (size_t i = 0; i < ss.inputs.size(); ++i) d(i) = du(to_sim[i]);
       return d;
     };
-    const sim::OdeRhs fl = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) { dx = ss.A * x + ss.B * du_lin(t); };
-    const sim::OdeSolution ls = sim::integrate(fl, 0.0, Eigen::VectorXd::Zero(ss.A.rows()), grid, rk);
+    const sim::PiecewiseOdeRhs fl = [&](double, double t_input, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
+      dx = ss.A * x + ss.B * du_lin(t_input);
+    };
+    const sim::OdeIntegrator rk_integrator = [&](const sim::OdeRhs& fk, double a, const Eigen::VectorXd& za,
+                                                 const std::vector<double>& outs) { return sim::integrate(fk, a, za, outs, rk); };
+    const sim::OdeSolution ls =
+        sim::integrate_piecewise(rk_integrator, fl, 0.0, Eigen::VectorXd::Zero(ss.A.rows()), grid, breaks);
     // trim values of the outputs: their average over the first output interval's revolution
     Eigen::VectorXd y_trim = Eigen::VectorXd::Zero(L.size_y());
     const int M = 24;
@@ -150,21 +222,35 @@ int run(const SimulateOptions& o) {
       evaluate<double>(model, sim::Simulator::representation(), hb.state_at(trimmed.result.V, 2.0 * 3.14159265358979323846 * m / M), E, Yt);
       y_trim += Yt / M;
     }
-    for (size_t k = 0; k < ls.t.size(); ++k) y_lin.push_back(ss.C.bottomRows(L.ny) * ls.z[k] + ss.D.bottomRows(L.ny) * du_lin(ls.t[k]) + y_trim.tail(L.ny));
+    // G's fixed outputs are the last L.ny of its outputs (the closed loop appends the controls)
+    const Eigen::MatrixXd C_fixed = ss.C.middleRows(ny_G - L.ny, L.ny), D_fixed = ss.D.middleRows(ny_G - L.ny, L.ny);
+    for (size_t k = 0; k < ls.t.size(); ++k) y_lin.push_back(C_fixed * ls.z[k] + D_fixed * du_lin(ls.t[k]) + y_trim.tail(L.ny));
+    linear_meta["states"] = ss.A.rows();
+    linear_meta["closed_loop"] = closed.has_value();
+    const Eigen::VectorXcd ev = ss.A.eigenvalues();
+    double max_real = -INFINITY;
+    for (int i = 0; i < ev.size(); ++i) max_real = std::max(max_real, ev(i).real());
+    linear_meta["max_real_eigenvalue"] = max_real;
   }
 
   // CSV: time, azimuth, input deltas, states, outputs (and the linear model's fixed outputs)
   std::string csv = "t,psi_deg";
   for (const auto& n : s.input_names()) csv += ",d_" + n + (is_angle_name(n) ? "_deg" : "");
-  for (const auto& n : s.state_names()) csv += "," + n;
+  if (closed)
+    for (const auto& n : input_names) csv += ",command_" + n + (is_angle_name(n) ? "_deg" : "");
+  for (const auto& n : state_names) csv += "," + n;
   for (const auto& n : names.y) csv += "," + n;
   if (o.linear)
     for (int i = 0; i < L.ny; ++i) csv += ",linear_" + names.y[L.y() + i];
   csv += "\n";
   for (size_t k = 0; k < sol.t.size(); ++k) {
     csv += fmt::format("{:.17g},{:.17g}", sol.t[k], s.azimuth(sol.t[k], sol.z[k]) * kDeg);
-    const Eigen::VectorXd du = u(sol.t[k]);
+    const Eigen::VectorXd& du = du_G[k];
     for (int i = 0; i < du.size(); ++i) csv += fmt::format(",{:.17g}", is_angle_name(s.input_names()[i]) ? du(i) * kDeg : du(i));
+    if (closed) {
+      const Eigen::VectorXd dr = u(sol.t[k]);
+      for (int i = 0; i < dr.size(); ++i) csv += fmt::format(",{:.17g}", is_angle_name(input_names[i]) ? dr(i) * kDeg : dr(i));
+    }
     for (int i = 0; i < sol.z[k].size(); ++i) csv += fmt::format(",{:.17g}", sol.z[k](i));
     for (int i = 0; i < Y[k].size(); ++i) csv += fmt::format(",{:.17g}", Y[k](i));
     if (o.linear)
@@ -186,9 +272,32 @@ int run(const SimulateOptions& o) {
   meta["model_derivatives"] = sol.stats.rhs_evaluations;
   meta["wall_seconds"] = wall;
   meta["real_time_factor"] = settings.final_time / wall;
-  meta["states"] = s.state_names();
+  meta["states"] = state_names;
   meta["controls"] = s.input_names();
-  meta["columns"] = "t (s), psi_deg, d_<control> (deg for angles), states (rad, rad/s, case units), outputs Y, linear_<output> (with --linear)";
+  meta["rotor_speed_dof"] = o.rotor_speed_dof;
+  if (closed) {
+    const sim::BlockWiring& w = closed->wiring();
+    const sim::BlockInitialConditions& ic = closed->initial_conditions();
+    nlohmann::json blocks = nlohmann::json::array();
+    for (sim::BlockRole r : {sim::BlockRole::kPrecompensator, sim::BlockRole::kActuator, sim::BlockRole::kSensor,
+                             sim::BlockRole::kFeedback}) {
+      const sim::Block& b = w.block(r);
+      blocks.push_back({{"role", sim::to_string(r)}, {"name", b.name()}, {"states", b.states()}, {"inputs", b.inputs()},
+                        {"outputs", b.outputs()}});
+    }
+    meta["blocks"] = blocks;
+    meta["commands"] = w.command_names();
+    meta["initial_conditions"] = {
+        {"commands", std::vector<double>(ic.u_P.data(), ic.u_P.data() + ic.u_P.size())},
+        {"block_states", std::vector<double>(ic.x_blocks.data(), ic.x_blocks.data() + ic.x_blocks.size())},
+        {"residual_norm", ic.residual_norm},
+        {"iterations", ic.iterations}};
+  }
+  if (o.linear) meta["linear_model"] = linear_meta;
+  meta["columns"] =
+      "t (s), psi_deg, d_<control> (G's control deltas about trim, deg for angles), command_<name> (the command "
+      "perturbations, with blocks), states (rad, rad/s, case units; block states <role>_x<k>), outputs Y, "
+      "linear_<output> (with --linear)";
   if (o.out.empty()) {
     std::cout << csv;
   } else {
@@ -222,7 +331,12 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)");
   cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS BDF, stiff), ida")
       ->check(CLI::IsMember({"dopri54", "dverk", "verner65", "cvode", "ida"}));
-  cmd->add_flag("--linear", o->linear, "also the response of the linearized model (added to the trim values)");
+  cmd->add_flag("--linear", o->linear,
+                "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");
+  cmd->add_flag("--open-loop", o->open_loop, "ignore the case's [[blocks]] (P, A identity; S, C zero)");
+  cmd->add_flag("--rotor-speed-dof", o->rotor_speed_dof,
+                "add the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a control, in "
+                "the trim and the integration; input e.g. torque:step:-2000@1 (case units)");
   cmd->add_option("--out", o->out, "write the time histories to FILE.csv and the metadata to FILE.json");
   return [o] { return run(*o); };
 }

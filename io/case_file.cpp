@@ -997,11 +997,102 @@ std::optional<Table> operation_table(const Table& root, std::string_view k, Extr
                    "blade_control_types", "blade_control_components", "fixed_controls", extra...});
 }
 
+// [[blocks]]: linear blocks of the integration structure (seed figure 22). The sizes come from
+// the matrices given (zero matrices may be omitted) or the signal names; the wiring against the
+// selected signals of the model is checked where the blocks are used (sim/closed_loop.h).
+std::vector<std::string> read_signal_names(const Table& t, std::string_view k) {
+  std::vector<std::string> out;
+  const toml::node* n = t.find(k);
+  if (!n) return out;
+  const Checker& c = t.checker();
+  const std::string key = t.key(k);
+  const toml::array& a = to_array(c, *n, key, "an array of signal names");
+  for (size_t i = 0; i < a.size(); ++i) {
+    out.push_back(to_str(c, *a.get(i), indexed(key, i)));
+    if (out.back().empty()) c.fail(indexed(key, i), "must be non-empty");
+    if (std::count(out.begin(), out.end(), out.back()) > 1)
+      c.fail(indexed(key, i), fmt::format("repeated name {}", in_quotes(out.back())));
+  }
+  return out;
+}
+
+// A nested array of floats with a consistent row length (an empty array is 0 x 0).
+Eigen::MatrixXd read_any_matrix(const Checker& c, const toml::node& n, const std::string& key) {
+  const toml::array& a = to_array(c, n, key, "an array of rows (arrays of floats)");
+  if (a.empty()) return Eigen::MatrixXd(0, 0);
+  const toml::array& first = to_array(c, *a.get(0), indexed(key, 0), "an array of floats");
+  return to_float_matrix(c, n, key, a.size(), first.size());
+}
+
+std::vector<BlockParameters> read_blocks(const Table& root) {
+  std::vector<BlockParameters> out;
+  const toml::node* n = root.find("blocks");
+  if (!n) return out;
+  const Checker& c = root.checker();
+  const toml::array& a = to_array(c, *n, "blocks", "an array of tables ([[blocks]])");
+  for (size_t i = 0; i < a.size(); ++i) {
+    const std::string bkey = indexed("blocks", i);
+    const Table t = root.sub(*a.get(i), bkey, {"role", "name", "A", "B", "C", "D", "inputs", "outputs"});
+    BlockParameters b;
+    b.key = bkey;
+    b.role = t.req_string("role");
+    if (b.role != "P" && b.role != "A" && b.role != "S" && b.role != "C")
+      c.fail(t.key("role"), fmt::format("unknown role {}; expected P (precompensation), A (actuator/mixer), "
+                                        "S (sensor) or C (feedback)", in_quotes(b.role)));
+    for (const auto& other : out)
+      if (other.role == b.role)
+        c.fail(t.key("role"), fmt::format("a second {} block (the first is {}); combine them into one", b.role, other.key));
+    b.name = t.opt_string("name").value_or(b.role);
+    b.inputs = read_signal_names(t, "inputs");
+    b.outputs = read_signal_names(t, "outputs");
+    std::optional<Eigen::MatrixXd> M[4];
+    const char* names[4] = {"A", "B", "C", "D"};
+    for (int k = 0; k < 4; ++k)
+      if (const toml::node* m = t.find(names[k])) M[k] = read_any_matrix(c, *m, t.key(names[k]));
+    // sizes: states from A, B or C; inputs from B, D or the input names; outputs from C, D or the output names
+    auto pick = [&](std::initializer_list<std::pair<int, bool>> from, int names_count, const char* what) -> long {
+      long v = -1;
+      std::string source;
+      for (auto [k, rows] : from) {
+        if (!M[k] || M[k]->size() == 0) continue;
+        const long s = rows ? M[k]->rows() : M[k]->cols();
+        if (v >= 0 && s != v)
+          c.fail(t.key(names[k]), fmt::format("has {} {}, {} has {} ({})", s, rows ? "rows" : "columns", source, v, what));
+        v = s, source = names[k];
+      }
+      if (names_count >= 0 && v >= 0 && names_count != v)
+        c.fail(t.key(what), fmt::format("names {} {}, the matrices have {}", names_count, what, v));
+      return v >= 0 ? v : names_count;
+    };
+    if (M[0] && M[0]->size() && M[0]->rows() != M[0]->cols())
+      c.fail(t.key("A"), fmt::format("must be square (got {}x{})", M[0]->rows(), M[0]->cols()));
+    long nx = pick({{0, true}, {1, true}, {2, false}}, -1, "states");
+    if (nx < 0) nx = 0;
+    const long nu = pick({{1, false}, {3, false}}, b.inputs.empty() ? -1 : long(b.inputs.size()), "inputs");
+    const long ny = pick({{2, true}, {3, true}}, b.outputs.empty() ? -1 : long(b.outputs.size()), "outputs");
+    if (nu < 0) c.fail(bkey, "cannot tell the number of inputs: give B or D, or name the inputs");
+    if (ny < 0) c.fail(bkey, "cannot tell the number of outputs: give C or D, or name the outputs");
+    if (nx == 0 && !(M[3] && M[3]->size()) && nu > 0 && ny > 0)
+      c.fail(bkey, "a block without states needs D (its output would be zero)");
+    auto full = [&](int k, long rows, long cols) {
+      if (M[k] && M[k]->size()) return *M[k];
+      return Eigen::MatrixXd(Eigen::MatrixXd::Zero(rows, cols));
+    };
+    b.A = full(0, nx, nx), b.B = full(1, nx, nu), b.C = full(2, ny, nx), b.D = full(3, ny, nu);
+    if (b.role == "S" && (b.D.array() != 0.0).any())
+      c.fail(t.key("D"), "a sensor's output may not depend on its input (seed figure 22): D must be zero");
+    if (b.role == "S" && b.inputs.empty())
+      c.fail(bkey, "a sensor names the signals of the model it reads (inputs = [\"q\", ...])");
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
 Case build_case(const toml::table& doc, const std::string& source) {
   const Checker c(source);
   const Table root(
       c, doc, "",
-      {"case", "environment", "rotor", "fuselage", "tail", "mixer", "trim", "linearization", "integration"});
+      {"case", "environment", "rotor", "fuselage", "tail", "mixer", "trim", "linearization", "integration", "blocks"});
   Case out;
   out.source = source;
   HelicopterParameters& h = out.helicopter;
@@ -1064,6 +1155,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
                                       t->opt_int("output_points", s.output_points), 2);
     s.selection = read_selection(*t, ctx);
   }
+  out.blocks = read_blocks(root);
   return out;
 }
 

@@ -46,12 +46,24 @@ struct IntegrationSettings {
   int output_points = 401;   // NPTINT
 };
 
+// One linear block of the integration structure (seed figure 22; sim/closed_loop.h):
+// x' = A x + B u, y = C x + D u, with the names of the signals it connects (empty: the role's
+// default). Zero matrices may be omitted in the file; they are stored here at full size.
+struct BlockParameters {
+  std::string role;  // "P" (precompensation), "A" (actuator/mixer), "S" (sensor), "C" (feedback)
+  std::string name;
+  std::string key;   // "blocks[k]", for messages
+  Eigen::MatrixXd A, B, C, D;
+  std::vector<std::string> inputs, outputs;
+};
+
 struct Case {
   std::string source;   // the file path, or "builtin:<name>"
   HelicopterParameters helicopter;
   TrimSettings trim;
   LinearizationSettings linearization;
   IntegrationSettings integration;
+  std::vector<BlockParameters> blocks;  // at most one per role; none: the open loop
 };
 
 // Names of the built-in cases.

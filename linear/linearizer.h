@@ -50,6 +50,8 @@ class Linearizer {
   const std::vector<Signal>& states() const { return states_; }
   const std::vector<Signal>& inputs() const { return inputs_; }
   const std::vector<Signal>& outputs() const { return outputs_; }
+  // X indices of the inputs (the order of inputs()).
+  const std::vector<int>& input_indices() const { return sel_.u; }
 
   // The model input in this linearizer's representation from one in the trim representation
   // (rotating rotor DOF with rates and accelerations, nonrotating controls).

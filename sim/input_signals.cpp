@@ -96,6 +96,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     if (series->empty()) throw std::invalid_argument(path + ": no samples");
     const double scale = s.pilot || !is_angle_control(s.name) ? 1.0 : kPi / 180.0;  // inches, degrees or case units
     s.description = s.name + " from " + path;
+    s.breaks = {series->front().first, series->back().first};
     s.value = [series, scale](double t) {
       const auto& p = *series;
       if (t < p.front().first) return 0.0;
@@ -139,12 +140,16 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   if (needs_width && !(w > 0.0)) throw std::invalid_argument("input \"" + spec + "\": the width must be > 0");
   s.description = spec;
   if (kind == "step") {
+    s.breaks = {t0};
     s.value = [=](double t) { return t >= t0 ? amp : 0.0; };
   } else if (kind == "pulse") {
+    s.breaks = {t0, t0 + w};
     s.value = [=](double t) { return t >= t0 && t < t0 + w ? amp : 0.0; };
   } else if (kind == "doublet") {
+    s.breaks = {t0, t0 + w, t0 + 2.0 * w};
     s.value = [=](double t) { return t < t0 ? 0.0 : t < t0 + w ? amp : t < t0 + 2.0 * w ? -amp : 0.0; };
   } else if (kind == "ramp") {
+    s.breaks = {t0, t0 + w};
     s.value = [=](double t) { return t < t0 ? 0.0 : t < t0 + w ? amp * (t - t0) / w : amp; };
   } else if (kind == "sweep") {
     if (parts.size() != 4) throw std::invalid_argument("input \"" + spec + "\": a sweep is AMP@T0+DURATION:F0-F1");
@@ -152,6 +157,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     if (f.size() != 2) throw std::invalid_argument("input \"" + spec + "\": frequencies F0-F1 in Hz");
     const double f0 = number(f[0], spec, "start frequency"), f1 = number(f[1], spec, "end frequency");
     if (!(f0 >= 0.0) || !(f1 > 0.0)) throw std::invalid_argument("input \"" + spec + "\": frequencies must be >= 0");
+    s.breaks = {t0, t0 + w};
     s.value = [=](double t) {
       if (t < t0 || t > t0 + w) return 0.0;
       const double tau = t - t0;
@@ -165,17 +171,31 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   return s;
 }
 
+std::vector<double> input_breaks(const std::vector<InputSignal>& signals) {
+  std::vector<double> b;
+  for (const auto& s : signals) b.insert(b.end(), s.breaks.begin(), s.breaks.end());
+  std::sort(b.begin(), b.end());
+  b.erase(std::unique(b.begin(), b.end()), b.end());
+  return b;
+}
+
 Eigen::VectorXd control_deltas(const std::vector<InputSignal>& signals, const MixerParameters& mixer,
                                const std::vector<std::string>& control_names, double t) {
   Eigen::VectorXd du = Eigen::VectorXd::Zero(control_names.size());
   Eigen::VectorXd inches = Eigen::VectorXd::Zero(mixer.inputs.size());
   bool pilot = false;
   for (const auto& s : signals) {
-    if (s.pilot) {
+    // a signal named like an input of the list goes there directly (e.g. a pilot input in
+    // inches that is also a command of a closed loop's precompensator); otherwise a pilot input
+    // goes through the mixer gain
+    const auto direct = std::find(control_names.begin(), control_names.end(), s.name);
+    if (direct != control_names.end()) {
+      du(direct - control_names.begin()) += s.value(t);
+    } else if (s.pilot) {
       inches(std::find(mixer.inputs.begin(), mixer.inputs.end(), s.name) - mixer.inputs.begin()) += s.value(t);
       pilot = true;
     } else {
-      du(std::find(control_names.begin(), control_names.end(), s.name) - control_names.begin()) += s.value(t);
+      throw std::invalid_argument("input " + s.name + ": not an input of the simulation");
     }
   }
   if (pilot) {

@@ -32,7 +32,13 @@ struct InputSignal {
   bool pilot = false;        // a mixer input (value in inches) or a model control (value in rad)
   std::string description;   // normalised, for metadata
   std::function<double(double t)> value;  // inches or rad
+  // Times where the value jumps or its slope does (step, pulse and doublet edges, ramp and
+  // sweep ends, the first and last sample of a series): the integration restarts there.
+  std::vector<double> breaks;
 };
+
+// The breaks of all signals, sorted and without repeats.
+std::vector<double> input_breaks(const std::vector<InputSignal>& signals);
 
 // Throws std::invalid_argument with the specification and the reason.
 InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,

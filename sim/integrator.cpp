@@ -308,6 +308,42 @@ OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, cons
   }
   return sol;
 }
+OdeSolution integrate_piecewise(const OdeIntegrator& integrator, const PiecewiseOdeRhs& f, double t0,
+                                const Eigen::VectorXd& z0, const std::vector<double>& output_times,
+                                const std::vector<double>& breaks) {
+  OdeSolution sol;
+  if (output_times.empty()) return sol;
+  const double tf = output_times.back();
+  std::vector<double> ends;
+  for (double b : breaks)
+    if (b > t0 && b < tf && (ends.empty() || b > ends.back())) ends.push_back(b);
+  ends.push_back(tf);
+  double a = t0;
+  Eigen::VectorXd z = z0;
+  size_t next = 0;
+  for (size_t k = 0; k < ends.size(); ++k) {
+    const double b = ends[k];
+    const bool at_break = k + 1 < ends.size();
+    const double t_input_max = at_break ? std::nextafter(b, -INFINITY) : INFINITY;
+    const OdeRhs fk = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) { f(t, std::min(t, t_input_max), x, dx); };
+    // this segment's output times, then its end (to continue from)
+    std::vector<double> outs;
+    const size_t first = next;
+    while (next < output_times.size() && output_times[next] <= b) outs.push_back(output_times[next++]);
+    const bool end_is_output = !outs.empty() && outs.back() == b;
+    if (!end_is_output) outs.push_back(b);
+    OdeSolution s = integrator(fk, a, z, outs);
+    if (s.z.size() != outs.size()) throw std::runtime_error("integrate_piecewise: the integrator returned too few outputs");
+    for (size_t i = 0; i < next - first; ++i) sol.t.push_back(s.t[i]), sol.z.push_back(s.z[i]);
+    sol.stats.steps += s.stats.steps;
+    sol.stats.rejected += s.stats.rejected;
+    sol.stats.rhs_evaluations += s.stats.rhs_evaluations;
+    z = s.z.back();
+    a = b;
+  }
+  return sol;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 Representation Simulator::representation() {
@@ -372,7 +408,7 @@ Eigen::VectorXd Simulator::model_input_zero_acceleration(double t, const Eigen::
 }
 
 void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du, Eigen::VectorXd& dz,
-                           Eigen::VectorXd* X_solved) const {
+                           Eigen::VectorXd* X_solved, Eigen::VectorXd* Y_solved) const {
   auto t0 = Clock::now();
   Eigen::VectorXd X = model_input_zero_acceleration(t, z, du);
   timings_.assembly += seconds_since(t0);
@@ -385,12 +421,14 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
   const int n_cols = static_cast<int>(columns_.size());
   const int leftover = n_cols % ad::kChunk <= 3 && n_cols > ad::kChunk ? n_cols % ad::kChunk : 0;
   if (leftover == 0) {
-    ad::jacobian(*model_, representation(), X, columns_, b.dE, b.dY, &b.E, nullptr);
+    ad::jacobian(*model_, representation(), X, columns_, b.dE, b.dY, &b.E, &b.Y);
   } else {
     b.ad_columns.assign(columns_.begin(), columns_.end() - leftover);
-    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY, &b.E, nullptr);
+    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY_ad, &b.E, &b.Y);
     b.dE.resize(b.dE_ad.rows(), n_cols);
     b.dE.leftCols(n_cols - leftover) = b.dE_ad;
+    b.dY.resize(b.dY_ad.rows(), n_cols);
+    b.dY.leftCols(n_cols - leftover) = b.dY_ad;
     b.E_unit.resize(b.E.size());
     b.Y_unit.resize(model_->layout().size_y());
     for (int k = n_cols - leftover; k < n_cols; ++k) {
@@ -398,6 +436,7 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
       evaluate<double>(*model_, representation(), X, b.E_unit, b.Y_unit);
       X(columns_[k]) = 0.0;
       b.dE.col(k) = b.E_unit - b.E;
+      b.dY.col(k) = b.Y_unit - b.Y;
     }
   }
   timings_.ad_jacobian += seconds_since(t0);
@@ -422,6 +461,7 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     for (int j = 0; j < neq; ++j) X(columns_[j]) = acc(j);
     *X_solved = X;
   }
+  if (Y_solved) *Y_solved = b.Y + b.dY * acc;
 }
 
 SimulationResult Simulator::simulate(double final_time, double tolerance, int output_points, const Input& u,

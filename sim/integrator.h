@@ -86,6 +86,23 @@ OdeSolution dormand_prince(const OdeRhs& f, double t0, const Eigen::VectorXd& z0
 OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, const std::vector<double>& output_times,
                      const RkOptions& options = {});
 
+// An ODE whose inputs are evaluated at their own time t_input: within a segment that ends at an
+// input break b, t_input = min(t, b - ulp), so that no stage of the step ending on b sees the
+// input after its jump.
+using PiecewiseOdeRhs =
+    std::function<void(double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz)>;
+// One integrator run (integrate, cvode_bdf, ...) over a segment with its output times.
+using OdeIntegrator = std::function<OdeSolution(const OdeRhs& f, double t0, const Eigen::VectorXd& z0,
+                                                const std::vector<double>& output_times)>;
+
+// Integrates from (t0, z0) to the last output time in segments between the input breaks inside
+// (t0, tf), restarting the integrator at each break (inputs with steps and kinks: error control
+// and dense output assume a smooth right-hand side within a step). Returns the state at the
+// output times and the summed statistics.
+OdeSolution integrate_piecewise(const OdeIntegrator& integrator, const PiecewiseOdeRhs& f, double t0,
+                                const Eigen::VectorXd& z0, const std::vector<double>& output_times,
+                                const std::vector<double>& breaks);
+
 // n equally spaced times from t0 to tf (n >= 2; n = 1 gives tf only).
 std::vector<double> output_grid(double t0, double tf, int n);
 
@@ -140,9 +157,11 @@ class Simulator {
 
   // The model input at (t, z, du) with the selected accelerations set to zero.
   Eigen::VectorXd model_input_zero_acceleration(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du) const;
-  // z' at (t, z, du); optionally the full model input with the solved accelerations.
+  // z' at (t, z, du); optionally the full model input with the solved accelerations and the
+  // model outputs Y there (Y is affine in the accelerations like E, so it comes from the same AD
+  // pass at no extra model evaluation).
   void derivative(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du, Eigen::VectorXd& dz,
-                  Eigen::VectorXd* X_solved = nullptr) const;
+                  Eigen::VectorXd* X_solved = nullptr, Eigen::VectorXd* Y_solved = nullptr) const;
 
   // Integrates from t = 0, z = initial_state() to final_time with tolerance TOLINT and
   // output_points equally spaced outputs (including t = 0 and final_time).
@@ -167,8 +186,8 @@ class Simulator {
   std::vector<std::string> state_names_, input_names_;
   mutable SimulatorTimings timings_;
   struct Buffers {
-    Eigen::MatrixXd dE, dE_ad, dY, M;
-    Eigen::VectorXd E, E_unit, Y_unit, rhs, acc;
+    Eigen::MatrixXd dE, dE_ad, dY, dY_ad, M;
+    Eigen::VectorXd E, Y, E_unit, Y_unit, rhs, acc;
     std::vector<int> ad_columns;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };

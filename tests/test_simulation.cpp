@@ -117,6 +117,32 @@ TEST_CASE("Runge-Kutta pairs: order with fixed steps, error falling with the tol
   }
 }
 
+TEST_CASE("piecewise integration restarts at input breaks", "[sim]") {
+  // y' = u(t), a unit step at 0.5 s (not an output time) and a pulse edge at 1.3 s: the exact
+  // solution is piecewise linear, which each restarted Runge-Kutta segment integrates exactly;
+  // across a jump the error control and the dense output are not exact.
+  auto u = [](double t) { return (t >= 0.5 ? 1.0 : 0.0) + (t >= 1.0 && t < 1.3 ? 2.0 : 0.0); };
+  auto exact = [](double t) { return std::max(0.0, t - 0.5) + 2.0 * std::clamp(t - 1.0, 0.0, 0.3); };
+  const auto times = sim::output_grid(0.0, 2.0, 9);  // 0, 0.25, ... not on 0.5 + eps
+  sim::RkOptions o;
+  o.rtol = o.atol = 1e-3;
+  for (const auto method : {sim::RkMethod::kDormandPrince54, sim::RkMethod::kVerner65}) {
+    o.method = method;
+    const sim::OdeIntegrator integrator = [&](const sim::OdeRhs& f, double a, const Eigen::VectorXd& za,
+                                              const std::vector<double>& outs) { return sim::integrate(f, a, za, outs, o); };
+    const sim::PiecewiseOdeRhs f = [&](double, double t_input, const Eigen::VectorXd&, Eigen::VectorXd& dz) {
+      dz = Eigen::VectorXd::Constant(1, u(t_input));
+    };
+    const auto sol = sim::integrate_piecewise(integrator, f, 0.0, Eigen::VectorXd::Zero(1), times, {0.5, 1.0, 1.3});
+    REQUIRE(sol.t.size() == times.size());
+    for (size_t k = 0; k < times.size(); ++k) {
+      INFO(sim::to_string(method) << " t = " << sol.t[k]);
+      CHECK(sol.t[k] == times[k]);
+      CHECK(sol.z[k](0) == Approx(exact(times[k])).margin(1e-12));
+    }
+  }
+}
+
 TEST_CASE("E is linear in the accelerations (UH-60A at 100 kt trim)", "[sim][physics]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
@@ -127,10 +153,16 @@ TEST_CASE("E is linear in the accelerations (UH-60A at 100 kt trim)", "[sim][phy
   // perturb the state away from trim so that the accelerations are not small
   Eigen::VectorXd z = s.initial_state();
   for (int i = 0; i < z.size(); ++i) z(i) += 0.02 * std::sin(1.0 + 3.0 * i) * (1.0 + std::abs(z(i)));
-  Eigen::VectorXd dz, Xs, E, Y, E0;
-  s.derivative(0.1, z, Eigen::VectorXd::Zero(s.inputs()), dz, &Xs);
+  Eigen::VectorXd dz, Xs, E, Y, E0, Y_solved;
+  s.derivative(0.1, z, Eigen::VectorXd::Zero(s.inputs()), dz, &Xs, &Y_solved);
   ad::evaluate_double(model, rep, s.model_input_zero_acceleration(0.1, z, {}), E0, Y);
+  const Eigen::VectorXd Y0 = Y;
   ad::evaluate_double(model, rep, Xs, E, Y);
+  // the outputs (accelerometers, hinge moments) are affine in the accelerations too: the
+  // simulator's Y from the same AD pass equals a full evaluation at the solved accelerations
+  INFO("max |Y(a*) - Y(0)| " << (Y - Y0).cwiseAbs().maxCoeff());
+  CHECK((Y - Y0).cwiseAbs().maxCoeff() > 1.0);
+  CHECK((Y_solved - Y).cwiseAbs().maxCoeff() <= 1e-10 * (1.0 + Y.cwiseAbs().maxCoeff()));
   double scale = 0.0, residual = 0.0;
   for (int r : s.equations()) scale = std::max(scale, std::abs(E0(r))), residual = std::max(residual, std::abs(E(r)));
   INFO("max |E(a=0)| " << scale << ", max |E(a*)| " << residual);
