@@ -34,10 +34,26 @@ namespace {
 // user block (its AD Jacobians are then exact by construction, and tested like any other).
 struct LinearDynamics {
   Eigen::MatrixXd A, B, C, D;
+  // Scalar loops rather than Eigen products: with AutoDiffScalar<VectorXd>, a product whose
+  // derivatives are empty added to one whose derivatives are not can lose them (Eigen 3.4's
+  // product kernels skip make_coherent); scalar operations are coherent.
+  template <class T>
+  static void affine(const Eigen::MatrixXd& M, const VectorX<T>& a, const Eigen::MatrixXd& N, const VectorX<T>& b,
+                     VectorX<T>& out) {
+    out.resize(M.rows());
+    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+      T s(0.0);
+      for (Eigen::Index j = 0; j < M.cols(); ++j)
+        if (M(i, j) != 0.0) s += M(i, j) * a(j);
+      for (Eigen::Index j = 0; j < N.cols(); ++j)
+        if (N(i, j) != 0.0) s += N(i, j) * b(j);
+      out(i) = s;
+    }
+  }
   template <class T>
   void operator()(const VectorX<T>& x, const VectorX<T>& u, VectorX<T>& x_dot, VectorX<T>& y) const {
-    x_dot = A.cast<T>() * x + B.cast<T>() * u;
-    y = C.cast<T>() * x + D.cast<T>() * u;
+    affine(A, x, B, u, x_dot);
+    affine(C, x, D, u, y);
   }
 };
 

@@ -45,6 +45,10 @@ class Block {
 #undef ROTORAD_DECLARE_BLOCK_EVALUATE
 };
 
+// User blocks evaluated in AutoDiffScalar receive x and u with full-size derivative vectors
+// (zeros for constants). Prefer scalar expressions to Eigen matrix products of AutoDiffScalar
+// values, which can lose derivatives when empty and full ones mix (sim/blocks.cpp).
+//
 // Wraps a class with
 //   template <class T> void operator()(const VectorX<T>& x, const VectorX<T>& u,
 //                                      VectorX<T>& x_dot, VectorX<T>& y) const;

@@ -1,11 +1,12 @@
 #include "sim/closed_loop.h"
 
 #include <fmt/core.h>
-#include <unsupported/Eigen/NonLinearOptimization>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace rotorad::sim {
 
@@ -265,7 +266,13 @@ struct InitialConditionFunctor {
   template <class T>
   void residual(const VectorX<T>& v, VectorX<T>& F) const {
     const VectorX<T> x = v.head(n_states), u_P = v.tail(n_commands);
-    const VectorX<T> u_S = u_S0.cast<T>();
+    // constants with full-size zero derivatives: Eigen's matrix products of AutoDiffScalar
+    // with dynamic derivatives can drop the derivatives when empty and full ones are mixed
+    VectorX<T> u_S(u_S0.size());
+    for (int i = 0; i < u_S.size(); ++i) {
+      if constexpr (std::is_same_v<T, double>) u_S(i) = u_S0(i);
+      else u_S(i) = T(u_S0(i), Eigen::VectorXd::Zero(v.size()));
+    }
     VectorX<T> x_dot, u_G;
     w->evaluate<T>(x, u_P, u_S, x_dot, u_G);
     if (u_G.size() != u_G0_driven.size()) throw std::runtime_error("the actuator returned the wrong number of outputs");
@@ -309,18 +316,37 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
   BlockInitialConditions ic;
   Eigen::VectorXd F;
   f(v, F);
-  const double scale = 1.0 + (f.u_G0_driven.size() ? f.u_G0_driven.cwiseAbs().maxCoeff() : 0.0);
+  // residuals are compared with the size of the values they are made of (round-off of K x terms)
+  auto scale_of = [&](const Eigen::VectorXd& vv) {
+    double s = 1.0;
+    if (f.u_G0_driven.size()) s = std::max(s, 1.0 + f.u_G0_driven.cwiseAbs().maxCoeff());
+    if (vv.size()) s = std::max(s, 1.0 + vv.cwiseAbs().maxCoeff());
+    if (u_S0.size()) s = std::max(s, 1.0 + u_S0.cwiseAbs().maxCoeff());
+    return s;
+  };
   auto norm = [](const Eigen::VectorXd& r) { return r.size() ? (r.allFinite() ? r.cwiseAbs().maxCoeff() : INFINITY) : 0.0; };
-  if (norm(F) > tolerance * scale) {
-    Eigen::HybridNonLinearSolver<InitialConditionFunctor> solver(f);
-    solver.parameters.xtol = 1e-15;
-    solver.parameters.maxfev = 200;
-    solver.hybrj1(v, 1e-15);
-    ic.iterations = static_cast<int>(solver.iter);
-    f(v, F);
+  // Newton's method with the exact Jacobian and step halving (one full step for linear blocks)
+  Eigen::MatrixXd J;
+  for (int it = 0; it < 50 && norm(F) > tolerance * scale_of(v); ++it) {
+    f.df(v, J);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
+    if (!lu.isInvertible())
+      throw std::runtime_error("the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "
+                               "of the block equations is singular (e.g. an integrator whose input cannot be zero)");
+    const Eigen::VectorXd dv = lu.solve(-F);
+    const double f0 = norm(F);
+    double lambda = 1.0;
+    Eigen::VectorXd v1, F1;
+    for (int k = 0; k < 30; ++k, lambda *= 0.5) {
+      v1 = v + lambda * dv;
+      f(v1, F1);
+      if (norm(F1) < f0) break;
+    }
+    v = v1, F = F1;
+    ic.iterations = it + 1;
   }
   ic.residual_norm = norm(F);
-  if (!(ic.residual_norm <= tolerance * scale))
+  if (!(ic.residual_norm <= tolerance * scale_of(v)))
     throw std::runtime_error(fmt::format("the initial conditions of the blocks (seed figure 23) did not converge: "
                                          "max |residual| {:.3g} after {} iterations",
                                          ic.residual_norm, ic.iterations));

@@ -192,6 +192,20 @@ TEST_CASE("initial conditions of the blocks (figure 23) in closed form", "[sim][
   CHECK(ic.x_blocks(w.offset(sim::BlockRole::kSensor)) == Approx(u_S0).epsilon(1e-12));
   CHECK(ic.u_P(0) == Approx(y_P).epsilon(1e-12));
   CHECK(ic.iterations > 0);
+  // a sensor at a large trim value with a large feedback gain (a governor on psi' = 27 rad/s):
+  // x_S = u_S0 and the command absorbs the feedback offset
+  {
+    sim::BlockDiagram g;
+    g.S = {sim::linear_block("rpm", m({{-20.0}}), m({{20.0}}), m({{1.0}}), m({{0.0}})), {"q"}, {}};
+    g.C = {sim::linear_block("gov", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), m({{-2e4}})),
+           {},
+           {"pitch_1s"}};
+    const sim::BlockWiring wg(g, plant);
+    const auto icg = sim::block_initial_conditions(wg, Eigen::Vector2d(0.3, 0.1), Eigen::VectorXd::Constant(1, 27.0));
+    CHECK(icg.x_blocks(0) == Approx(27.0).epsilon(1e-14));
+    CHECK(icg.u_P(1) == Approx(0.1 + 2e4 * 27.0).epsilon(1e-14));
+    CHECK(icg.u_P(0) == Approx(0.3).epsilon(1e-14));
+  }
   // a nonlinear actuator (user block): y = 2 x + x^3 at rest x = u, solved by Newton
   sim::BlockDiagram dn;
   dn.A = {std::make_shared<sim::BlockAdapter<Cubic>>(Cubic{}, "cubic", 1, 1, 1, false), {}, {"pitch_1s"}};

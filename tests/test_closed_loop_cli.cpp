@@ -205,4 +205,18 @@ TEST_CASE("rotor-speed DOF: a torque step decelerates the rotor with its polar i
     }
   }
   CHECK(rb.back().at("psi_dot") < ra.back().at("psi_dot") - 0.01);
+
+  // a proportional governor (S on psi', C driving the torque) holds the speed much closer
+  const std::string gov = test::write_temp_file("rpm_governor.csv", ""), free = test::write_temp_file("rpm_free.csv", "");
+  const std::string run = "simulate uh60a --speed 100 --rotor-speed-dof --tf 4 --points 5 --input torque:step:-2000@0.5 ";
+  const std::string blocks = "--set 'blocks=[{role=\"S\", inputs=[\"psi_dot\"], A=[[-20.0]], B=[[20.0]], C=[[1.0]]}, "
+                             "{role=\"C\", outputs=[\"torque\"], D=[[-20000.0]]}]' ";
+  r = test::run_cli(run + blocks + "--out " + gov);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(test::run_cli(run + "--out " + free).exit_code == 0);
+  const double droop_gov = 27.0 - read_csv(gov).back().at("psi_dot"), droop_free = 27.0 - read_csv(free).back().at("psi_dot");
+  INFO("droop with governor " << droop_gov << ", without " << droop_free);
+  CHECK(droop_gov > 0.0);
+  CHECK(droop_gov < droop_free / 3.0);
 }
