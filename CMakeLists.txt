@@ -27,15 +27,15 @@ find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-# SUNDIALS CVODE (sim/cvode_integrator.cpp): Debian's CMake config, else the plain libraries.
-find_package(SUNDIALS 6 CONFIG QUIET COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+# SUNDIALS CVODE and IDA (sim/cvode_integrator.cpp, sim/ida_integrator.cpp): Debian's CMake config, else the plain libraries.
+find_package(SUNDIALS 6 CONFIG QUIET COMPONENTS cvode ida nvecserial sunmatrixdense sunlinsoldense)
 if(SUNDIALS_FOUND)
-  set(ROTORAD_SUNDIALS_LIBRARIES SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  set(ROTORAD_SUNDIALS_LIBRARIES SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
       SUNDIALS::sunlinsoldense)
 else()
   find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
   set(ROTORAD_SUNDIALS_LIBRARIES)
-  foreach(lib sundials_cvode sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
+  foreach(lib sundials_cvode sundials_ida sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
     find_library(${lib}_LIBRARY ${lib} REQUIRED)
     list(APPEND ROTORAD_SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
   endforeach()
@@ -116,6 +116,8 @@ add_library(rotorad_sim STATIC
   sim/input_signals.cpp
   sim/integrator.cpp
   sim/cvode_integrator.cpp
+  sim/ida_integrator.cpp
+  sim/implicit_form.cpp
 )
 target_link_libraries(rotorad_sim PUBLIC rotorad_linear PRIVATE ${ROTORAD_SUNDIALS_LIBRARIES})
 if(NOT SUNDIALS_FOUND)

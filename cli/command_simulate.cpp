@@ -11,6 +11,8 @@
 #include "linear/trim_linearization.h"
 #include "sim/closed_loop.h"
 #include "sim/cvode_integrator.h"
+#include "sim/ida_integrator.h"
+#include "sim/implicit_form.h"
 #include "sim/input_signals.h"
 #include "sim/integrator.h"
 
@@ -69,9 +71,7 @@ int run(const SimulateOptions& o) {
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const Layout& L = model.layout();
-  if (o.integrator == "ida")
-    throw CaseError("command line", "--integrator", "ida (SUNDIALS IDA) is not available yet; use cvode, dopri54 or dverk");
-  const bool cvode = o.integrator == "cvode";
+  const bool cvode = o.integrator == "cvode", ida = o.integrator == "ida";
   const sim::RkMethod method = o.integrator == "dverk" || o.integrator == "verner65" ? sim::RkMethod::kVerner65
                                                                                       : sim::RkMethod::kDormandPrince54;
   IntegrationSettings settings = c.integration;
@@ -155,15 +155,22 @@ int run(const SimulateOptions& o) {
   // the nonlinear model, with a progress line on stderr
   const auto t_start = std::chrono::steady_clock::now();
   double next_report = 0.1;
-  const sim::PiecewiseOdeRhs f = [&](double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
-    derivative(t, t_input, z, dz, nullptr, nullptr);
-    if (!dz.allFinite()) throw std::runtime_error(fmt::format("the model state is not finite at t = {} s", t));
+  const auto progress = [&](double t) {
     if (t >= next_report * settings.final_time) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (wall > 0.5) fmt::print(stderr, "simulate: t = {:.2f} of {:.2f} s ({:.0f} %)\n", t, settings.final_time, 100.0 * next_report);
       while (next_report * settings.final_time <= t) next_report += 0.1;
     }
   };
+  const sim::PiecewiseOdeRhs f = [&](double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
+    derivative(t, t_input, z, dz, nullptr, nullptr);
+    if (!dz.allFinite()) throw std::runtime_error(fmt::format("the model state is not finite at t = {} s", t));
+    progress(t);
+  };
+  if (ida && closed)
+    throw CaseError("command line", "--integrator", "ida integrates the open loop only (the implicit form of G); "
+                                                    "use dopri54, dverk or cvode with [[blocks]], or --open-loop");
+  const std::optional<sim::ImplicitForm> implicit = ida ? std::optional<sim::ImplicitForm>(s) : std::nullopt;
   sim::RkOptions rk;
   rk.method = method;
   rk.rtol = rk.atol = settings.tolerance;
@@ -171,6 +178,18 @@ int run(const SimulateOptions& o) {
   // restarted at every input break (step edges), so that no step straddles a jump
   const sim::OdeIntegrator integrator = [&](const sim::OdeRhs& fk, double a, const Eigen::VectorXd& za,
                                             const std::vector<double>& outs) {
+    if (ida) {
+      // the implicit form E(z', z, u) = 0 directly, inputs from the left at the segment's end
+      const double t_input_max = std::nextafter(outs.back(), -INFINITY);
+      const auto du = [&](double t) { return u(std::min(t, t_input_max)); };
+      const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) {
+        implicit->residual(t, y, yp, du(t), r);
+        progress(t);
+      };
+      const sim::DaeJacobian J = [&](double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
+                                     Eigen::MatrixXd& Jm) { implicit->jacobian(t, cj, y, yp, du(t), Jm); };
+      return sim::ida_bdf(F, a, za, implicit->consistent_rates(a, za, u(a)), outs, rk, &J);
+    }
     return cvode ? sim::cvode_bdf(fk, a, za, outs, rk) : sim::integrate(fk, a, za, outs, rk);
   };
   const std::vector<double> breaks = sim::input_breaks(signals);
@@ -263,7 +282,7 @@ int run(const SimulateOptions& o) {
   meta["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm}, {"attitude", trimmed.report["attitude"]}};
   meta["inputs"] = nlohmann::json::array();
   for (const auto& sg : signals) meta["inputs"].push_back({{"spec", sg.description}, {"pilot", sg.pilot}});
-  meta["integrator"] = cvode ? "cvode-bdf" : sim::to_string(method);
+  meta["integrator"] = cvode ? "cvode-bdf" : ida ? "ida-bdf" : sim::to_string(method);
   meta["final_time"] = settings.final_time;
   meta["tolerance"] = settings.tolerance;
   meta["output_points"] = settings.output_points;
@@ -329,7 +348,8 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--tf", o->final_time, "final time, s (default: the case's integration.final_time)");
   cmd->add_option("--tolint", o->tolerance, "integrator tolerance TOLINT (default: the case's integration.tolerance)");
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)");
-  cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS BDF, stiff), ida")
+  cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS CVODE BDF, "
+                  "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0 with the exact AD iteration matrix; open loop)")
       ->check(CLI::IsMember({"dopri54", "dverk", "verner65", "cvode", "ida"}));
   cmd->add_flag("--linear", o->linear,
                 "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");

@@ -534,7 +534,11 @@ linear::StateSpace closed_loop_model(const linear::StateSpace& G, const BlockWir
 
   cl.states = G.states;
   for (const auto& s : w.state_names()) cl.states.push_back({s, "block", "block"});
-  for (const auto& s : w.command_names()) cl.inputs.push_back({s, "command", "command"});
+  // a command named like a G control has its unit (identity P and A); others are the user's
+  for (const auto& s : w.command_names()) {
+    const int g = linear::index_of(G.inputs, s);
+    cl.inputs.push_back(g >= 0 ? linear::Signal{s, G.inputs[g].unit, "command"} : linear::Signal{s, "command", "command"});
+  }
   cl.outputs = G.outputs;
   for (int k = 0; k < nd; ++k) cl.outputs.push_back(G.inputs[a_to_g[k]]);
   return cl;

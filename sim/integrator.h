@@ -145,6 +145,8 @@ class Simulator {
   std::vector<int> state_indices() const;
   const std::vector<int>& input_indices() const { return sel_.u; }
   const std::vector<int>& equations() const { return sel_.equations; }
+  const linear::StateSelection& state_selection() const { return sel_; }
+  const Model& model() const { return *model_; }
   // X indices of the solved accelerations (rate states' accelerations, then augmented rates).
   std::vector<int> acceleration_indices() const;
 

@@ -160,6 +160,7 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(l["states"].back()["name"] == "S_x1");
   CHECK(l["outputs"].back()["name"] == "theta_0TR");
   CHECK(l["closed_loop"]["commands"].size() == 4);
+  CHECK(test::run_cli("simulate " + file + " --integrator ida --tf 0.1").exit_code == 2);     // open loop only
   CHECK(test::run_cli("linearize uh60a --closed-loop").exit_code == 2);                          // no blocks
   CHECK(test::run_cli("linearize " + file + " --closed-loop --reduce body8").exit_code == 2);  // full model only
 }

@@ -124,16 +124,20 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   CHECK(read_csv(out).size() == 11);
   CHECK(test::run_cli("simulate uh60a --set environment.air_density=0.0 --tf 0.1").exit_code == 1);
   CHECK(test::run_cli("simulate uh60a --input collective:wobble:1@0 --tf 0.1").exit_code == 2);
-  CHECK(test::run_cli("simulate uh60a --integrator ida --tf 0.1").exit_code == 2);
-  // the stiff integrator holds the trim too, and agrees with Dormand-Prince on a step response
+  // the stiff integrators (CVODE, and IDA on the implicit form) agree with Dormand-Prince on a step response
   const std::string a = test::write_temp_file("dopri.csv", ""), b = test::write_temp_file("cvode.csv", "");
   const std::string step = "simulate uh60a --speed 100 --tf 1 --points 11 --tolint 1e-6 --input collective:step:0.5in@0.2 --out ";
   REQUIRE(test::run_cli(step + a).exit_code == 0);
   REQUIRE(test::run_cli(step + b + " --integrator cvode").exit_code == 0);
-  const auto ra = read_csv(a), rb = read_csv(b);
+  const std::string c_ida = test::write_temp_file("ida.csv", "");
+  REQUIRE(test::run_cli(step + c_ida + " --integrator ida").exit_code == 0);  // the implicit form, IDA
+  const auto ra = read_csv(a), rb = read_csv(b), rc = read_csv(c_ida);
   REQUIRE(ra.size() == rb.size());
-  for (const char* y : {"q", "w_cg", "a_z"})
+  REQUIRE(ra.size() == rc.size());
+  for (const char* y : {"q", "w_cg", "a_z"}) {
     CHECK(rb.back().at(y) == Approx(ra.back().at(y)).epsilon(1e-3).margin(1e-4));
+    CHECK(rc.back().at(y) == Approx(ra.back().at(y)).epsilon(1e-3).margin(1e-4));
+  }
   CHECK(test::run_cli("simulate uh60a --tf 0.1 --out /tmp/x.txt").exit_code == 2);
   CHECK(test::run_cli("simulate uh60a --tf -1").exit_code == 2);
 }
