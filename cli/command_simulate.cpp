@@ -229,8 +229,14 @@ int run(const SimulateOptions& o) {
     const sim::PiecewiseOdeRhs fl = [&](double, double t_input, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
       dx = ss.A * x + ss.B * du_lin(t_input);
     };
+    // the linear model is cheap: integrate it tightly, so that its curve is the model's, not TOLINT's
+    sim::RkOptions rk_linear = rk;
+    rk_linear.method = sim::RkMethod::kDormandPrince54;
+    rk_linear.rtol = rk_linear.atol = std::min(settings.tolerance, 1e-9);
     const sim::OdeIntegrator rk_integrator = [&](const sim::OdeRhs& fk, double a, const Eigen::VectorXd& za,
-                                                 const std::vector<double>& outs) { return sim::integrate(fk, a, za, outs, rk); };
+                                                 const std::vector<double>& outs) {
+      return sim::integrate(fk, a, za, outs, rk_linear);
+    };
     const sim::OdeSolution ls =
         sim::integrate_piecewise(rk_integrator, fl, 0.0, Eigen::VectorXd::Zero(ss.A.rows()), grid, breaks);
     // trim values of the outputs: their average over the first output interval's revolution

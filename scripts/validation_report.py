@@ -31,6 +31,7 @@ import figure34_step_responses as f34  # noqa: E402
 import figure42_body_model as f42  # noqa: E402
 import figure_floquet_vs_averaged as ffl  # noqa: E402
 import figure_ad_vs_fd as ffd  # noqa: E402
+import figure_closed_loop as fcl  # noqa: E402
 
 COMMAND = "/usr/bin/python3 scripts/validation_report.py"
 # Measured with this generator on the 2-core development VM (x86_64, Release build): the full
@@ -50,6 +51,7 @@ def items(args, fig_dir):
         ("figures 42-45", lambda: (f42.compute(b, jobs=j), f42)),
         ("Floquet against averaged", lambda: (ffl.compute(b, jobs=j), ffl)),
         ("AD against FD", lambda: (ffd.compute(b, jobs=j), ffd)),
+        ("closed loop", lambda: (fcl.compute(b, jobs=j), fcl)),
     ]
     smoke = [
         ("figure 32", lambda: (f32.compute(args.flat_wake_profile, fig_dir, jobs=j), f32)),
