@@ -5,7 +5,8 @@
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
 #                               differences) and sweep throughput with 1 and 2 worker processes
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
-#   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation and its cost split
+#   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation (flap-lag and flap-lag-torsion,
+#                               each integrator) and its cost split
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
@@ -49,6 +50,8 @@ build/bench_linearization --repeats=9 > "$TMP/linear.json"
 /usr/bin/python3 benchmarks/make_linear_results.py "$TMP/linear.json" benchmarks/LINEAR_RESULTS.md
 echo "wrote benchmarks/LINEAR_RESULTS.md"
 
-build/bench_simulation 2 1e-3 5 > "$TMP/sim.json"
+# the flap-lag and flap-lag-torsion models, dopri54 / verner65 / cvode-bdf / ida-bdf, TOLINT 1e-2, 1e-3 (the
+# case's) and 1e-5, 11 repetitions each (about 10 s)
+build/bench_simulation 2 1e-2,1e-3,1e-5 11 > "$TMP/sim.json"
 /usr/bin/python3 benchmarks/make_sim_results.py "$TMP/sim.json" benchmarks/SIM_RESULTS.md
 echo "wrote benchmarks/SIM_RESULTS.md"

@@ -414,30 +414,48 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
   timings_.assembly += seconds_since(t0);
   t0 = Clock::now();
   Buffers& b = buffers_;
-  // The mass matrix dE/da: E is affine in the accelerations (d'Alembert inertia and apparent
-  // mass; tests/test_simulation.cpp checks it to 1e-11), so a column is also exactly
-  // E(a = e_j) - E(a = 0). AD in chunks of 8 gives E and the first 8k columns; up to three
-  // leftover columns come from one double evaluation each, which is cheaper than another AD pass.
+  // The mass matrix dE/da by AD passes of ad::kChunk columns. E is affine in the accelerations
+  // (d'Alembert inertia and apparent mass; tests/test_simulation.cpp checks it to 1e-11), so its
+  // derivatives with respect to them are the same wherever the accelerations are, and E at
+  // a = e_k is E(0) plus column k. The first pass (at a = 0) gives E(0), Y(0) and kChunk columns;
+  // every further pass is evaluated at a = e_k of the column after its own and gives that column
+  // too, from its value minus E(0): q passes cover 9q - 1 columns (17 in two passes). Up to two
+  // columns beyond that come from one double evaluation each (about 0.4 of an AD pass) instead
+  // of another pass.
+  constexpr int kMaxLeftoverEvaluations = 2;
+  const Layout& L = model_->layout();
   const int n_cols = static_cast<int>(columns_.size());
-  const int leftover = n_cols % ad::kChunk <= 3 && n_cols > ad::kChunk ? n_cols % ad::kChunk : 0;
-  if (leftover == 0) {
-    ad::jacobian(*model_, representation(), X, columns_, b.dE, b.dY, &b.E, &b.Y);
-  } else {
-    b.ad_columns.assign(columns_.begin(), columns_.end() - leftover);
-    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY_ad, &b.E, &b.Y);
-    b.dE.resize(b.dE_ad.rows(), n_cols);
-    b.dE.leftCols(n_cols - leftover) = b.dE_ad;
-    b.dY.resize(b.dY_ad.rows(), n_cols);
-    b.dY.leftCols(n_cols - leftover) = b.dY_ad;
-    b.E_unit.resize(b.E.size());
-    b.Y_unit.resize(model_->layout().size_y());
-    for (int k = n_cols - leftover; k < n_cols; ++k) {
-      X(columns_[k]) = 1.0;
-      evaluate<double>(*model_, representation(), X, b.E_unit, b.Y_unit);
-      X(columns_[k]) = 0.0;
-      b.dE.col(k) = b.E_unit - b.E;
-      b.dY.col(k) = b.Y_unit - b.Y;
+  int passes = std::max(1, (n_cols + ad::kChunk + 1) / (ad::kChunk + 1));  // ceil((n + 1) / 9)
+  if (passes > 1 && n_cols - ((ad::kChunk + 1) * (passes - 1) - 1) <= kMaxLeftoverEvaluations) --passes;
+  b.dE.resize(L.size_e(), n_cols);
+  b.dY.resize(L.size_y(), n_cols);
+  int next = 0;
+  for (int p = 0; p < passes; ++p) {
+    const int width = std::min(ad::kChunk, n_cols - next);
+    const int shifted = p > 0 && next + width < n_cols ? next + width : -1;  // column from the value
+    b.ad_columns.assign(columns_.begin() + next, columns_.begin() + next + width);
+    if (shifted >= 0) X(columns_[shifted]) = 1.0;
+    Eigen::VectorXd* E = p == 0 ? &b.E : shifted >= 0 ? &b.E_unit : nullptr;
+    Eigen::VectorXd* Y = p == 0 ? &b.Y : shifted >= 0 ? &b.Y_unit : nullptr;
+    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY_ad, E, Y);
+    b.dE.middleCols(next, width) = b.dE_ad;
+    b.dY.middleCols(next, width) = b.dY_ad;
+    next += width;
+    if (shifted >= 0) {
+      X(columns_[shifted]) = 0.0;
+      b.dE.col(shifted) = b.E_unit - b.E;
+      b.dY.col(shifted) = b.Y_unit - b.Y;
+      ++next;
     }
+  }
+  b.E_unit.resize(L.size_e());
+  b.Y_unit.resize(L.size_y());
+  for (; next < n_cols; ++next) {
+    X(columns_[next]) = 1.0;
+    evaluate<double>(*model_, representation(), X, b.E_unit, b.Y_unit);
+    X(columns_[next]) = 0.0;
+    b.dE.col(next) = b.E_unit - b.E;
+    b.dY.col(next) = b.Y_unit - b.Y;
   }
   timings_.ad_jacobian += seconds_since(t0);
   t0 = Clock::now();

@@ -111,7 +111,7 @@ std::vector<double> output_grid(double t0, double tf, int n);
 
 // Accumulated wall time of the parts of z' (seconds) and their counts.
 struct SimulatorTimings {
-  double ad_jacobian = 0.0;   // ad::jacobian: E at zero acceleration and Mbar (one AD pass per 8 columns)
+  double ad_jacobian = 0.0;   // ad::jacobian: E at zero acceleration and Mbar (AD passes of 8, 9q - 1 columns in q)
   double linear_solve = 0.0;  // LU of Mbar and the solve
   double assembly = 0.0;      // building X from (t, z, u), inputs u(t)
   long evaluations = 0;       // calls of derivative()
