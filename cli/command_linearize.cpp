@@ -68,9 +68,14 @@ int run(const LinearizeOptions& o) {
   const linear::Derivatives d = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
   const double step = c.linearization.perturbation;
   const auto t0 = std::chrono::steady_clock::now();
-  linear::StateSpace ss = o.azimuth_deg
-                              ? linear::linearize_trim(*lin, hb, trimmed.result.V, *o.azimuth_deg * kPi / 180.0, d, step)
-                              : linear::averaged_model(*lin, hb, trimmed.result.V, c.linearization.azimuth_points, d, step);
+  linear::StateSpace ss = [&] {
+    try {
+      return o.azimuth_deg ? linear::linearize_trim(*lin, hb, trimmed.result.V, *o.azimuth_deg * kPi / 180.0, d, step)
+                           : linear::averaged_model(*lin, hb, trimmed.result.V, c.linearization.azimuth_points, d, step);
+    } catch (const linear::SingularMassMatrix& e) {
+      throw CaseError(c.source, "linearization", e.what());
+    }
+  }();
   // the closed loop of the case's [[blocks]] (seed figure 22) around G's model, the blocks
   // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
   nlohmann::json closed_loop_json;

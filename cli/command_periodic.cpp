@@ -158,8 +158,13 @@ int run(const PeriodicOptions& o) {
   const double period = linear::fundamental_period(frame, model.layout().nb);
   const periodic::HarmonicMethod method =
       o.harmonic_method == "quadrature" ? periodic::HarmonicMethod::kQuadrature : periodic::HarmonicMethod::kGalerkin;
-  const periodic::HarmonicModel h =
-      periodic::harmonic_model(*lin, hb, run.result.V, o.harmonics, points, d, step, method);
+  const periodic::HarmonicModel h = [&] {
+    try {
+      return periodic::harmonic_model(*lin, hb, run.result.V, o.harmonics, points, d, step, method);
+    } catch (const linear::SingularMassMatrix& e) {
+      throw CaseError(c.source, "linearization", e.what());
+    }
+  }();
   // the reconstruction checked at an azimuth between the quadrature nodes
   const double psi_check = 0.3 * period;
   const double reconstruction_error =

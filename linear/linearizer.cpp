@@ -162,10 +162,13 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
     Macc.row(r) = row.segment(nz + nu, nv + nx);
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(Macc);
-  if (lu.rank() < nv + nx)
-    throw std::runtime_error("linearize: the mass matrix of the selected equations is singular (rank " +
-                             std::to_string(lu.rank()) + " of " + std::to_string(nv + nx) +
-                             "); a selected DOF has no inertia (e.g. torsion with zero torsional inertia)");
+  if (lu.rank() < nv + nx) {
+    const auto names = layout_names(L, rep.rotor_nonrotating, true, rep.outputs_nonrotating);
+    std::vector<std::string> acc;
+    for (const auto* block : {&sel_.a, &sel_.xd})
+      for (int i : *block) acc.push_back(names.x[i]);
+    check_mass_matrix(Macc, acc, "linearization");
+  }
   const Eigen::MatrixXd lower_z = -lu.solve(Ez), lower_u = -lu.solve(Eu);
   StateSpace ss;
   ss.frame = to_string(frame_);

@@ -1,6 +1,8 @@
 #include "linear/state_selection.h"
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rotorad::linear {
@@ -89,6 +91,19 @@ StateSelection state_selection(const Layout& L, const Selection& s, const std::s
     out.q_in_v.push_back(static_cast<int>(std::find(out.v.begin(), out.v.end(), rate_index) - out.v.begin()));
   }
   return out;
+}
+
+void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& names, const std::string& operation) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  if (lu.rank() == M.cols()) return;
+  const Eigen::MatrixXd K = lu.kernel();
+  Eigen::Index worst = 0;
+  K.col(0).cwiseAbs().maxCoeff(&worst);
+  const std::string name = worst < static_cast<Eigen::Index>(names.size()) ? names[worst] : "?";
+  throw SingularMassMatrix(operation + ": the mass matrix of the selected equations is singular (rank " +
+                           std::to_string(lu.rank()) + " of " + std::to_string(M.cols()) + "): " + name +
+                           " has no inertia (e.g. torsion selected with zero torsional inertia, rotor.blade.inertia[0]); "
+                           "give the DOF an inertia or leave it out of the selection");
 }
 
 }  // namespace rotorad::linear

@@ -7,6 +7,8 @@
 #include "core/layout.h"
 #include "core/selection.h"
 
+#include <Eigen/Core>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,18 @@ struct StateSelectionRules {
   // otherwise psi in fixed_dofs is refused.
   bool psi_with_its_rate = false;
 };
+
+// A selected DOF without inertia: the mass matrix of the selected equations is singular (e.g.
+// torsion selected for a blade with zero torsional inertia). An input error, not a failure.
+class SingularMassMatrix : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Throws SingularMassMatrix when M (equations x accelerations) is singular, naming the
+// acceleration (names: of the columns) the kernel points at most. `operation` prefixes the message.
+void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& acceleration_names,
+                       const std::string& operation);
 
 // Throws std::invalid_argument, prefixed with `operation` ("linearization: ..."), for a
 // selection that is not a state-space model: unknown indices, a displacement without its rate,

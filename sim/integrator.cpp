@@ -368,6 +368,14 @@ Simulator::Simulator(const Model& model, const Selection& s, const Eigen::Vector
   const auto names = layout_names(L, false, true, false);
   for (int i : state_indices()) state_names_.push_back(names.x[i]);
   for (int i : sel_.u) input_names_.push_back(names.x[i]);
+  // a selected DOF without inertia makes every z' singular: say so now, by name
+  Eigen::MatrixXd dE, dY;
+  ad::jacobian(model, representation(), model_input_zero_acceleration(0.0, initial_state(), {}), columns_, dE, dY);
+  Eigen::MatrixXd M(sel_.equations.size(), columns_.size());
+  for (size_t r = 0; r < sel_.equations.size(); ++r) M.row(r) = dE.row(sel_.equations[r]);
+  std::vector<std::string> acc;
+  for (int i : columns_) acc.push_back(names.x[i]);
+  linear::check_mass_matrix(M, acc, "simulation");
 }
 
 std::vector<int> Simulator::state_indices() const { return sel_.states(); }

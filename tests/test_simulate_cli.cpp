@@ -139,5 +139,13 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
     CHECK(rc.back().at(y) == Approx(ra.back().at(y)).epsilon(1e-3).margin(1e-4));
   }
   CHECK(test::run_cli("simulate uh60a --tf 0.1 --out /tmp/x.txt").exit_code == 2);
+  // a selected DOF without inertia (the built-in UH-60A has no torsional inertia) is an input
+  // error naming the DOF, for the simulation and for the linear model
+  auto r_torsion = test::run_cli("simulate uh60a --tf 0.1 --set 'integration.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
+  CHECK(r_torsion.exit_code == 2);
+  CHECK_THAT(r_torsion.output, Catch::Contains("builtin:uh60a: integration") && Catch::Contains("torsion_1_ddot has no inertia"));
+  r_torsion = test::run_cli("linearize uh60a --set 'linearization.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
+  CHECK(r_torsion.exit_code == 2);
+  CHECK_THAT(r_torsion.output, Catch::Contains("linearization") && Catch::Contains("has no inertia"));
   CHECK(test::run_cli("simulate uh60a --tf -1").exit_code == 2);
 }
