@@ -14,6 +14,7 @@ scripts/validation_report.py). Needs python3-matplotlib (/usr/bin/python3).
 import math
 import sys
 
+import figure_common
 from figure_common import plt, run_json, pmap, savefig, table, image, RunError
 
 RPMS = list(range(100, 1001, 20))
@@ -224,11 +225,7 @@ is automatic and may swap labels at single points.
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    figure_common.standalone(compute, plot, markdown)
 
 
 if __name__ == "__main__":

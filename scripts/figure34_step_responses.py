@@ -14,6 +14,7 @@ import os
 import sys
 import tempfile
 
+import figure_common
 from figure_common import plt, run, pmap, savefig, table, image
 
 CONTROLS = ["collective", "longitudinal", "lateral", "pedal"]
@@ -167,11 +168,7 @@ differ from the flight data.
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    figure_common.standalone(compute, plot, markdown)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ python3-matplotlib (run with /usr/bin/python3).
 import math
 import sys
 
+import figure_common
 from figure_common import plt, run_json, pmap, savefig, table, image, root_text as ctext
 
 PAIRS = [("longitudinal", "q"), ("lateral", "p"), ("collective", "w"), ("pedal", "r")]
@@ -196,11 +197,7 @@ What does not agree, and likely reasons:
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    figure_common.standalone(compute, plot, markdown)
 
 
 if __name__ == "__main__":

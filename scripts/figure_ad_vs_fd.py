@@ -16,6 +16,7 @@ import sys
 
 import numpy as np
 
+import figure_common
 from figure_common import plt, run_json, pmap, savefig, table, image
 
 SPEED = 100
@@ -158,11 +159,7 @@ the AD model has no step to choose.{jump_text}
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    data = figure_common.standalone(compute, plot, markdown)
     print(f"(this run: AD {data['ad_wall_seconds']} s, FD {[r['wall_seconds'] for r in data['rows']]} s)",
           file=sys.stderr)
 

@@ -18,6 +18,7 @@ import tempfile
 
 import numpy as np
 
+import figure_common
 from figure_common import plt, run, run_json, pmap, savefig, table, image, root_text
 
 SPEED = 100
@@ -309,11 +310,7 @@ What the runs show:
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    figure_common.standalone(compute, plot, markdown)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 
 import matplotlib
 
@@ -77,3 +78,14 @@ def root_text(z, digits=4):
     if abs(z.imag) < 1e-9:
         return f"{z.real:.{digits}f}"
     return f"{z.real:.{digits}f}+-{abs(z.imag):.{digits}f}j"
+
+
+def standalone(compute, plot, markdown):
+    """Runs one item on its own: python3 scripts/<module>.py [ROTORAD] [OUT_DIR] (the report runs
+    the same three functions); returns the computed data."""
+    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
+    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
+    data = compute(rotorad)
+    plot(data, out_dir)
+    print(markdown(data))
+    return data

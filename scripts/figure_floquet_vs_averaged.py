@@ -11,6 +11,7 @@ python3-matplotlib and numpy (run with /usr/bin/python3).
 """
 import sys
 
+import figure_common
 from figure_common import plt, run_json, pmap, savefig, table, image, root_text
 
 SPEEDS = tuple(range(0, 151, 25))
@@ -227,11 +228,7 @@ real) is from the label only.{name_text}
 
 
 def main():
-    rotorad = sys.argv[1] if len(sys.argv) > 1 else "build/rotorad"
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/figures"
-    data = compute(rotorad)
-    plot(data, out_dir)
-    print(markdown(data))
+    figure_common.standalone(compute, plot, markdown)
 
 
 if __name__ == "__main__":

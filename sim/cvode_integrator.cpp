@@ -1,11 +1,8 @@
 #include "sim/cvode_integrator.h"
+#include "sim/sundials_support.h"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,40 +18,19 @@
 namespace rotorad::sim {
 namespace {
 
-static_assert(sizeof(sunrealtype) == sizeof(double), "SUNDIALS must be built with double precision");
+using sundials::ContextDeleter;
+using sundials::format_time;
+using sundials::LinSolDeleter;
+using sundials::MatrixDeleter;
+using sundials::owned_name;
+using sundials::VectorDeleter;
 
-// RAII owners of the SUNDIALS objects (destroyed in reverse order of declaration: CVODE memory
-// first, then linear solver, matrix, vector and the context last).
-struct ContextDeleter {
-  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-};
-struct VectorDeleter {
-  void operator()(std::remove_pointer_t<N_Vector>* v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(std::remove_pointer_t<SUNMatrix>* A) const { SUNMatDestroy(A); }
-};
-struct LinSolDeleter {
-  void operator()(std::remove_pointer_t<SUNLinearSolver>* LS) const { SUNLinSolFree(LS); }
-};
 struct CvodeDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
 
-std::string owned_name(char* name) {  // CVODE's *ReturnFlagName functions return malloc'd strings
-  std::string s = name ? name : "?";
-  std::free(name);
-  return s;
-}
-
 std::string flag_name(int flag) { return owned_name(CVodeGetReturnFlagName(flag)); }
 std::string ls_flag_name(int flag) { return owned_name(CVodeGetLinReturnFlagName(flag)); }
-
-std::string format_time(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", t);
-  return buf;
-}
 
 struct UserData {
   const OdeRhs* f = nullptr;

@@ -1,11 +1,8 @@
 #include "sim/ida_integrator.h"
+#include "sim/sundials_support.h"
 
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,36 +15,18 @@
 namespace rotorad::sim {
 namespace {
 
-static_assert(sizeof(sunrealtype) == sizeof(double), "SUNDIALS must be built with double precision");
+using sundials::ContextDeleter;
+using sundials::format_time;
+using sundials::LinSolDeleter;
+using sundials::MatrixDeleter;
+using sundials::owned_name;
+using sundials::VectorDeleter;
 
-struct ContextDeleter {
-  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-};
-struct VectorDeleter {
-  void operator()(std::remove_pointer_t<N_Vector>* v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(std::remove_pointer_t<SUNMatrix>* A) const { SUNMatDestroy(A); }
-};
-struct LinSolDeleter {
-  void operator()(std::remove_pointer_t<SUNLinearSolver>* LS) const { SUNLinSolFree(LS); }
-};
 struct IdaDeleter {
   void operator()(void* mem) const { IDAFree(&mem); }
 };
 
-std::string flag_name(int flag) {
-  char* name = IDAGetReturnFlagName(flag);  // malloc'd
-  std::string s = name ? name : "?";
-  std::free(name);
-  return s;
-}
-
-std::string format_time(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", t);
-  return buf;
-}
+std::string flag_name(int flag) { return owned_name(IDAGetReturnFlagName(flag)); }
 
 struct UserData {
   const DaeResidual* F = nullptr;

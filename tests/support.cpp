@@ -92,3 +92,43 @@ std::string x_name(const Model& model, int index) {
 }
 
 }  // namespace rotorad::test
+
+#include "trim/trim_run.h"
+
+namespace rotorad::test {
+
+Trimmed trim_case(const Model& model, const TrimSettings& settings, const trim::FlightCondition& flight) {
+  Trimmed t;
+  t.hb = std::make_unique<trim::HarmonicBalance>(model, settings, flight);
+  const trim::TrimRun run = trim::run_trim(*t.hb, {});
+  if (!run.converged) throw std::runtime_error("test trim did not converge: " + run.result.message);
+  t.V = run.result.V;
+  return t;
+}
+
+Trimmed trim_at_knots(const Model& model, const Case& c, double knots) {
+  trim::FlightCondition f;
+  f.speed = knots * 1.6878098571;
+  return trim_case(model, c.trim, f);
+}
+
+std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("read_csv: cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    size_t k = 0;
+    for (std::string cell; std::getline(ls, cell, ','); ++k) row[header.at(k)] = std::stod(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace rotorad::test

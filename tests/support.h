@@ -39,3 +39,27 @@ Eigen::VectorXd random_state(const Model& model, unsigned seed, double scale = 0
 std::string x_name(const Model& model, int index);
 
 }  // namespace rotorad::test
+
+#include "io/case_file.h"
+#include "trim/harmonic_balance.h"
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace rotorad::test {
+
+// A trimmed harmonic balance (throws std::runtime_error with the solver's message when the trim
+// does not converge).
+struct Trimmed {
+  std::unique_ptr<trim::HarmonicBalance> hb;
+  Eigen::VectorXd V;
+};
+Trimmed trim_case(const Model& model, const TrimSettings& settings, const trim::FlightCondition& flight);
+// Level flight at `knots` with the case's trim settings.
+Trimmed trim_at_knots(const Model& model, const Case& c, double knots);
+
+// The rows of a CSV file with a header line, by column name.
+std::vector<std::map<std::string, double>> read_csv(const std::string& path);
+
+}  // namespace rotorad::test

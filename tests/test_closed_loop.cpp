@@ -67,22 +67,6 @@ Eigen::MatrixXd m(std::initializer_list<std::initializer_list<double>> rows) {
   return r;
 }
 
-struct Trimmed {
-  std::unique_ptr<trim::HarmonicBalance> hb;
-  Eigen::VectorXd V;
-};
-
-Trimmed trim_uh60a(const Model& model, const Case& c, double knots) {
-  trim::FlightCondition f;
-  f.speed = knots * 1.6878098571;
-  Trimmed t;
-  t.hb = std::make_unique<trim::HarmonicBalance>(model, c.trim, f);
-  const trim::TrimRun run = trim::run_trim(*t.hb, {});
-  REQUIRE(run.converged);
-  t.V = run.result.V;
-  return t;
-}
-
 std::vector<std::string> output_names(const Model& model) {
   const auto n = layout_names(model.layout(), false, true, false);
   return {n.y.begin(), n.y.end()};
@@ -297,7 +281,7 @@ TEST_CASE("UH-60A pitch damper: the closed-loop linear model is the closed loop'
   // closed-loop right-hand side in the states and the commands.
   const Case c = load_case("uh60a");
   const Model model(build_model(c));
-  const Trimmed tr = trim_uh60a(model, c, 100.0);
+  const test::Trimmed tr = test::trim_at_knots(model, c, 100.0);
   const sim::Simulator G(model, c.integration.selection, tr.hb->state_at(tr.V, 0.0));
   sim::BlockDiagram d;
   d.P = {sim::linear_block("prefilter", m({{-5.0}}), m({{5.0, 0.0, 0.0, 0.0}}), m({{0.0}, {0.2}, {0.0}, {0.0}}),
@@ -364,7 +348,7 @@ TEST_CASE("UH-60A at 100 kt: a pitch-rate damper changes the response as the lin
   const Case c = load_case("uh60a");
   const Model model(build_model(c));
   const Layout& L = model.layout();
-  const Trimmed tr = trim_uh60a(model, c, 100.0);
+  const test::Trimmed tr = test::trim_at_knots(model, c, 100.0);
   const sim::Simulator G(model, c.integration.selection, tr.hb->state_at(tr.V, 0.0));
   const auto names = output_names(model);
   const int iq = static_cast<int>(std::find(names.begin(), names.end(), "q") - names.begin());

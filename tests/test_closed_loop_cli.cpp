@@ -23,24 +23,6 @@ using namespace rotorad;
 
 namespace {
 
-std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    size_t k = 0;
-    for (std::string cell; std::getline(ls, cell, ','); ++k) row[header.at(k)] = std::stod(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // The UH-60A with a pitch-rate gyro and a pitch damper on the longitudinal cyclic.
 const char* kPitchDamper = R"(
 [[blocks]]
@@ -118,7 +100,7 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   REQUIRE(test::run_cli("simulate " + file + " --open-loop" + args + open).exit_code == 0);
-  const auto rc = read_csv(closed), ro = read_csv(open);
+  const auto rc = test::read_csv(closed), ro = test::read_csv(open);
   REQUIRE(rc.size() == 41);
   REQUIRE(rc[0].count("S_x1") == 1);
   REQUIRE(rc[0].count("command_pitch_1s_deg") == 1);
@@ -179,7 +161,7 @@ TEST_CASE("rotor-speed DOF: a torque step decelerates the rotor with its polar i
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   REQUIRE(test::run_cli(base + "--input torque:step:-2000@0.5 --out " + b).exit_code == 0);
-  const auto ra = read_csv(a), rb = read_csv(b);
+  const auto ra = test::read_csv(a), rb = test::read_csv(b);
   REQUIRE(ra.size() == 15);
   REQUIRE(ra[0].count("psi_dot") == 1);
   REQUIRE(ra[0].count("d_torque") == 1);
@@ -216,7 +198,7 @@ TEST_CASE("rotor-speed DOF: a torque step decelerates the rotor with its polar i
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   REQUIRE(test::run_cli(run + "--out " + free).exit_code == 0);
-  const double droop_gov = 27.0 - read_csv(gov).back().at("psi_dot"), droop_free = 27.0 - read_csv(free).back().at("psi_dot");
+  const double droop_gov = 27.0 - test::read_csv(gov).back().at("psi_dot"), droop_free = 27.0 - test::read_csv(free).back().at("psi_dot");
   INFO("droop with governor " << droop_gov << ", without " << droop_free);
   CHECK(droop_gov > 0.0);
   CHECK(droop_gov < droop_free / 3.0);

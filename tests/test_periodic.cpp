@@ -42,21 +42,6 @@ double max_abs(const Eigen::MatrixXd& m) {
   return v;
 }
 
-struct Trimmed {
-  std::unique_ptr<trim::HarmonicBalance> hb;
-  Eigen::VectorXd V;
-};
-
-Trimmed trim_case(const Model& model, const TrimSettings& settings, const trim::FlightCondition& f) {
-  Trimmed t;
-  t.hb = std::make_unique<trim::HarmonicBalance>(model, settings, f);
-  const trim::TrimRun run = trim::run_trim(*t.hb, {});
-  INFO(run.result.message);
-  REQUIRE(run.converged);
-  t.V = run.result.V;
-  return t;
-}
-
 trim::FlightCondition at_knots(double kt) {
   trim::FlightCondition f;
   f.speed = kt * 1.6878098571;
@@ -172,7 +157,7 @@ std::vector<cd> flap_equation_exponents(bool reverse_flow, int steps) {
 TEST_CASE("harmonics: the reconstruction of A(psi) converges to the direct linearization", "[periodic]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
-  const Trimmed t = trim_case(model, c.trim, at_knots(100.0));
+  const test::Trimmed t = test::trim_case(model, c.trim, at_knots(100.0));
   const linear::Linearizer lin(model, c.linearization.selection, linear::Frame::kNonrotating);
   const int N = 6, M = 40;
   const periodic::HarmonicModel h = periodic::harmonic_model(lin, *t.hb, t.V, N, M);
@@ -225,7 +210,7 @@ TEST_CASE("harmonics: without reverse flow the reconstruction error falls with e
   const Model model(p);
   trim::FlightCondition flight;
   flight.speed = kMu;
-  const Trimmed t = trim_case(model, flap_trim(), flight);
+  const test::Trimmed t = test::trim_case(model, flap_trim(), flight);
   const linear::Linearizer lin(model, flap_only(), linear::Frame::kRotating);
   const int N = 6;
   const periodic::HarmonicModel h = periodic::harmonic_model(lin, *t.hb, t.V, N, 30);
@@ -247,7 +232,7 @@ TEST_CASE("harmonics: without reverse flow the reconstruction error falls with e
 TEST_CASE("axisymmetric hover: no harmonics, Floquet exponents equal the A_0 eigenvalues", "[periodic][symmetry]") {
   const Case c = load_case("bousman");
   const Model model = build_model(c);
-  const Trimmed t = trim_case(model, c.trim, trim::FlightCondition{});
+  const test::Trimmed t = test::trim_case(model, c.trim, trim::FlightCondition{});
   const linear::Linearizer lin(model, c.linearization.selection, linear::Frame::kNonrotating);
   const periodic::HarmonicModel h = periodic::harmonic_model(lin, *t.hb, t.V, 3, c.linearization.azimuth_points);
   CHECK(h.period == Approx(2.0 * kPi / 3.0));
@@ -288,7 +273,7 @@ TEST_CASE("flap-only rotor at mu = 0.3: Floquet exponents against the periodic f
   const Model model(p);
   trim::FlightCondition flight;
   flight.speed = kMu;  // Omega R = 1
-  const Trimmed t = trim_case(model, flap_trim(), flight);
+  const test::Trimmed t = test::trim_case(model, flap_trim(), flight);
   // real flap harmonics: coning and 1/rev flapping
   CHECK(std::abs(t.V(0)) > 1e-3);
   CHECK(std::hypot(t.V(1), t.V(2)) > 5e-4);
@@ -337,7 +322,7 @@ TEST_CASE("rotating and nonrotating coordinates give the same Floquet exponents 
     const Model model(p);
     trim::FlightCondition flight;
     flight.speed = kMu;
-    const Trimmed t = trim_case(model, flap_trim(), flight);
+    const test::Trimmed t = test::trim_case(model, flap_trim(), flight);
     const linear::Linearizer rot(model, flap_only(), linear::Frame::kRotating);
     const linear::Linearizer non(model, flap_only(), linear::Frame::kNonrotating);
     const auto fr = periodic::floquet(rot, *t.hb, t.V, linear::averaged_model(rot, *t.hb, t.V, 16));
@@ -355,7 +340,7 @@ TEST_CASE("rotating and nonrotating coordinates give the same Floquet exponents 
   SECTION("UH-60A at 100 kt, full coupled model") {
     const Case c = load_case("uh60a");
     const Model model = build_model(c);
-    const Trimmed t = trim_case(model, c.trim, at_knots(100.0));
+    const test::Trimmed t = test::trim_case(model, c.trim, at_knots(100.0));
     const double omega = model.parameters().rotor.omega;
     const linear::Linearizer rot(model, c.linearization.selection, linear::Frame::kRotating);
     const linear::Linearizer non(model, c.linearization.selection, linear::Frame::kNonrotating);

@@ -21,24 +21,6 @@ constexpr double kRad = 3.14159265358979323846 / 180.0;
 
 const std::vector<std::string> kControls = {"pitch_0", "pitch_1s", "pitch_1c", "theta_0TR", "torque"};
 
-std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    size_t k = 0;
-    for (std::string cell; std::getline(ls, cell, ','); ++k) row[header.at(k)] = std::stod(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // max |nonlinear - linear| / max |linear| of an output's change from t = 0
 double relative_difference(const std::vector<std::map<std::string, double>>& rows, const std::string& y) {
   double peak = 0.0, diff = 0.0;
@@ -96,7 +78,7 @@ TEST_CASE("small steps: nonlinear and linearized responses agree; 1-inch steps s
         " --input longitudinal:step:" + std::to_string(inches) + "in@0.2");
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
-    const auto rows = read_csv(out);
+    const auto rows = test::read_csv(out);
     REQUIRE(rows.size() == 201);
     CHECK(rows.back().at("t") == Approx(2.0));
     // forward stick pitches the nose down
@@ -121,7 +103,7 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   CHECK(j["case"] == "uh60a");
   CHECK(j["steps"].get<int>() > 0);
   CHECK(j["real_time_factor"].get<double>() > 0.0);
-  CHECK(read_csv(out).size() == 11);
+  CHECK(test::read_csv(out).size() == 11);
   CHECK(test::run_cli("simulate uh60a --set environment.air_density=0.0 --tf 0.1").exit_code == 1);
   CHECK(test::run_cli("simulate uh60a --input collective:wobble:1@0 --tf 0.1").exit_code == 2);
   // the stiff integrators (CVODE, and IDA on the implicit form) agree with Dormand-Prince on a step response
@@ -131,7 +113,7 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   REQUIRE(test::run_cli(step + b + " --integrator cvode").exit_code == 0);
   const std::string c_ida = test::write_temp_file("ida.csv", "");
   REQUIRE(test::run_cli(step + c_ida + " --integrator ida").exit_code == 0);  // the implicit form, IDA
-  const auto ra = read_csv(a), rb = read_csv(b), rc = read_csv(c_ida);
+  const auto ra = test::read_csv(a), rb = test::read_csv(b), rc = test::read_csv(c_ida);
   REQUIRE(ra.size() == rb.size());
   REQUIRE(ra.size() == rc.size());
   for (const char* y : {"q", "w_cg", "a_z"}) {

@@ -38,22 +38,6 @@ double oscillator_error(const sim::RkOptions& opt, int outputs, sim::RkStats* st
   return e;
 }
 
-struct Trimmed {
-  std::unique_ptr<trim::HarmonicBalance> hb;
-  Eigen::VectorXd V;
-};
-
-Trimmed trim_uh60a(const Model& model, const Case& c, double knots) {
-  trim::FlightCondition f;
-  f.speed = knots * 1.6878098571;
-  Trimmed t;
-  t.hb = std::make_unique<trim::HarmonicBalance>(model, c.trim, f);
-  const trim::TrimRun run = trim::run_trim(*t.hb, {});
-  REQUIRE(run.converged);
-  t.V = run.result.V;
-  return t;
-}
-
 }  // namespace
 
 TEST_CASE("Runge-Kutta pairs: order with fixed steps, error falling with the tolerance", "[sim]") {
@@ -146,7 +130,7 @@ TEST_CASE("piecewise integration restarts at input breaks", "[sim]") {
 TEST_CASE("E is linear in the accelerations (UH-60A at 100 kt trim)", "[sim][physics]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
-  const Trimmed tr = trim_uh60a(model, c, 100.0);
+  const test::Trimmed tr = test::trim_at_knots(model, c, 100.0);
   const Eigen::VectorXd X0 = tr.hb->state_at(tr.V, 0.4);
   const sim::Simulator s(model, c.integration.selection, X0);
   const auto rep = sim::Simulator::representation();
@@ -299,7 +283,7 @@ TEST_CASE("UH-60A in hover: a collective step climbs, a wrong-sized input is ref
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
   const Layout& L = model.layout();
-  const Trimmed tr = trim_uh60a(model, c, 0.0);
+  const test::Trimmed tr = test::trim_at_knots(model, c, 0.0);
   const sim::Simulator s(model, c.integration.selection, tr.hb->state_at(tr.V, 0.0));
   REQUIRE(s.input_names().front() == "pitch_0");
   const double step = 1.0 * kPi / 180.0;
@@ -329,7 +313,7 @@ TEST_CASE("UH-60A trimmed in hover and at 100 kt stays at trim without input", "
   const char* group_names[kGroups] = {"blade angles (rad)", "blade rates (rad/s)", "Euler angles (rad)",
                                       "body rates (rad/s)", "velocities (ft/s)", "inflow"};
   for (const double knots : {0.0, 100.0}) {
-    const Trimmed tr = trim_uh60a(model, c, knots);
+    const test::Trimmed tr = test::trim_at_knots(model, c, knots);
     const sim::Simulator s(model, c.integration.selection, tr.hb->state_at(tr.V, 0.0));
     REQUIRE(s.size() == 28);
     const double omega = s.initial_input()(L.fd() + kPsi);
