@@ -152,7 +152,9 @@ def kinematics(data):
         if speed > 10:
             wq = F[st.index("w")][st.index("q")]
             u_ref = speed * 1.6878098571011957 * math.pi / 180
-            out.append(f"{speed} kt: F(w, q) = {wq:.4f} against V pi/180 = {u_ref:.4f} ({abs(wq / u_ref - 1) * 100:.2g} % apart)")
+            out.append(f"{speed} kt: F(w, q) = {wq:.4f} against V pi/180 = {u_ref:.4f} ({abs(wq / u_ref - 1) * 100:.2g} % apart; "
+                       "F(w, q) is U0 + Z_q, so the difference is the heave force due to pitch rate, Z_q, from the "
+                       "quasi-static rotor and the tail, and V - U0; it is not purely kinematic)")
     return out
 
 
@@ -186,7 +188,7 @@ of the seed's model root or of GEN HEL's, with the same sign of the real part.
 
 What agrees:
 {nl.join("- " + a for a in agree) if agree else "- none of the roots by this measure."}
-- The kinematic entries: {"; ".join(kin)}.
+- The kinematic entries (F(u, theta) is -g cos(Theta) exactly; F(w, q) holds U0): {"; ".join(kin)}.
 
 What does not agree, and likely reasons:
 {nl.join("- " + d for d in differ) if differ else "- every root agrees by this measure."}
