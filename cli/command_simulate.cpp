@@ -282,7 +282,35 @@ int run(const SimulateOptions& o) {
       for (int i = 0; i < L.ny; ++i) csv += fmt::format(",{:.17g}", y_lin[k](i));
     csv += "\n";
   }
+  // Results that left the model's range: angle controls or blade angles beyond 90 deg from trim
+  // (e.g. a destabilising feedback gain). Reported, not hidden; the files are still written.
+  std::vector<std::string> warnings;
+  {
+    auto check = [&](const std::string& name, double largest) {
+      if (largest > 0.5 * 3.14159265358979323846)
+        warnings.push_back(fmt::format("{} moved {:.0f} deg from its trim value; the response is outside the "
+                                       "range the model is built for (no blade stops, no control limits): check the inputs and blocks",
+                                       name, largest * kDeg));
+    };
+    for (int i = 0; i < s.inputs(); ++i) {
+      if (!is_angle_name(s.input_names()[i])) continue;
+      double m = 0.0;
+      for (const auto& d : du_G) m = std::max(m, std::abs(d(i)));
+      check(s.input_names()[i], m);
+    }
+    const Eigen::VectorXd z0 = s.initial_state();
+    for (int i = 0; i < s.size(); ++i) {
+      const std::string& n = s.state_names()[i];
+      if (n.find("_dot") != std::string::npos) continue;
+      if (n.rfind("flap_", 0) != 0 && n.rfind("lag_", 0) != 0 && n.rfind("torsion_", 0) != 0) continue;
+      double m = 0.0;
+      for (const auto& z : sol.z) m = std::max(m, std::abs(z(i) - z0(i)));
+      check(n, m);
+    }
+    for (const auto& w : warnings) fmt::print(stderr, "rotorad: warning: {}\n", w);
+  }
   nlohmann::json meta;
+  meta["warnings"] = warnings;
   meta["case"] = P.name;
   meta["flight"] = {{"airspeed_kt", option_speed_kt(o.flight)}, {"climb_ft_per_min", o.flight.climb_ft_min}};
   meta["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm}, {"attitude", trimmed.report["attitude"]}};

@@ -130,6 +130,17 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(j["linear_model"]["closed_loop"] == true);
   CHECK(j["linear_model"]["states"] == 29);
   CHECK(j["initial_conditions"]["residual_norm"].get<double>() < 1e-12);
+  CHECK(j["warnings"].empty());
+  // a destabilising gain: the run completes, and says plainly that it left the model's range
+  const std::string wild = test::write_temp_file("wild.csv", "");
+  r = test::run_cli("simulate uh60a --speed 100 --tf 2 --set 'blocks=[{role=\"S\", inputs=[\"q\"], A=[[-50.0]], "
+                    "B=[[50.0]], C=[[1.0]]}, {role=\"C\", outputs=[\"pitch_1s\"], D=[[50.0]]}]' --out " + wild);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("warning: pitch_1s moved"));
+  std::ifstream wm(wild.substr(0, wild.size() - 4) + ".json");
+  nlohmann::json wj;
+  wm >> wj;
+  CHECK_FALSE(wj["warnings"].empty());
 
   // linearize --closed-loop: one more state (the gyro) and the controls as outputs
   const std::string lin = test::write_temp_file("closed_lin.json", "");
