@@ -42,11 +42,14 @@ struct LinearizeOptions {
   int bode_points = 200;
   bool json = false;
   bool closed_loop = false;
+  std::string blocks_file;
   std::string out;
 };
 
 int run(const LinearizeOptions& o) {
-  const Case c = load_case(o.c.name_or_path, o.c.overrides);
+  Case c = load_case(o.c.name_or_path, o.c.overrides);
+  if (!o.blocks_file.empty()) c.blocks = load_blocks_file(o.blocks_file);
+  const std::string& blocks_source = o.blocks_file.empty() ? c.source : o.blocks_file;  // for wiring errors
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
@@ -82,7 +85,7 @@ int run(const LinearizeOptions& o) {
   if (o.closed_loop) {
     if (o.reduce != "none" || o.inputs == "pilot")
       throw CaseError("command line", "--closed-loop", "works on the full model (no --reduce, no --inputs pilot)");
-    if (c.blocks.empty()) throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case");
+    if (c.blocks.empty()) throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case or --blocks FILE");
     const Eigen::VectorXd X = linear::trim_point(*lin, hb, trimmed.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
     Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
     evaluate<double>(model, lin->representation(), X, E, Y);
@@ -98,7 +101,7 @@ int run(const LinearizeOptions& o) {
                           {"block_states", w.state_names()},
                           {"block_initial_states", std::vector<double>(ic.x_blocks.data(), ic.x_blocks.data() + ic.x_blocks.size())}};
     } catch (const std::invalid_argument& e) {
-      throw CaseError(c.source, "blocks", e.what());
+      throw CaseError(blocks_source, "blocks", e.what());
     } catch (const std::runtime_error& e) {
       fmt::print(stderr, "rotorad: error: {}; no closed-loop model\n", e.what());
       return 1;
@@ -193,6 +196,8 @@ Runner register_linearize(CLI::App& app) {
   cmd->add_flag("--closed-loop", o->closed_loop,
                 "close the loop of the case's [[blocks]] (P, A, S, C) around the model: states G's and the blocks', "
                 "inputs the commands, outputs G's and the driven controls");
+  cmd->add_option("--blocks", o->blocks_file,
+                  "with --closed-loop: a TOML file of [[blocks]] (a control system kept apart from the case) replacing the case's");
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the model to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
   return [o] { return run(*o); };

@@ -44,6 +44,7 @@ struct SimulateOptions {
   bool linear = false;
   bool open_loop = false;
   bool rotor_speed_dof = false;
+  std::string blocks_file;
   std::string out;
 };
 
@@ -68,6 +69,8 @@ bool is_angle_name(const std::string& n) {
 int run(const SimulateOptions& o) {
   Case c = load_case(o.c.name_or_path, o.c.overrides);
   if (o.rotor_speed_dof) add_rotor_speed_dof(c);
+  if (!o.blocks_file.empty()) c.blocks = load_blocks_file(o.blocks_file);
+  const std::string& blocks_source = o.blocks_file.empty() ? c.source : o.blocks_file;  // for wiring errors
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const Layout& L = model.layout();
@@ -107,7 +110,7 @@ int run(const SimulateOptions& o) {
     try {
       return sim::block_diagram(c.blocks);
     } catch (const std::invalid_argument& e) {
-      throw CaseError(c.source, "blocks", e.what());
+      throw CaseError(blocks_source, "blocks", e.what());
     }
   }();
   std::optional<sim::ClosedLoopSimulator> closed;
@@ -115,7 +118,7 @@ int run(const SimulateOptions& o) {
     try {
       closed.emplace(s, diagram, output_names);
     } catch (const std::invalid_argument& e) {
-      throw CaseError(c.source, "blocks", e.what());
+      throw CaseError(blocks_source, "blocks", e.what());
     } catch (const std::runtime_error& e) {
       fmt::print(stderr, "rotorad: error: {}; no simulation\n", e.what());
       return 1;
@@ -135,7 +138,7 @@ int run(const SimulateOptions& o) {
   try {
     u(0.0);
   } catch (const std::invalid_argument& e) {
-    throw CaseError(c.source, closed ? "blocks" : "integration", e.what());
+    throw CaseError(closed ? blocks_source : c.source, closed ? "blocks" : "integration", e.what());
   }
   // w' of the open or closed loop; optionally G's control deltas and outputs Y
   // (inputs at t_input: see sim::integrate_piecewise)
@@ -214,7 +217,7 @@ int run(const SimulateOptions& o) {
         const sim::BlockWiring wiring(diagram, sim::plant_signals(ss));
         ss = sim::closed_loop_model(ss, wiring, closed->initial_conditions());
       } catch (const std::invalid_argument& e) {
-        throw CaseError(c.source, "blocks", std::string("the closed-loop linear model (nonrotating): ") + e.what());
+        throw CaseError(blocks_source, "blocks", std::string("the closed-loop linear model (nonrotating): ") + e.what());
       }
     }
     std::vector<int> to_sim(ss.inputs.size());
@@ -388,6 +391,8 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_flag("--linear", o->linear,
                 "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");
   cmd->add_flag("--open-loop", o->open_loop, "ignore the case's [[blocks]] (P, A identity; S, C zero)");
+  cmd->add_option("--blocks", o->blocks_file,
+                  "a TOML file of [[blocks]] (a control system kept apart from the case) replacing the case's");
   cmd->add_flag("--rotor-speed-dof", o->rotor_speed_dof,
                 "add the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a control, in "
                 "the trim and the integration; input e.g. torque:step:-2000@1 (case units)");

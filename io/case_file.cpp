@@ -1296,6 +1296,22 @@ Case parse_case(const std::string& toml_text, const std::string& source,
   return build_case(doc, source);
 }
 
+std::vector<BlockParameters> load_blocks_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw CaseError(path, "", "cannot read file");
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(path, "", fmt::format("TOML syntax error at line {}, column {}: {}", e.source().begin.line,
+                                          e.source().begin.column, e.description()));
+  }
+  const Checker c(path);
+  const Table root(c, doc, "", {"blocks"});
+  if (!root.has("blocks")) c.fail("blocks", "missing required key (a blocks file holds [[blocks]] tables)");
+  return read_blocks(root);
+}
+
 Case load_case(const std::string& name_or_path, const std::vector<std::string>& overrides) {
   const auto& texts = detail::builtin_case_texts();
   if (const auto it = texts.find(name_or_path); it != texts.end())

@@ -74,6 +74,9 @@ const std::string& builtin_case_text(const std::string& name);
 // Load a case by built-in name or path, then apply "key.path=value" overrides (the CLI's
 // --set), each parsed as a TOML value. Throws CaseError.
 Case load_case(const std::string& name_or_path, const std::vector<std::string>& overrides = {});
+// The [[blocks]] of a separate TOML file that holds only them (a control system kept apart from
+// the helicopter; the CLI's --blocks). Throws CaseError naming the file.
+std::vector<BlockParameters> load_blocks_file(const std::string& path);
 // Parse TOML text (source is used in messages).
 Case parse_case(const std::string& toml_text, const std::string& source,
                 const std::vector<std::string>& overrides = {});

@@ -155,6 +155,23 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(l["closed_loop"]["commands"].size() == 4);
   CHECK(test::run_cli("simulate " + file + " --integrator ida --tf 0.1").exit_code == 2);     // open loop only
   CHECK(test::run_cli("linearize uh60a --closed-loop").exit_code == 2);                          // no blocks
+  // the same blocks from a separate file on the built-in case give the same closed-loop model
+  const std::string blocks_file = test::write_temp_file("damper_blocks.toml", kPitchDamper);
+  const std::string lin2 = test::write_temp_file("closed_lin2.json", "");
+  REQUIRE(test::run_cli("linearize uh60a --blocks " + blocks_file + " --speed 100 --closed-loop --out " + lin2).exit_code == 0);
+  std::ifstream lf2(lin2);
+  nlohmann::json l2;
+  lf2 >> l2;
+  CHECK(l2["A"] == l["A"]);
+  const std::string bad_blocks = test::write_temp_file("bad_blocks.toml", "[[blocks]]\nrole = \"S\"\ninputs = [\"qq\"]\n"
+                                                                         "A = [[-1.0]]\nB = [[1.0]]\nC = [[1.0]]\n");
+  r = test::run_cli("simulate uh60a --blocks " + bad_blocks + " --tf 0.1");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains(bad_blocks + ": blocks:") && Catch::Contains("unknown signal \"qq\""));
+  const std::string not_blocks = test::write_temp_file("not_blocks.toml", "[rotor]\nblades = 3\n");
+  r = test::run_cli("simulate uh60a --blocks " + not_blocks + " --tf 0.1");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains(not_blocks + ": rotor: unknown key"));
   CHECK(test::run_cli("linearize " + file + " --closed-loop --reduce body8").exit_code == 2);  // full model only
 }
 
