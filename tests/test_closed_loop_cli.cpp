@@ -163,6 +163,15 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   nlohmann::json l2;
   lf2 >> l2;
   CHECK(l2["A"] == l["A"]);
+  // and so does the example shipped in cases/blocks (kept valid by this check)
+  const std::string lin3 = test::write_temp_file("closed_lin3.json", "");
+  REQUIRE(test::run_cli("linearize uh60a --blocks " + std::string(ROTORAD_SOURCE_DIR) +
+                        "/cases/blocks/uh60a-pitch-damper.toml --speed 100 --closed-loop --out " + lin3)
+              .exit_code == 0);
+  std::ifstream lf3(lin3);
+  nlohmann::json l3;
+  lf3 >> l3;
+  CHECK(l3["A"] == l["A"]);
   const std::string bad_blocks = test::write_temp_file("bad_blocks.toml", "[[blocks]]\nrole = \"S\"\ninputs = [\"qq\"]\n"
                                                                          "A = [[-1.0]]\nB = [[1.0]]\nC = [[1.0]]\n");
   r = test::run_cli("simulate uh60a --blocks " + bad_blocks + " --tf 0.1");
