@@ -170,9 +170,6 @@ int run(const SimulateOptions& o) {
     if (!dz.allFinite()) throw std::runtime_error(fmt::format("the model state is not finite at t = {} s", t));
     progress(t);
   };
-  if (ida && closed)
-    throw CaseError("command line", "--integrator", "ida integrates the open loop only (the implicit form of G); "
-                                                    "use dopri54, dverk or cvode with [[blocks]], or --open-loop");
   const std::optional<sim::ImplicitForm> implicit = ida ? std::optional<sim::ImplicitForm>(s) : std::nullopt;
   sim::RkOptions rk;
   rk.method = method;
@@ -186,12 +183,17 @@ int run(const SimulateOptions& o) {
       const double t_input_max = std::nextafter(outs.back(), -INFINITY);
       const auto du = [&](double t) { return u(std::min(t, t_input_max)); };
       const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) {
-        implicit->residual(t, y, yp, du(t), r);
+        if (closed) closed->residual(*implicit, t, y, yp, du(t), r);
+        else implicit->residual(t, y, yp, du(t), r);
         progress(t);
       };
       const sim::DaeJacobian J = [&](double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
                                      Eigen::MatrixXd& Jm) { implicit->jacobian(t, cj, y, yp, du(t), Jm); };
-      return sim::ida_bdf(F, a, za, implicit->consistent_rates(a, za, u(a)), outs, rk, &J);
+      Eigen::VectorXd yp0;
+      if (closed) closed->derivative(a, za, u(a), yp0);
+      else yp0 = implicit->consistent_rates(a, za, u(a));
+      // the closed loop's iteration matrix by IDA's differences; the open loop's exact by AD
+      return sim::ida_bdf(F, a, za, yp0, outs, rk, closed ? nullptr : &J);
     }
     return cvode ? sim::cvode_bdf(fk, a, za, outs, rk) : sim::integrate(fk, a, za, outs, rk);
   };
@@ -386,7 +388,7 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--tolint", o->tolerance, "integrator tolerance TOLINT (default: the case's integration.tolerance)");
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)");
   cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS CVODE BDF, "
-                  "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0 with the exact AD iteration matrix; open loop)")
+                  "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0, the exact AD iteration matrix in open loop)")
       ->check(CLI::IsMember({"dopri54", "dverk", "verner65", "cvode", "ida"}));
   cmd->add_flag("--linear", o->linear,
                 "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");

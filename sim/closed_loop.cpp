@@ -404,35 +404,55 @@ Eigen::VectorXd ClosedLoopSimulator::initial_state() const {
   return w;
 }
 
-void ClosedLoopSimulator::derivative(double t, const Eigen::VectorXd& w, const Eigen::VectorXd& dr, Eigen::VectorXd& dw,
-                                     Eigen::VectorXd* du_G_out, Eigen::VectorXd* Y_out) const {
-  const int nz = G_->size(), nb = wiring_.states();
-  if (w.size() != size()) throw std::invalid_argument("closed loop: the state has the wrong size");
-  const Eigen::VectorXd z = w.head(nz), x = w.tail(nb);
+void ClosedLoopSimulator::blocks_ahead_of_plant(const Eigen::VectorXd& x, const Eigen::VectorXd& dr,
+                                                Eigen::VectorXd& x_dot, Eigen::VectorXd& du_G) const {
   Eigen::VectorXd u_P = ic_.u_P;
   if (dr.size() > 0) {
     if (dr.size() != u_P.size()) throw std::invalid_argument("closed loop: the command has the wrong size");
     u_P += dr;
   }
-  // every block but S's state rates (S's input is G's output, below)
-  Eigen::VectorXd x_dot, u_G_driven;
-  wiring_.evaluate<double>(x, u_P, ic_.u_S, x_dot, u_G_driven);
-  Eigen::VectorXd du_G = Eigen::VectorXd::Zero(G_->inputs());
+  Eigen::VectorXd u_G_driven;
+  wiring_.evaluate<double>(x, u_P, ic_.u_S, x_dot, u_G_driven);  // S's rates: sensor_rates
+  du_G = Eigen::VectorXd::Zero(G_->inputs());
   const auto& a_to_g = wiring_.actuator_to_plant();
   for (size_t k = 0; k < a_to_g.size(); ++k) du_G(a_to_g[k]) = u_G_driven(k) - ic_.u_G(a_to_g[k]);
-  Eigen::VectorXd dz, Y;
-  G_->derivative(t, z, du_G, dz, nullptr, &Y);
+}
+
+void ClosedLoopSimulator::sensor_rates(const Eigen::VectorXd& x, const Eigen::VectorXd& z, const Eigen::VectorXd& Y,
+                                       Eigen::VectorXd& x_dot) const {
   const Block& S = wiring_.block(BlockRole::kSensor);
-  if (S.states() > 0) {
-    Eigen::VectorXd dx_S, y_S;
-    evaluate_block(S, x.segment(wiring_.offset(BlockRole::kSensor), S.states()), sensed_signals(wiring_, z, Y), dx_S,
-                   y_S);
-    x_dot.segment(wiring_.offset(BlockRole::kSensor), S.states()) = dx_S;
-  }
+  if (S.states() == 0) return;
+  Eigen::VectorXd dx_S, y_S;
+  evaluate_block(S, x.segment(wiring_.offset(BlockRole::kSensor), S.states()), sensed_signals(wiring_, z, Y), dx_S, y_S);
+  x_dot.segment(wiring_.offset(BlockRole::kSensor), S.states()) = dx_S;
+}
+
+void ClosedLoopSimulator::derivative(double t, const Eigen::VectorXd& w, const Eigen::VectorXd& dr, Eigen::VectorXd& dw,
+                                     Eigen::VectorXd* du_G_out, Eigen::VectorXd* Y_out) const {
+  const int nz = G_->size(), nb = wiring_.states();
+  if (w.size() != size()) throw std::invalid_argument("closed loop: the state has the wrong size");
+  const Eigen::VectorXd z = w.head(nz), x = w.tail(nb);
+  Eigen::VectorXd x_dot, du_G, dz, Y;
+  blocks_ahead_of_plant(x, dr, x_dot, du_G);
+  G_->derivative(t, z, du_G, dz, nullptr, &Y);
+  sensor_rates(x, z, Y, x_dot);
   dw.resize(size());
   dw << dz, x_dot;
   if (du_G_out) *du_G_out = du_G;
   if (Y_out) *Y_out = Y;
+}
+
+void ClosedLoopSimulator::residual(const ImplicitForm& implicit, double t, const Eigen::VectorXd& w,
+                                   const Eigen::VectorXd& wp, const Eigen::VectorXd& dr, Eigen::VectorXd& F) const {
+  const int nz = G_->size(), nb = wiring_.states();
+  if (w.size() != size() || wp.size() != size()) throw std::invalid_argument("closed loop: the state has the wrong size");
+  const Eigen::VectorXd z = w.head(nz), x = w.tail(nb);
+  Eigen::VectorXd x_dot, du_G, F_G, Y;
+  blocks_ahead_of_plant(x, dr, x_dot, du_G);
+  implicit.residual(t, z, wp.head(nz), du_G, F_G, &Y);
+  sensor_rates(x, z, Y, x_dot);
+  F.resize(size());
+  F << F_G, wp.tail(nb) - x_dot;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -32,6 +32,7 @@
 #include "io/case_file.h"
 #include "linear/state_space.h"
 #include "sim/blocks.h"
+#include "sim/implicit_form.h"
 #include "sim/integrator.h"
 
 #include <array>
@@ -143,8 +144,18 @@ class ClosedLoopSimulator {
   // w' at (t, w, dr); optionally G's control deltas about trim and G's outputs Y.
   void derivative(double t, const Eigen::VectorXd& w, const Eigen::VectorXd& dr, Eigen::VectorXd& dw,
                   Eigen::VectorXd* du_G = nullptr, Eigen::VectorXd* Y = nullptr) const;
+  // The implicit form for IDA: G's residual (implicit, built on this plant) with the controls from
+  // the blocks, then x_blocks' - f_blocks. (IDA then forms its iteration matrix by differences.)
+  void residual(const ImplicitForm& implicit, double t, const Eigen::VectorXd& w, const Eigen::VectorXd& wp,
+                const Eigen::VectorXd& dr, Eigen::VectorXd& F) const;
 
  private:
+  // The blocks ahead of G (figure 24): every block's rates but S's, and G's control deltas.
+  void blocks_ahead_of_plant(const Eigen::VectorXd& x, const Eigen::VectorXd& dr, Eigen::VectorXd& x_dot,
+                             Eigen::VectorXd& du_G) const;
+  // S's rates from G's states and outputs, into x_dot.
+  void sensor_rates(const Eigen::VectorXd& x, const Eigen::VectorXd& z, const Eigen::VectorXd& Y,
+                    Eigen::VectorXd& x_dot) const;
   const Simulator* G_;
   BlockWiring wiring_;
   BlockInitialConditions ic_;

@@ -28,7 +28,7 @@ Eigen::VectorXd ImplicitForm::model_input(double t, const Eigen::VectorXd& z, co
 }
 
 void ImplicitForm::residual(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& zp, const Eigen::VectorXd& du,
-                            Eigen::VectorXd& F) const {
+                            Eigen::VectorXd& F, Eigen::VectorXd* Y_out) const {
   const linear::StateSelection& sel = s_->state_selection();
   const int nq = static_cast<int>(sel.q.size());
   const Eigen::VectorXd X = model_input(t, z, zp, du);
@@ -38,6 +38,7 @@ void ImplicitForm::residual(double t, const Eigen::VectorXd& z, const Eigen::Vec
   F.resize(size());
   for (int i = 0; i < nq; ++i) F(i) = zp(i) - z(nq + sel.q_in_v[i]);
   for (size_t r = 0; r < sel.equations.size(); ++r) F(nq + static_cast<int>(r)) = E(sel.equations[r]);
+  if (Y_out) *Y_out = Y;
 }
 
 void ImplicitForm::jacobian(double t, double cj, const Eigen::VectorXd& z, const Eigen::VectorXd& zp,

@@ -17,8 +17,9 @@ class ImplicitForm {
   int size() const { return s_->size(); }
   // z' consistent with z at t (from the simulator's explicit form).
   Eigen::VectorXd consistent_rates(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du) const;
+  // Optionally the model outputs Y at (z, z') too (for a closed loop's sensors).
   void residual(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& zp, const Eigen::VectorXd& du,
-                Eigen::VectorXd& F) const;
+                Eigen::VectorXd& F, Eigen::VectorXd* Y = nullptr) const;
   void jacobian(double t, double cj, const Eigen::VectorXd& z, const Eigen::VectorXd& zp, const Eigen::VectorXd& du,
                 Eigen::MatrixXd& J) const;
 

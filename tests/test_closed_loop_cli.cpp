@@ -120,6 +120,12 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   INFO("peak " << peak << " gap " << gap << " open-closed " << open_gap << " feedback (deg) " << feedback);
   CHECK(gap < 0.06 * peak);
   CHECK(open_gap > 0.5 * peak);
+  // IDA on the closed loop's implicit form gives the same response
+  const std::string closed_ida = test::write_temp_file("closed_ida.csv", "");
+  REQUIRE(test::run_cli("simulate " + file + args + closed_ida + " --integrator ida").exit_code == 0);
+  const auto ri = test::read_csv(closed_ida);
+  REQUIRE(ri.size() == rc.size());
+  for (size_t k = 0; k < rc.size(); ++k) CHECK(ri[k].at("q") == Approx(rc[k].at("q")).margin(0.03 * peak));
   // feedback = 0.2 * q_m in deg when q is rad/s
   CHECK(feedback > 0.2 * 0.5 * peak * 57.29);
   std::ifstream meta(closed.substr(0, closed.size() - 4) + ".json");
@@ -153,7 +159,6 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(l["states"].back()["name"] == "S_x1");
   CHECK(l["outputs"].back()["name"] == "theta_0TR");
   CHECK(l["closed_loop"]["commands"].size() == 4);
-  CHECK(test::run_cli("simulate " + file + " --integrator ida --tf 0.1").exit_code == 2);     // open loop only
   CHECK(test::run_cli("linearize uh60a --closed-loop").exit_code == 2);                          // no blocks
   // the same blocks from a separate file on the built-in case give the same closed-loop model
   const std::string blocks_file = test::write_temp_file("damper_blocks.toml", kPitchDamper);
