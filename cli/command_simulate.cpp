@@ -62,10 +62,6 @@ void add_rotor_speed_dof(Case& c) {
   add(s.fixed_controls, kTorque);
 }
 
-bool is_angle_name(const std::string& n) {
-  return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
-}
-
 int run(const SimulateOptions& o) {
   Case c = load_case(o.c.name_or_path, o.c.overrides);
   if (o.rotor_speed_dof) add_rotor_speed_dof(c);
@@ -265,9 +261,9 @@ int run(const SimulateOptions& o) {
 
   // CSV: time, azimuth, input deltas, states, outputs (and the linear model's fixed outputs)
   std::string csv = "t,psi_deg";
-  for (const auto& n : s.input_names()) csv += ",d_" + n + (is_angle_name(n) ? "_deg" : "");
+  for (const auto& n : s.input_names()) csv += ",d_" + n + (sim::is_angle_control(n) ? "_deg" : "");
   if (closed)
-    for (const auto& n : input_names) csv += ",command_" + n + (is_angle_name(n) ? "_deg" : "");
+    for (const auto& n : input_names) csv += ",command_" + n + (sim::is_angle_control(n) ? "_deg" : "");
   for (const auto& n : state_names) csv += "," + n;
   for (const auto& n : names.y) csv += "," + n;
   if (o.linear)
@@ -276,10 +272,10 @@ int run(const SimulateOptions& o) {
   for (size_t k = 0; k < sol.t.size(); ++k) {
     csv += fmt::format("{:.17g},{:.17g}", sol.t[k], s.azimuth(sol.t[k], sol.z[k]) * kDeg);
     const Eigen::VectorXd& du = du_G[k];
-    for (int i = 0; i < du.size(); ++i) csv += fmt::format(",{:.17g}", is_angle_name(s.input_names()[i]) ? du(i) * kDeg : du(i));
+    for (int i = 0; i < du.size(); ++i) csv += fmt::format(",{:.17g}", sim::is_angle_control(s.input_names()[i]) ? du(i) * kDeg : du(i));
     if (closed) {
       const Eigen::VectorXd dr = u(sol.t[k]);
-      for (int i = 0; i < dr.size(); ++i) csv += fmt::format(",{:.17g}", is_angle_name(input_names[i]) ? dr(i) * kDeg : dr(i));
+      for (int i = 0; i < dr.size(); ++i) csv += fmt::format(",{:.17g}", sim::is_angle_control(input_names[i]) ? dr(i) * kDeg : dr(i));
     }
     for (int i = 0; i < sol.z[k].size(); ++i) csv += fmt::format(",{:.17g}", sol.z[k](i));
     for (int i = 0; i < Y[k].size(); ++i) csv += fmt::format(",{:.17g}", Y[k](i));
@@ -298,19 +294,18 @@ int run(const SimulateOptions& o) {
                                        name, largest * kDeg));
     };
     for (int i = 0; i < s.inputs(); ++i) {
-      if (!is_angle_name(s.input_names()[i])) continue;
+      if (!sim::is_angle_control(s.input_names()[i])) continue;
       double m = 0.0;
       for (const auto& d : du_G) m = std::max(m, std::abs(d(i)));
       check(s.input_names()[i], m);
     }
     const Eigen::VectorXd z0 = s.initial_state();
+    const std::vector<int> x_of_z = s.state_indices();
     for (int i = 0; i < s.size(); ++i) {
-      const std::string& n = s.state_names()[i];
-      if (n.find("_dot") != std::string::npos) continue;
-      if (n.rfind("flap_", 0) != 0 && n.rfind("lag_", 0) != 0 && n.rfind("torsion_", 0) != 0) continue;
+      if (x_of_z[i] >= L.rd()) continue;  // blade angles: the rotor displacements of X
       double m = 0.0;
       for (const auto& z : sol.z) m = std::max(m, std::abs(z(i) - z0(i)));
-      check(n, m);
+      check(s.state_names()[i], m);
     }
     for (const auto& w : warnings) fmt::print(stderr, "rotorad: warning: {}\n", w);
   }

@@ -53,6 +53,25 @@ std::vector<int> resolve(const std::vector<std::string>& wanted, const std::vect
   return out;
 }
 
+// The input names of P or A: the slot's own (checked against the block's input count and for
+// repeats) or, when none are given, the names of the signals its outputs drive (the block must
+// then have as many inputs as outputs).
+std::vector<std::string> input_names(const BlockSlot& s, int n_in, const std::vector<std::string>& driven,
+                                     const std::string& who, const char* what, const char* hint) {
+  if (s.inputs.empty()) {
+    if (n_in != static_cast<int>(driven.size()))
+      throw std::invalid_argument(
+          fmt::format("{} has {} inputs and {} outputs: name its inputs{}", who, n_in, driven.size(), hint));
+    return driven;
+  }
+  if (static_cast<int>(s.inputs.size()) != n_in)
+    throw std::invalid_argument(fmt::format("{} names {} inputs, its matrices have {}", who, s.inputs.size(), n_in));
+  for (const auto& n : s.inputs)
+    if (std::count(s.inputs.begin(), s.inputs.end(), n) > 1)
+      throw std::invalid_argument(fmt::format("{}: {} \"{}\" named twice", who, what, n));
+  return s.inputs;
+}
+
 template <class T>
 VectorX<T> segment(const VectorX<T>& v, int offset, int n) {
   return v.segment(offset, n);
@@ -102,21 +121,9 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
     a_to_g_ = resolve(s.outputs, plant.controls, n_out, who(BlockRole::kActuator), "outputs (the controls it drives)");
     if (!s.block) blocks_[1] = identity_block("A (identity)", n_out);
     else blocks_[1] = s.block;
-    const int n_in = blocks_[1]->inputs();
-    if (s.inputs.empty()) {
-      if (n_in != n_out)
-        throw std::invalid_argument(fmt::format("{} has {} inputs and {} outputs: name its inputs", who(BlockRole::kActuator),
-                                                n_in, n_out));
-      for (int i : a_to_g_) a_inputs.push_back(plant.controls[i]);
-    } else {
-      if (static_cast<int>(s.inputs.size()) != n_in)
-        throw std::invalid_argument(fmt::format("{} names {} inputs, its matrices have {}", who(BlockRole::kActuator),
-                                                s.inputs.size(), n_in));
-      a_inputs = s.inputs;
-      for (size_t i = 0; i < a_inputs.size(); ++i)
-        if (std::count(a_inputs.begin(), a_inputs.end(), a_inputs[i]) > 1)
-          throw std::invalid_argument(fmt::format("{}: input \"{}\" named twice", who(BlockRole::kActuator), a_inputs[i]));
-    }
+    std::vector<std::string> driven;
+    for (int i : a_to_g_) driven.push_back(plant.controls[i]);
+    a_inputs = input_names(s, blocks_[1]->inputs(), driven, who(BlockRole::kActuator), "input", "");
   }
   // P: outputs feed A's inputs by name; inputs are the commands (by default A's input names).
   {
@@ -125,21 +132,9 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
     p_to_a_ = resolve(s.outputs, a_inputs, n_out, who(BlockRole::kPrecompensator), "outputs (A's inputs it feeds)");
     if (!s.block) blocks_[0] = identity_block("P (identity)", n_out);
     else blocks_[0] = s.block;
-    const int n_in = blocks_[0]->inputs();
-    if (s.inputs.empty()) {
-      if (n_in != n_out)
-        throw std::invalid_argument(fmt::format("{} has {} inputs and {} outputs: name its inputs (the commands)",
-                                                who(BlockRole::kPrecompensator), n_in, n_out));
-      for (int i : p_to_a_) command_names_.push_back(a_inputs[i]);
-    } else {
-      if (static_cast<int>(s.inputs.size()) != n_in)
-        throw std::invalid_argument(fmt::format("{} names {} inputs, its matrices have {}", who(BlockRole::kPrecompensator),
-                                                s.inputs.size(), n_in));
-      command_names_ = s.inputs;
-      for (const auto& n : command_names_)
-        if (std::count(command_names_.begin(), command_names_.end(), n) > 1)
-          throw std::invalid_argument(fmt::format("{}: command \"{}\" named twice", who(BlockRole::kPrecompensator), n));
-    }
+    std::vector<std::string> fed;
+    for (int i : p_to_a_) fed.push_back(a_inputs[i]);
+    command_names_ = input_names(s, blocks_[0]->inputs(), fed, who(BlockRole::kPrecompensator), "command", " (the commands)");
   }
   // S: inputs are G outputs or states; outputs named (S_1, ... by default).
   {
@@ -251,12 +246,9 @@ Eigen::VectorXd BlockWiring::sensor_outputs(const Eigen::VectorXd& x) const {
 
 namespace {
 
-struct InitialConditionFunctor {
-  using Scalar = double;
-  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
-  using InputType = Eigen::VectorXd;
-  using ValueType = Eigen::VectorXd;
-  using JacobianType = Eigen::MatrixXd;
+// The equations of figure 23 in the unknowns v = [x_blocks, u_P]: the block rates, then A's
+// outputs minus the trim controls.
+struct InitialConditionEquations {
   const BlockWiring* w;
   Eigen::VectorXd u_G0_driven, u_S0;
   int n_states, n_commands;
@@ -280,11 +272,8 @@ struct InitialConditionFunctor {
     F.head(n_states) = x_dot;
     for (int i = 0; i < u_G.size(); ++i) F(n_states + i) = u_G(i) - u_G0_driven(i);
   }
-  int operator()(const Eigen::VectorXd& v, Eigen::VectorXd& F) const {
-    residual<double>(v, F);
-    return F.allFinite() ? 0 : -1;
-  }
-  int df(const Eigen::VectorXd& v, Eigen::MatrixXd& J) const {
+  void operator()(const Eigen::VectorXd& v, Eigen::VectorXd& F) const { residual<double>(v, F); }
+  void jacobian(const Eigen::VectorXd& v, Eigen::MatrixXd& J) const {
     const int n = inputs();
     VectorX<AutoDiffDynamic> va(n), F;
     for (int i = 0; i < n; ++i) va(i) = AutoDiffDynamic(v(i), n, i);
@@ -292,7 +281,6 @@ struct InitialConditionFunctor {
     J.setZero(values(), n);
     for (int i = 0; i < F.size(); ++i)
       if (F(i).derivatives().size() == n) J.row(i) = F(i).derivatives().transpose();
-    return J.allFinite() ? 0 : -1;
   }
 };
 
@@ -308,7 +296,7 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
         n_commands, a_to_g.size()));
   if (u_S0.size() != w.block(BlockRole::kSensor).inputs())
     throw std::invalid_argument("block initial conditions: wrong number of sensed signals");
-  InitialConditionFunctor f{&w, Eigen::VectorXd(a_to_g.size()), u_S0, w.states(), n_commands};
+  InitialConditionEquations f{&w, Eigen::VectorXd(a_to_g.size()), u_S0, w.states(), n_commands};
   for (size_t i = 0; i < a_to_g.size(); ++i) f.u_G0_driven(i) = u_G0(a_to_g[i]);
   // start: block states at zero, commands at the trim controls (exact for identity blocks)
   Eigen::VectorXd v = Eigen::VectorXd::Zero(f.inputs());
@@ -328,7 +316,7 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
   // Newton's method with the exact Jacobian and step halving (one full step for linear blocks)
   Eigen::MatrixXd J;
   for (int it = 0; it < 50 && norm(F) > tolerance * scale_of(v); ++it) {
-    f.df(v, J);
+    f.jacobian(v, J);
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
     if (!lu.isInvertible())
       throw std::runtime_error("the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "

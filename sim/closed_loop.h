@@ -20,8 +20,8 @@
 //
 // Initial conditions (figure 23): with G at its trim (x_G0, u_G0, y_G0) and every block state
 // rate zero, solve for the block states and the commands u_P0 such that A's outputs equal u_G0.
-// That needs as many commands as controls driven by A. The solve is Powell's hybrid method (the
-// trim's) with the exact AD Jacobian of the blocks. Integration (figure 24): y_S = h_S(x_S)
+// That needs as many commands as controls driven by A. The solve is Newton's method with step
+// halving and the exact AD Jacobian of the blocks. Integration (figure 24): y_S = h_S(x_S)
 // first (S has no feed-through), then C, P, A, G and S's state rates.
 //
 // The closed-loop linear model combines G's linear model (any frame) with the blocks linearized

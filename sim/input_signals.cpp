@@ -42,11 +42,6 @@ double seconds(std::string text, const std::string& spec, const std::string& wha
   return v;
 }
 
-// Controls that are angles take degrees (or "rad"); the others (torque, gusts, blade moments)
-// take the case's units.
-bool is_angle_control(const std::string& n) {
-  return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
-}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -169,6 +164,10 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   }
   if (kind != "sweep" && parts.size() != 3) throw std::invalid_argument("input \"" + spec + "\": too many fields");
   return s;
+}
+
+bool is_angle_control(const std::string& n) {
+  return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
 }
 
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals) {

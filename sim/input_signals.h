@@ -37,6 +37,10 @@ struct InputSignal {
   std::vector<double> breaks;
 };
 
+// Controls that are angles (blade pitch, tail-rotor collective, tail-surface incidences): given
+// in deg or rad; the others (torque, gusts, blade moments) in the case's units.
+bool is_angle_control(const std::string& name);
+
 // The breaks of all signals, sorted and without repeats.
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals);
 
