@@ -69,6 +69,7 @@ add_library(rotorad_core STATIC
   core/parameters.cpp
   core/quadrature.cpp
   core/layout.cpp
+  core/input_units.cpp
   core/mixer.cpp
   core/model.cpp
   core/helicopter.cpp
@@ -92,10 +93,10 @@ add_library(rotorad_trim STATIC
   trim/harmonic_balance.cpp
   trim/ipopt_trim.cpp
   trim/trim_jacobian.cpp
-  trim/trim_report.cpp
   trim/trim_run.cpp
+  trim/trim_summary.cpp
 )
-target_link_libraries(rotorad_trim PUBLIC rotorad_io rotorad_ad nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
+target_link_libraries(rotorad_trim PUBLIC rotorad_ad PRIVATE PkgConfig::IPOPT)
 add_library(rotorad_linear STATIC
   linear/linearizer.cpp
   linear/frequency_response.cpp
@@ -131,15 +132,27 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(rotorad_trim PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
+# The operations as a library (analysis/): typed options in engineering units, typed results.
+add_library(rotorad_analysis STATIC
+  analysis/flight.cpp
+  analysis/linearize.cpp
+  analysis/periodic.cpp
+  analysis/trim.cpp
+)
+target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotorad_linear rotorad_trim)
+
 add_library(rotorad_io STATIC
   io/atomic_file.cpp
   io/case_file.cpp
   io/downwash_tables.cpp
   io/matrix_export.cpp
   io/model_from_case.cpp
+  io/trim_json.cpp
+  io/linear_json.cpp
+  io/periodic_json.cpp
   ${BUILTIN_CPP}
 )
-target_link_libraries(rotorad_io PUBLIC rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_link_libraries(rotorad_io PRIVATE PkgConfig::MATIO)
 
 add_executable(rotorad
@@ -151,12 +164,11 @@ add_executable(rotorad
   cli/command_trim.cpp
   cli/command_linearize.cpp
   cli/command_simulate.cpp
-  cli/linear_output.cpp
   cli/command_sweep.cpp
   cli/command_periodic.cpp
   cli/trim_options.cpp
 )
-target_link_libraries(rotorad PRIVATE rotorad_sim rotorad_periodic rotorad_linear rotorad_trim rotorad_io rotorad_ad CLI11::CLI11 fmt::fmt)
+target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt)
 # `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

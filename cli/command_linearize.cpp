@@ -3,21 +3,15 @@
 // coordinates, optionally reduced to quasi-static rotor and inflow or to the 8-state body model,
 // with the eigen-analysis, or closed with the case's [[blocks]]. A trim that does not converge
 // gives no model (exit 1).
+#include "analysis/linearize.h"
 #include "cli/commands.h"
-#include "cli/linear_output.h"
 #include "cli/trim_options.h"
+#include "io/linear_json.h"
 #include "io/model_from_case.h"
-#include "linear/frequency_response.h"
-#include "linear/modes.h"
-#include "linear/reduced_models.h"
-#include "linear/trim_linearization.h"
-#include "sim/closed_loop.h"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -25,8 +19,6 @@
 namespace rotorad::cli {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct LinearizeOptions {
   CaseOptions c;
@@ -48,125 +40,50 @@ struct LinearizeOptions {
 
 int run(const LinearizeOptions& o) {
   Case c = load_case(o.c.name_or_path, o.c.overrides);
-  if (!o.blocks_file.empty()) c.blocks = load_blocks_file(o.blocks_file);
-  const std::string& blocks_source = o.blocks_file.empty() ? c.source : o.blocks_file;  // for wiring errors
+  if (!o.blocks_file.empty()) {
+    c.blocks = load_blocks_file(o.blocks_file);
+    c.blocks_source = o.blocks_file;
+  }
   const Model model = build_model(c);
-  const auto& P = c.helicopter;
-  const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  trim::HarmonicBalance hb(model, c.trim, flight);
-  apply_holds(o.flight, hb);
-  const trim::TrimRun trimmed = trim::run_trim(hb, trim_run_options(o.solver, hb, c.source));
-  if (!trimmed.converged) {
-    fmt::print(stderr, "rotorad: error: the trim did not converge ({}); no linear model\n",
-               trimmed.report.value("message", std::string("not converged")));
-    return 1;
+  analysis::LinearizeOptions lo;
+  lo.trim = trim_options(o.flight, o.solver);
+  lo.frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
+  lo.azimuth_deg = o.azimuth_deg;
+  lo.reduce = analysis::reduction_from_name(o.reduce);
+  lo.derivatives = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
+  lo.inputs = o.inputs == "pilot" ? analysis::LinearInputs::kPilot
+              : o.inputs == "controls" ? analysis::LinearInputs::kControls
+                                       : analysis::LinearInputs::kAuto;
+  lo.closed_loop = o.closed_loop;
+  for (const std::string& pair : o.bode) {
+    const auto colon = pair.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
+      throw CaseError("command line", "--bode", "expected INPUT:OUTPUT, got \"" + pair + "\"");
+    lo.bode.emplace_back(pair.substr(0, colon), pair.substr(colon + 1));
   }
-  const linear::Frame frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
-  std::optional<linear::Linearizer> lin;
-  try {
-    lin.emplace(model, c.linearization.selection, frame);
-  } catch (const std::invalid_argument& e) {
-    throw CaseError(c.source, "linearization", e.what());
-  }
-  const linear::Derivatives d = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
-  const double step = c.linearization.perturbation;
-  const auto t0 = std::chrono::steady_clock::now();
-  linear::StateSpace ss = [&] {
-    try {
-      return o.azimuth_deg ? linear::linearize_trim(*lin, hb, trimmed.result.V, *o.azimuth_deg * kPi / 180.0, d, step)
-                           : linear::averaged_model(*lin, hb, trimmed.result.V, c.linearization.azimuth_points, d, step);
-    } catch (const linear::SingularMassMatrix& e) {
-      throw CaseError(c.source, "linearization", e.what());
-    }
-  }();
-  // the closed loop of the case's [[blocks]] (seed figure 22) around G's model, the blocks
-  // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
-  nlohmann::json closed_loop_json;
-  if (o.closed_loop) {
-    if (o.reduce != "none" || o.inputs == "pilot")
-      throw CaseError("command line", "--closed-loop", "works on the full model (no --reduce, no --inputs pilot)");
-    if (c.blocks.empty()) throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case or --blocks FILE");
-    const Eigen::VectorXd X = linear::trim_point(*lin, hb, trimmed.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
-    Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
-    evaluate<double>(model, lin->representation(), X, E, Y);
-    try {
-      const sim::BlockWiring w(sim::block_diagram(c.blocks), sim::plant_signals(ss));
-      Eigen::VectorXd u_G0(ss.inputs.size());
-      for (size_t j = 0; j < ss.inputs.size(); ++j) u_G0(j) = X(lin->input_indices()[j]);
-      const sim::BlockInitialConditions ic =
-          sim::block_initial_conditions(w, u_G0, sim::sensed_signals(w, lin->state_of(X), Y));
-      ss = sim::closed_loop_model(ss, w, ic);
-      closed_loop_json = {{"commands", w.command_names()},
-                          {"command_trim_values", std::vector<double>(ic.u_P.data(), ic.u_P.data() + ic.u_P.size())},
-                          {"block_states", w.state_names()},
-                          {"block_initial_states", std::vector<double>(ic.x_blocks.data(), ic.x_blocks.data() + ic.x_blocks.size())}};
-    } catch (const std::invalid_argument& e) {
-      throw CaseError(blocks_source, "blocks", e.what());
-    } catch (const std::runtime_error& e) {
-      fmt::print(stderr, "rotorad: error: {}; no closed-loop model\n", e.what());
-      return 1;
-    }
-  }
-  const bool pilot = !o.closed_loop && (o.inputs == "pilot" || (o.inputs == "auto" && o.reduce == "body8" && !P.mixer.empty()));
-  if (o.inputs == "pilot" && P.mixer.empty())
-    throw CaseError(c.source, "mixer", "--inputs pilot needs a [mixer] in the case");
-  if (pilot) ss = linear::with_pilot_inputs(ss, P.mixer);
-  if (o.reduce != "none") ss = linear::quasi_static(ss);
-  if (o.reduce == "body8") {
-    try {
-      ss = linear::body8(ss);
-    } catch (const std::invalid_argument& e) {
-      throw CaseError(c.source, "linearization", e.what());
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto modes = linear::modes(ss, P.rotor.omega * P.rotor.radius);
+  if (o.bode_range.size() != 2) throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
+  lo.bode_low = o.bode_range[0];
+  lo.bode_high = o.bode_range[1];
+  lo.bode_points = o.bode_points;
+  const analysis::LinearModel m = analysis::linearize(c, model, lo);
+  const linear::StateSpace& ss = m.model;
 
-  nlohmann::json j = state_space_json(ss, modes);
-  j["case"] = P.name;
-  j["flight"] = {{"airspeed_kt", option_speed_kt(o.flight)}, {"climb_ft_per_min", o.flight.climb_ft_min}};
-  j["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm},
-               {"solver", o.solver.solver}, {"attitude", trimmed.report["attitude"]}};
-  j["derivatives"] = o.derivatives;
-  j["reduce"] = o.reduce;
-  j["averaged_over_points"] = o.azimuth_deg ? nlohmann::json(nullptr) : nlohmann::json(c.linearization.azimuth_points);
-  j["azimuth_deg"] = o.azimuth_deg ? nlohmann::json(*o.azimuth_deg) : nlohmann::json(nullptr);
-  j["time_unit"] = P.units == UnitSystem::kNondimensional ? "1/Omega" : "s";
-  j["wall_seconds"] = wall;
-  if (o.closed_loop) j["closed_loop"] = closed_loop_json;
-  if (!o.bode.empty()) {
-    if (o.bode_range.size() != 2 || !(o.bode_range[0] > 0.0) || !(o.bode_range[1] > o.bode_range[0]))
-      throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
-    const auto omega = linear::log_frequencies(o.bode_range[0], o.bode_range[1], o.bode_points);
-    j["frequency_response"] = nlohmann::json::array();
-    for (const std::string& pair : o.bode) {
-      const auto colon = pair.find(':');
-      if (colon == std::string::npos)
-        throw CaseError("command line", "--bode", "expected INPUT:OUTPUT, got \"" + pair + "\"");
-      linear::FrequencyResponse fr;
-      try {
-        fr = linear::frequency_response(ss, pair.substr(0, colon), pair.substr(colon + 1), omega);
-      } catch (const std::invalid_argument& e) {
-        throw CaseError("command line", "--bode", e.what());
-      }
-      j["frequency_response"].push_back({{"input", fr.input}, {"output", fr.output}, {"omega", fr.omega},
-                                         {"magnitude_db", fr.magnitude_db}, {"phase_deg", fr.phase_deg}});
-    }
-  }
+  const nlohmann::json j = linear_model_json(m);
   if (!o.out.empty()) write_linear_output(o.out, j, ss);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  fmt::print("linear model of {} at {} kt ({} frame, {}, {}): {} states, {} inputs, {} outputs ({:.3f} s)\n", P.name,
-             option_speed_kt(o.flight), ss.frame,
+  fmt::print("linear model of {} at {} kt ({} frame, {}, {}): {} states, {} inputs, {} outputs ({:.3f} s)\n",
+             c.helicopter.name, option_speed_kt(o.flight), ss.frame,
              o.azimuth_deg ? fmt::format("azimuth {} deg", *o.azimuth_deg)
                            : fmt::format("averaged over {} azimuths", c.linearization.azimuth_points),
-             o.reduce == "none" ? "full" : o.reduce, ss.states.size(), ss.inputs.size(), ss.outputs.size(), wall);
+             o.reduce == "none" ? "full" : o.reduce, ss.states.size(), ss.inputs.size(), ss.outputs.size(),
+             m.wall_seconds);
   fmt::print("  {:>14} {:>14} {:>12} {:>9}  {}\n", "real", "imag", "frequency", "damping", "dominant state");
-  for (const auto& m : modes)
-    fmt::print("  {:>14.6g} {:>14.6g} {:>12.6g} {:>9.4f}  {}\n", m.eigenvalue.real(), m.eigenvalue.imag(), m.frequency,
-               m.damping, m.label);
+  for (const auto& md : m.modes)
+    fmt::print("  {:>14.6g} {:>14.6g} {:>12.6g} {:>9.4f}  {}\n", md.eigenvalue.real(), md.eigenvalue.imag(),
+               md.frequency, md.damping, md.label);
   return 0;
 }
 

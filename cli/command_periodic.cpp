@@ -4,15 +4,12 @@
 // 227-230) and, with --floquet, integrates the monodromy matrix from the exact A(psi) and reports
 // the multipliers and characteristic exponents beside the constant-coefficient eigenvalues
 // (periodic/harmonics.h, periodic/floquet.h, docs/periodic.md).
+#include "analysis/periodic.h"
 #include "cli/commands.h"
-#include "cli/linear_output.h"
 #include "cli/trim_options.h"
-#include "io/atomic_file.h"
-#include "io/matrix_export.h"
 #include "io/model_from_case.h"
-#include "linear/trim_linearization.h"
-#include "periodic/floquet.h"
-#include "periodic/harmonics.h"
+#include "io/periodic_json.h"
+#include "io/trim_json.h"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -21,15 +18,14 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <map>
 #include <memory>
+#include <optional>
 
 namespace rotorad::cli {
 
 namespace {
 
 using nlohmann::json;
-const char* kCommandLine = "command line";
 
 struct PeriodicOptions {
   CaseOptions c;
@@ -47,201 +43,55 @@ struct PeriodicOptions {
   std::string out;
 };
 
-std::string time_unit(UnitSystem u) { return u == UnitSystem::kNondimensional ? "1/Omega" : "s"; }
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// .mat or .csv through io/matrix_export.h (names as `rotorad linearize` writes them): the harmonic
-// matrices, the name and unit lists and, with --floquet, the monodromy matrix Phi, the multipliers
-// (n x 2: re, im), the exponents and their matched A_0 eigenvalues (n x 4: re, im, frequency,
-// damping) and the exponents' labels.
-void write_export(const std::string& path, const json& j, const periodic::HarmonicModel& h,
-                  const periodic::FloquetAnalysis* f) {
-  ExportSet set;
-  for (const auto& [name, m] : h.named()) set.matrices.emplace_back(name, *m);
-  set.name_lists = {{"states", signal_names(h.states)},       {"inputs", signal_names(h.inputs)},
-                    {"outputs", signal_names(h.outputs)},     {"state_units", signal_units(h.states)},
-                    {"input_units", signal_units(h.inputs)},  {"output_units", signal_units(h.outputs)}};
-  if (f) {
-    set.matrices.emplace_back("Phi", f->monodromy.Phi);
-    const int n = static_cast<int>(f->exponents.size());
-    Eigen::MatrixXd mu(n, 2), eta(n, 4), a0(n, 4);
-    std::vector<std::string> labels;
-    for (int i = 0; i < n; ++i) {
-      const auto& e = f->exponents[i];
-      const double w0 = std::abs(e.constant_coefficient);
-      mu.row(i) << e.multiplier.real(), e.multiplier.imag();
-      eta.row(i) << e.exponent.real(), e.exponent.imag(), e.frequency, e.damping;
-      a0.row(i) << e.constant_coefficient.real(), e.constant_coefficient.imag(), w0,
-          w0 > 0.0 ? -e.constant_coefficient.real() / w0 : 0.0;
-      labels.push_back(e.label);
-    }
-    set.matrices.emplace_back("floquet_multipliers", mu);
-    set.matrices.emplace_back("floquet_exponents", eta);
-    set.matrices.emplace_back("constant_coefficient_eigenvalues", a0);
-    set.name_lists.emplace_back("floquet_labels", labels);
-    set.scalars.emplace_back("integration_error_estimate", f->monodromy.error_estimate);
-  }
-  set.strings = {{"frame", h.frame},
-                 {"case_name", j["case"].get<std::string>()},
-                 {"time_unit", j["period"]["time_unit"].get<std::string>()}};
-  set.scalars.emplace_back("period_azimuth_rad", j["period"]["azimuth_rad"].get<double>());
-  set.scalars.emplace_back("period_time", j["period"]["time"].get<double>());
-  set.scalars.emplace_back("rotor_speed", j["rotor_speed"].get<double>());
-  if (j["flight"].contains("airspeed_kt")) set.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
-  if (ends_with(path, ".mat")) {
-    write_mat(path, set);
-    return;
-  }
-  std::map<std::string, std::string> rows, cols;
-  for (const auto& [name, m] : h.named()) {
-    rows[name] = name[0] == 'A' || name[0] == 'B' ? "states" : "outputs";
-    cols[name] = name[0] == 'A' || name[0] == 'C' ? "states" : "inputs";
-  }
-  if (f) rows["Phi"] = "states", cols["Phi"] = "states";
-  write_csv(path, set, rows, cols);
-}
-
 int run(const PeriodicOptions& o) {
   const Case c = load_case(o.c.name_or_path, o.c.overrides);
   const Model model = build_model(c);
   const auto& P = c.helicopter;
-  if (o.harmonics < 0) throw CaseError(kCommandLine, "--harmonics", "must be >= 0");
-  const int points = o.points > 0 ? o.points : c.linearization.azimuth_points;
-  if (points < 2 * o.harmonics + 1)
-    throw CaseError(kCommandLine, "--points",
-                    fmt::format("{} azimuths cannot resolve {} harmonics (at least 2 N + 1 = {} are needed)", points,
-                                o.harmonics, 2 * o.harmonics + 1));
-  if (!o.out.empty() && !ends_with(o.out, ".json") && !ends_with(o.out, ".mat") && !ends_with(o.out, ".csv"))
-    throw CaseError(o.out, "--out", "the output file must end in .json, .mat or .csv");
-  if (o.floquet_steps != 0 && (o.floquet_steps < 2 || o.floquet_steps % 2 != 0))
-    throw CaseError(kCommandLine, "--floquet-steps", "must be even and at least 2 (or 0: adaptive)");
-  const linear::Frame frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
-  const linear::Derivatives d = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
-  const double step = c.linearization.perturbation;
-  std::unique_ptr<linear::Linearizer> lin;
+  const std::string& out = o.out;
+  if (!out.empty() && !out.ends_with(".json") && !out.ends_with(".mat") && !out.ends_with(".csv"))
+    throw CaseError(out, "--out", "the output file must end in .json, .mat or .csv");
+  analysis::PeriodicOptions po;
+  po.trim = trim_options(o.flight, o.solver);
+  po.frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
+  po.harmonics = o.harmonics;
+  po.points = o.points;
+  po.method = o.harmonic_method == "quadrature" ? periodic::HarmonicMethod::kQuadrature : periodic::HarmonicMethod::kGalerkin;
+  po.derivatives = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
+  po.floquet = o.floquet;
+  po.floquet_steps = o.floquet_steps;
+  po.floquet_tolerance = o.floquet_tolerance;
+  std::optional<analysis::PeriodicModel> pm;
   try {
-    lin = std::make_unique<linear::Linearizer>(model, c.linearization.selection, frame);
-  } catch (const std::invalid_argument& e) {
-    throw CaseError(c.source, "linearization", e.what());
-  }
-
-  const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  trim::HarmonicBalance hb(model, c.trim, flight);
-  apply_holds(o.flight, hb);
-  const trim::TrimRunOptions run_options = trim_run_options(o.solver, hb, c.source);
-  const trim::TrimRun run = trim::run_trim(hb, run_options);
-  if (run.result.V.size() == 0) throw CaseError(c.source, "trim", run.result.message);
-
-  json j;
-  j["case"] = P.name;
-  j["flight"] = flight_json(o.flight);
-  if (!run.converged) {
-    const std::string message = run.report.value("message", run.result.message);
-    std::vector<std::string> unsatisfied;
-    if (run.report.contains("unsatisfied_equations"))
-      unsatisfied = run.report["unsatisfied_equations"].get<std::vector<std::string>>();
-    fmt::print(stderr, "rotorad: error: the trim did not converge, no periodic model: {}{}{}\n", message,
+    pm = analysis::periodic_model(c, model, po);
+  } catch (const analysis::TrimNotConverged& e) {
+    // the trim's own report, so that the user sees which equations failed
+    const json report = trim_json(*e.trim);
+    const std::vector<std::string>& unsatisfied = e.trim->summary.unsatisfied_equations;
+    fmt::print(stderr, "rotorad: error: the trim did not converge, no periodic model: {}{}{}\n", e.trim->summary.message,
                unsatisfied.empty() ? "" : "; unsatisfied equations: ", fmt::join(unsatisfied, " "));
     if (o.json) {
+      json j;
+      j["case"] = P.name;
+      j["flight"] = flight_json(e.trim->flight);
       j["converged"] = false;
-      j["message"] = message;
-      j["trim"] = run.report;
+      j["message"] = e.trim->summary.message;
+      j["trim"] = report;
       std::cout << j.dump(2) << "\n";
     }
     return 1;
   }
-
-  const double omega = P.rotor.omega;
-  const double period = linear::fundamental_period(frame, model.layout().nb);
-  const periodic::HarmonicMethod method =
-      o.harmonic_method == "quadrature" ? periodic::HarmonicMethod::kQuadrature : periodic::HarmonicMethod::kGalerkin;
-  const periodic::HarmonicModel h = [&] {
-    try {
-      return periodic::harmonic_model(*lin, hb, run.result.V, o.harmonics, points, d, step, method);
-    } catch (const linear::SingularMassMatrix& e) {
-      throw CaseError(c.source, "linearization", e.what());
-    }
-  }();
-  // the reconstruction checked at an azimuth between the quadrature nodes
-  const double psi_check = 0.3 * period;
-  const double reconstruction_error =
-      periodic::reconstruction_error(h, linear::linearize_trim(*lin, hb, run.result.V, psi_check, d, step));
-
-  j["converged"] = true;
-  j["frame"] = linear::to_string(frame);
-  j["derivatives"] = o.derivatives;
-  j["rotor_speed"] = omega;
-  const std::string tu = time_unit(P.units);
-  j["period"] = {{"azimuth_rad", period},
-                 {"time", period / omega},
-                 {"time_unit", tu},
-                 {"fundamental_frequency", omega * 2.0 * M_PI / period}};
-  if (tu == "s") j["period"]["seconds"] = period / omega;
-  j["harmonics"] = o.harmonics;
-  j["points"] = points;
-  j["harmonic_method"] = o.harmonic_method;
-  j["trim"] = {{"converged", true},
-               {"residual_norm", run.result.residual_norm},
-               {"iterations", run.result.iterations},
-               {"solver", run.report.value("solver", o.solver.solver)}};
-  if (run.report.contains("unknowns")) j["trim"]["unknowns"] = run.report["unknowns"];
-  j["states"] = signals_json(h.states);
-  j["inputs"] = signals_json(h.inputs);
-  j["outputs"] = signals_json(h.outputs);
-  j["reconstruction_check"] = {{"azimuth_rad", psi_check}, {"relative_error_A", reconstruction_error}};
-  std::vector<std::string> matrix_names;
-  for (const auto& [name, m] : h.named()) j[name] = matrix_json(*m), matrix_names.push_back(name);
-  j["matrix_names"] = matrix_names;
-
-  std::unique_ptr<periodic::FloquetAnalysis> f;
-  if (o.floquet) {
-    periodic::MonodromyOptions mo;
-    mo.steps = o.floquet_steps;
-    mo.tolerance = o.floquet_tolerance;
-    f = std::make_unique<periodic::FloquetAnalysis>(periodic::floquet(*lin, hb, run.result.V, h.constant(), mo, d, step));
-    json mult = json::array(), expo = json::array(), cc = json::array();
-    for (const auto& e : f->exponents) {
-      mult.push_back({{"re", e.multiplier.real()}, {"im", e.multiplier.imag()}, {"abs", std::abs(e.multiplier)}});
-      expo.push_back({{"re", e.exponent.real()},
-                      {"im", e.exponent.imag()},
-                      {"frequency", e.frequency},
-                      {"damping", e.damping},
-                      {"label", e.label},
-                      {"principal_im", e.principal.imag()},
-                      {"shift", e.shift}});
-      cc.push_back({{"re", e.constant_coefficient.real()},
-                    {"im", e.constant_coefficient.imag()},
-                    {"label", e.constant_label}});
-    }
-    j["floquet"] = {{"multipliers", mult},
-                    {"exponents", expo},
-                    {"constant_coefficient", cc},
-                    {"integration_error_estimate", f->monodromy.error_estimate},
-                    {"converged", f->monodromy.converged},
-                    {"steps", f->monodromy.steps},
-                    {"lobatto_points", mo.points},
-                    {"evaluations", f->monodromy.evaluations},
-                    {"smallest_step_azimuth_rad", f->monodromy.smallest_step},
-                    {"method", o.floquet_steps ? "Lobatto IIIA collocation (order 6), uniform steps, error estimate "
-                                                 "against half the steps"
-                                               : "Lobatto IIIA collocation (order 6), adaptive bisection, error "
-                                                 "estimate from every step against its two halves"},
-                    {"monodromy", matrix_json(f->monodromy.Phi)}};
-  }
-
-  if (!o.out.empty()) {
-    try {
-      if (ends_with(o.out, ".mat") || ends_with(o.out, ".csv")) write_export(o.out, j, h, f.get());
-      else write_file_atomically(o.out, j.dump(2) + "\n");
-    } catch (const std::exception& e) {
-      throw CaseError(o.out, "--out", std::string("cannot write file: ") + e.what());
-    }
-  }
+  const analysis::PeriodicModel& m = *pm;
+  const periodic::HarmonicModel& h = m.harmonics;
+  const analysis::TrimSolution& run = m.trim;
+  const double omega = m.rotor_speed, period = m.period_azimuth, psi_check = m.check_azimuth;
+  const double reconstruction_error = m.reconstruction_error;
+  const std::string& tu = m.time_unit;
+  const periodic::FloquetAnalysis* f = m.floquet ? &*m.floquet : nullptr;
+  const int points = m.points;
+  const linear::Frame frame = po.frame;
+  if (!out.empty()) write_periodic_output(out, m);
   if (o.json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << periodic_json(m).dump(2) << "\n";
     return 0;
   }
   fmt::print("periodic model of {} at {} kt, climb {} ft/min, {} coordinates ({} derivatives)\n", P.name,

@@ -8,6 +8,7 @@
 #include "core/layout.h"
 #include "io/atomic_file.h"
 #include "io/model_from_case.h"
+#include "io/trim_json.h"
 #include "linear/trim_linearization.h"
 #include "sim/closed_loop.h"
 #include "sim/cvode_integrator.h"
@@ -81,15 +82,9 @@ int run(const SimulateOptions& o) {
   if (!(settings.tolerance > 0.0)) throw CaseError("command line", "--tolint", "must be > 0");
   if (settings.output_points < 2) throw CaseError("command line", "--points", "must be >= 2");
 
-  const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  trim::HarmonicBalance hb(model, c.trim, flight);
-  apply_holds(o.flight, hb);
-  const trim::TrimRun trimmed = trim::run_trim(hb, trim_run_options(o.solver, hb, c.source));
-  if (!trimmed.converged) {
-    fmt::print(stderr, "rotorad: error: the trim did not converge ({}); no simulation\n",
-               trimmed.report.value("message", std::string("not converged")));
-    return 1;
-  }
+  const analysis::TrimSolution trimmed = analysis::trim(c, model, trim_options(o.flight, o.solver));
+  analysis::require_converged(trimmed, c.source, "no simulation");
+  const trim::HarmonicBalance& hb = *trimmed.balance;
   const Eigen::VectorXd X0 = hb.state_at(trimmed.result.V, 0.0);
   std::optional<sim::Simulator> simulator;
   try {
@@ -313,7 +308,7 @@ int run(const SimulateOptions& o) {
   meta["warnings"] = warnings;
   meta["case"] = P.name;
   meta["flight"] = {{"airspeed_kt", option_speed_kt(o.flight)}, {"climb_ft_per_min", o.flight.climb_ft_min}};
-  meta["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm}, {"attitude", trimmed.report["attitude"]}};
+  meta["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm}, {"attitude", trim_brief_json(trimmed)["attitude"]}};
   meta["inputs"] = nlohmann::json::array();
   for (const auto& sg : signals) meta["inputs"].push_back({{"spec", sg.description}, {"pilot", sg.pilot}});
   meta["integrator"] = cvode ? "cvode-bdf" : ida ? "ida-bdf" : sim::to_string(method);

@@ -10,7 +10,7 @@
 #include "cli/trim_options.h"
 #include "io/atomic_file.h"
 #include "io/model_from_case.h"
-#include "trim/trim_report.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <fmt/core.h>
@@ -317,7 +317,7 @@ struct Sweep {
   const Model* model = nullptr;
   Format format = Format::kCsv;
   std::vector<double> speeds;
-  trim::TrimRunOptions run_options;
+  analysis::TrimOptions trim_options;  // at the reference speed; each point sets its own
   std::vector<std::string> unknown_names;
   std::vector<Column> columns;
   json settings;
@@ -351,15 +351,18 @@ json compute_point(const Sweep& s, double speed, const Eigen::VectorXd* V0, std:
   const auto t0 = std::chrono::steady_clock::now();
   json row;
   try {
-    const trim::FlightCondition flight = flight_condition(s.o->flight, s.c->helicopter, speed);
-    trim::HarmonicBalance hb(*s.model, s.c->trim, flight);
-    apply_holds(s.o->flight, hb);
-    if (hb.unknown_names() != s.unknown_names)
+    analysis::TrimOptions to = s.trim_options;
+    to.flight.speed_kt = speed;
+    if (V0 && static_cast<int>(V0->size()) == static_cast<int>(s.unknown_names.size())) to.initial_unknowns = *V0;
+    const analysis::TrimSolution run = analysis::trim(*s.c, *s.model, to);
+    if (run.balance->unknown_names() != s.unknown_names)
       throw std::runtime_error("the trim unknowns at this speed differ from those of the sweep");
-    const trim::TrimRun run = trim::run_trim(hb, s.run_options, V0 && V0->size() == hb.unknowns() ? V0 : nullptr);
-    row = run.report;
+    row = trim_summary_json(*run.balance, run.result, run.summary);
+    row["solver"] = trim::to_string(run.solver);
+    row["status"] = analysis::to_string(run.status);
+    row["wall_seconds"] = run.wall_seconds;
     if (run.result.V.size() == 0 && row.value("message", "").empty()) row["message"] = "the solver could not start";
-    if (run.converged && V_out) *V_out = run.result.V;
+    if (run.converged() && V_out) *V_out = run.result.V;
   } catch (const std::exception& e) {
     row = json::object();
     row["converged"] = false;
@@ -995,24 +998,27 @@ int run(const SweepOptions& o) {
 
   // The trim at the first speed whose flight condition is possible fixes the unknowns, the run
   // options and the CSV columns (an impossible flight condition at other speeds is a failed row).
-  std::optional<trim::FlightCondition> reference;
+  s.trim_options = trim_options(o.flight, o.solver);
+  std::optional<double> reference;
   std::optional<CaseError> first_error;
   for (const double v : s.speeds) {
     try {
-      reference = flight_condition(o.flight, c.helicopter, v);
+      s.trim_options.flight.speed_kt = v;
+      analysis::flight_condition(s.trim_options.flight, c.helicopter);
+      reference = v;
       break;
     } catch (const CaseError& e) {
       if (!first_error) first_error = e;
     }
   }
   if (!reference) throw *first_error;
-  trim::HarmonicBalance hb(model, c.trim, *reference);
-  apply_holds(o.flight, hb);
-  s.run_options = trim_run_options(o.solver, hb, c.source);
-  s.unknown_names = hb.unknown_names();
+  s.trim_options.flight.speed_kt = *reference;
+  const auto hb = analysis::harmonic_balance(c, model, s.trim_options);
+  analysis::run_options(s.trim_options, *hb, c.source);  // the solver options fit the case
+  s.unknown_names = hb->unknown_names();
   trim::TrimResult guess;
-  guess.V = hb.initial_guess();
-  s.columns = csv_columns(trim::trim_report(hb, guess, o.solver.tolerance), s.unknown_names);
+  guess.V = hb->initial_guess();
+  s.columns = csv_columns(trim_summary_json(*hb, guess, trim::summarize(*hb, guess, o.solver.tolerance)), s.unknown_names);
   s.settings = {{"flight", flight_settings(o.flight)},
                 {"set", o.c.overrides},
                 {"solver", {{"solver", o.solver.solver},

@@ -4,15 +4,13 @@
 // not converge is reported with the unsatisfied equations and exit status 1, never as converged.
 #include "cli/commands.h"
 #include "cli/trim_options.h"
-#include "io/atomic_file.h"
 #include "io/model_from_case.h"
-#include "trim/trim_report.h"
+#include "io/trim_json.h"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -29,54 +27,24 @@ struct TrimOptions {
   std::string out;
 };
 
-Eigen::VectorXd read_initial(const std::string& path, const trim::HarmonicBalance& hb) {
-  std::ifstream in(path);
-  if (!in) throw CaseError(path, "--initial", "cannot open file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw CaseError(path, "--initial", std::string("not valid JSON: ") + e.what());
-  }
-  std::string why;
-  const auto V = trim::unknowns_from_report(hb, j, &why);
-  if (!V) throw CaseError(path, "unknowns", "cannot start from this trim: " + why);
-  return *V;
-}
-
 int run(const TrimOptions& o) {
   const Case c = load_case(o.c.name_or_path, o.c.overrides);
   const Model model = build_model(c);
-  const auto& P = c.helicopter;
-  const trim::FlightCondition flight = flight_condition(o.flight, P, option_speed_kt(o.flight));
-  trim::HarmonicBalance hb(model, c.trim, flight);
-  apply_holds(o.flight, hb);
-  const trim::TrimRunOptions run_options = trim_run_options(o.solver, hb, c.source);
-  std::optional<Eigen::VectorXd> V0;
-  if (!o.initial.empty()) V0 = read_initial(o.initial, hb);
-  const trim::TrimRun run = trim::run_trim(hb, run_options, V0 ? &*V0 : nullptr);
-  if (run.result.V.size() == 0) throw CaseError(c.source, "trim", run.result.message);
-
-  nlohmann::json j;
-  j["case"] = P.name;
-  j["flight"] = flight_json(o.flight);
-  j["objective"] = o.solver.objective;
-  j.update(run.report);
-  if (!o.out.empty()) {
-    try {
-      write_file_atomically(o.out, j.dump(2) + "\n");
-    } catch (const std::exception& e) {
-      throw CaseError(o.out, "--out", std::string("cannot write file: ") + e.what());
-    }
-  }
+  analysis::TrimOptions options = trim_options(o.flight, o.solver);
+  if (!o.initial.empty())
+    options.initial_unknowns = read_initial_unknowns(o.initial, *analysis::harmonic_balance(c, model, options));
+  const analysis::TrimSolution t = analysis::trim(c, model, options);
+  analysis::require_point(t, c.source);
+  const nlohmann::json j = trim_json(t);
+  if (!o.out.empty()) write_output_file(o.out, j.dump(2) + "\n");
   if (o.json) {
     std::cout << j.dump(2) << "\n";
-    return run.converged ? 0 : 1;
+    return t.converged() ? 0 : 1;
   }
-  fmt::print("trim of {} at {} kt, climb {} ft/min ({}): {}\n", P.name, option_speed_kt(o.flight),
-             o.flight.climb_ft_min, o.solver.solver, run.converged ? "CONVERGED" : "NOT CONVERGED");
-  fmt::print("  max |residual| {:.3e}, {} iterations, {} model evaluations, {:.3f} s\n", run.result.residual_norm,
-             run.result.iterations, run.result.model_evaluations, run.wall_seconds);
+  fmt::print("trim of {} at {} kt, climb {} ft/min ({}): {}\n", c.helicopter.name, option_speed_kt(o.flight),
+             o.flight.climb_ft_min, o.solver.solver, t.converged() ? "CONVERGED" : "NOT CONVERGED");
+  fmt::print("  max |residual| {:.3e}, {} iterations, {} model evaluations, {:.3f} s\n", t.result.residual_norm,
+             t.result.iterations, t.result.model_evaluations, t.wall_seconds);
   for (const auto& ctl : j["controls"]) {
     if (ctl.contains("deg"))
       fmt::print("  {:<12} {:>12.6f} deg\n", ctl["name"].get<std::string>(), ctl["deg"].get<double>());
@@ -93,11 +61,11 @@ int run(const TrimOptions& o) {
   fmt::print("  C_T {:.6f}, main-rotor power {:.6g}, tail-rotor power {:.6g}\n",
              j["power"]["thrust_coefficient"].get<double>(), j["power"]["main_rotor"].get<double>(),
              j["power"]["tail_rotor"].get<double>());
-  if (!run.converged) {
-    fmt::print("  {}\n", j["message"].get<std::string>());
+  if (!t.converged()) {
+    fmt::print("  {} ({})\n", j["message"].get<std::string>(), analysis::to_string(t.status));
     fmt::print("  unsatisfied equations: {}\n", fmt::join(j["unsatisfied_equations"].get<std::vector<std::string>>(), " "));
   }
-  return run.converged ? 0 : 1;
+  return t.converged() ? 0 : 1;
 }
 
 }  // namespace

@@ -29,6 +29,9 @@ Runner register_simulate(CLI::App& app);
 Runner register_sweep(CLI::App& app);
 Runner register_periodic(CLI::App& app);
 
+// Writes an --out file atomically; CaseError(path, "--out", reason) when it cannot be written.
+void write_output_file(const std::string& path, const std::string& text);
+
 // Formats a double so that it reads back to the same value (full precision).
 std::string full_precision(double v);
 

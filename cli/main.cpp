@@ -1,6 +1,8 @@
 // rotorad: the command-line front end. Errors in user input end with a message naming the
 // file, the key and the reason, and exit status 2; internal failures with status 1.
 #include "cli/commands.h"
+#include "analysis/trim.h"
+#include "io/atomic_file.h"
 #include "io/case_file.h"
 
 #include <fmt/core.h>
@@ -18,6 +20,14 @@ void add_case_options(CLI::App* cmd, CaseOptions& options) {
       ->required();
   cmd->add_option("--set", options.overrides,
                   "override a case key, e.g. --set rotor.omega=27.0 (value in TOML syntax); repeatable");
+}
+
+void write_output_file(const std::string& path, const std::string& text) {
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::exception& e) {
+    throw CaseError(path, "--out", std::string("cannot write file: ") + e.what());
+  }
 }
 
 std::string full_precision(double v) { return fmt::format("{:.17g}", v); }
@@ -48,9 +58,16 @@ int main(int argc, char** argv) {
   try {
     for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
     return 2;
+  } catch (const OptionError& e) {
+    // an option of the operation: named as the command line spells it
+    fmt::print(stderr, "rotorad: error: command line: --{}: {}\n", e.key(), e.reason());
+    return 2;
   } catch (const CaseError& e) {
     fmt::print(stderr, "rotorad: error: {}\n", e.what());
     return 2;
+  } catch (const analysis::OperationFailed& e) {
+    fmt::print(stderr, "rotorad: error: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorad: internal error: {}\n", e.what());
     return 1;

@@ -1,8 +1,7 @@
 #include "cli/trim_options.h"
 
-#include "core/layout.h"
+#include "core/case_error.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,14 +9,7 @@ namespace rotorad::cli {
 
 namespace {
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 const char* kCommandLine = "command line";
-
-// Angles (controls, attitudes) are given in degrees on the command line.
-bool is_angle(const std::string& name) {
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, "_dot") == 0) return false;
-  return name.rfind("pitch_", 0) == 0 || name.rfind("theta_", 0) == 0 || name.rfind("i_TS", 0) == 0;
-}
 
 std::pair<std::string, std::string> split_at(const std::string& text, char sep, const std::string& option) {
   const auto p = text.find(sep);
@@ -25,6 +17,8 @@ std::pair<std::string, std::string> split_at(const std::string& text, char sep, 
     throw CaseError(kCommandLine, option, "expected NAME" + std::string(1, sep) + "VALUE, got \"" + text + "\"");
   return {text.substr(0, p), text.substr(p + 1)};
 }
+
+}  // namespace
 
 double parse_number(const std::string& s, const std::string& option) {
   try {
@@ -37,33 +31,9 @@ double parse_number(const std::string& s, const std::string& option) {
   }
 }
 
-void require_unknown(const trim::HarmonicBalance& hb, const std::string& name, const std::string& option) {
-  const auto& names = hb.unknown_names();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw CaseError(kCommandLine, option, "\"" + name + "\" is not a trim unknown; the unknowns are " + list);
-  }
-}
-
-}  // namespace
-
-double knots_to_case(const HelicopterParameters& P, double kt) {
-  switch (P.units) {
-    case UnitSystem::kFtSlugS: return kt * 1.6878098571;
-    case UnitSystem::kSI: return kt * 0.5144444444;
-    case UnitSystem::kNondimensional: return kt * P.rotor.omega * P.rotor.radius;
-  }
-  return kt;
-}
-
-double ft_min_to_case(const HelicopterParameters& P, double fpm) {
-  switch (P.units) {
-    case UnitSystem::kFtSlugS: return fpm / 60.0;
-    case UnitSystem::kSI: return fpm * 0.3048 / 60.0;
-    case UnitSystem::kNondimensional: return fpm * P.rotor.omega * P.rotor.radius;
-  }
-  return fpm;
+analysis::NamedValue parse_named_value(const std::string& text, const std::string& option) {
+  const auto [name, value] = split_at(text, '=', option);
+  return {name, parse_number(value, option)};
 }
 
 void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
@@ -86,55 +56,21 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
                   "set a model input the trim does not adjust, NAME=VALUE (deg for angles), e.g. pitch_0=9; repeatable");
 }
 
-void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb) {
-  for (const auto& text : o.holds) {
-    const auto [name, value] = split_at(text, '=', "--hold");
-    const int xi = trim::input_index(hb.model().layout(), name);
-    if (xi < 0) throw CaseError(kCommandLine, "--hold", "\"" + name + "\" is not a model input");
-    const double v = parse_number(value, "--hold");
-    try {
-      hb.hold(xi, is_angle(name) ? v * kRad : v);
-    } catch (const std::invalid_argument& e) {
-      throw CaseError(kCommandLine, "--hold", name + ": " + e.what());
-    }
-  }
-}
-
-nlohmann::json flight_json(const FlightOptions& f) {
-  nlohmann::json j;
-  if (f.ground_speed_kt) j["ground_speed_kt"] = *f.ground_speed_kt;
-  else j["airspeed_kt"] = option_speed_kt(f);
-  j["climb_ft_per_min"] = f.climb_ft_min;
-  j["track_deg"] = f.track_deg;
-  if (!f.wind.empty()) j["wind"] = {{"speed_kt", f.wind[0]}, {"from_deg", f.wind[1]}};
-  if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
-  else j["heading_offset_deg"] = f.heading_deg;
-  j["turn_rate_deg_per_s"] = f.turn_rate_deg_s;
-  return j;
-}
-
 double option_speed_kt(const FlightOptions& o) {
   return o.airspeed_kt ? *o.airspeed_kt : o.ground_speed_kt ? *o.ground_speed_kt : 0.0;
 }
 
-trim::FlightCondition flight_condition(const FlightOptions& o, const HelicopterParameters& P, double speed_kt) {
-  trim::FlightCondition f;
-  f.speed_kind = o.ground_speed_kt ? trim::FlightCondition::Speed::kGroundSpeed : trim::FlightCondition::Speed::kAirspeed;
-  f.speed = knots_to_case(P, speed_kt);
-  f.climb_rate = ft_min_to_case(P, o.climb_ft_min);
-  f.track = o.track_deg * kRad;
-  if (!o.wind.empty()) {
-    f.wind_speed = knots_to_case(P, o.wind.at(0));
-    f.wind_from = o.wind.at(1) * kRad;
-  }
-  f.heading_offset = o.heading_deg * kRad;
-  if (o.sideslip_deg) f.sideslip = *o.sideslip_deg * kRad;
-  f.turn_rate = o.turn_rate_deg_s * kRad;
-  try {
-    trim::validate(f);
-  } catch (const std::invalid_argument& e) {
-    throw CaseError(kCommandLine, "flight condition", e.what());
-  }
+analysis::FlightSpec flight_spec(const FlightOptions& o, double speed_kt) {
+  analysis::FlightSpec f;
+  f.speed_kt = speed_kt;
+  f.ground_speed = o.ground_speed_kt.has_value();
+  f.climb_ft_per_min = o.climb_ft_min;
+  f.track_deg = o.track_deg;
+  if (!o.wind.empty()) f.wind = analysis::Wind{o.wind.at(0), o.wind.at(1)};
+  f.heading_offset_deg = o.heading_deg;
+  f.sideslip_deg = o.sideslip_deg;
+  f.turn_rate_deg_per_s = o.turn_rate_deg_s;
+  for (const auto& text : o.holds) f.holds.push_back(parse_named_value(text, "--hold"));
   return f;
 }
 
@@ -154,50 +90,26 @@ void add_solver_options(CLI::App* cmd, SolverOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--ipopt-print-level", o.ipopt_print_level, "Ipopt's own output, 0 (none) to 12")
       ->check(CLI::Range(0, 12));
-  cmd->add_option("--max-iterations", o.max_iterations, "iteration (hybrid: function evaluation) limit")
+  cmd->add_option("--max-iterations", o.max_iterations,
+                  "iteration limit (Ipopt iterations; hybrid: residual evaluations)")
       ->check(CLI::PositiveNumber);
 }
 
-trim::TrimRunOptions trim_run_options(const SolverOptions& o, const trim::HarmonicBalance& hb,
-                                      const std::string& case_source) {
-  trim::TrimRunOptions r;
+analysis::TrimOptions trim_options(const FlightOptions& flight, const SolverOptions& o) {
+  analysis::TrimOptions r;
+  r.flight = flight_spec(flight);
   r.solver = trim::solver_from_name(o.solver);
+  r.objective = trim::objective_from_name(o.objective);
+  r.stick_travel_bounds = !o.no_stick_bounds;
+  r.ipopt_print_level = o.ipopt_print_level;
   r.tolerance = o.tolerance;
   r.max_iterations = o.max_iterations;
-  r.ipopt.objective = trim::objective_from_name(o.objective);
-  r.ipopt.stick_travel_bounds = !o.no_stick_bounds;
-  r.ipopt.print_level = o.ipopt_print_level;
-  for (const auto& text : o.references) {
-    const auto [name, value] = split_at(text, '=', "--reference");
-    require_unknown(hb, name, "--reference");
-    const double v = parse_number(value, "--reference");
-    r.ipopt.reference.emplace_back(name, is_angle(name) ? v * kRad : v);
-  }
+  for (const auto& text : o.references) r.references.push_back(parse_named_value(text, "--reference"));
   for (const auto& text : o.bounds) {
     const auto [name, range] = split_at(text, '=', "--bound");
-    require_unknown(hb, name, "--bound");
     const auto [lo, hi] = split_at(range, ':', "--bound");
-    const double s = is_angle(name) ? kRad : 1.0;
-    trim::UnknownBound b{name, parse_number(lo, "--bound") * s, parse_number(hi, "--bound") * s};
-    if (!(b.lower <= b.upper)) throw CaseError(kCommandLine, "--bound", "lower bound above upper for " + name);
-    r.ipopt.bounds.push_back(b);
+    r.bounds.push_back({name, parse_number(lo, "--bound"), parse_number(hi, "--bound")});
   }
-  if (r.solver != trim::TrimSolver::kIpopt && (r.ipopt.objective != trim::TrimObjective::kNone || !o.bounds.empty()))
-    throw CaseError(kCommandLine, "--objective/--bound", "objectives and bounds need --solver ipopt");
-  const int free = trim::free_unknowns(hb, r.ipopt);
-  if (r.solver != trim::TrimSolver::kIpopt && free != hb.equations())
-    throw CaseError(case_source, "trim",
-                    "the trim selection has " + std::to_string(free) + " free unknowns and " +
-                        std::to_string(hb.equations()) +
-                        " equations; the hybrid method needs a square system (use --solver ipopt with an objective)");
-  if (free > hb.equations() && r.ipopt.objective == trim::TrimObjective::kNone)
-    throw CaseError(kCommandLine, "--objective",
-                    "the trim selection has more free unknowns (" + std::to_string(free) + ") than equations (" +
-                        std::to_string(hb.equations()) + "): choose --objective power or control-deviation");
-  if (free < hb.equations())
-    throw CaseError(case_source, "trim",
-                    "more equations (" + std::to_string(hb.equations()) + ") than free unknowns (" +
-                        std::to_string(free) + ")");
   return r;
 }
 

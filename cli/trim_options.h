@@ -1,13 +1,10 @@
-// Command-line options shared by `rotorad trim` and `rotorad sweep`: the flight condition (in
-// knots, ft/min, degrees) and the trim solver with its objective and bounds.
+// Command-line options shared by every command that trims: the flight condition (in knots,
+// ft/min, degrees) and the trim solver with its objective and bounds, parsed into the typed
+// options of analysis/trim.h. Parsing errors name the option (CaseError "command line").
 #pragma once
 
+#include "analysis/trim.h"
 #include "cli/commands.h"
-#include "io/case_file.h"
-#include "trim/harmonic_balance.h"
-#include "trim/trim_run.h"
-
-#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -29,19 +26,12 @@ struct FlightOptions {
 
 // with_speed: add --speed/--ground-speed (the sweep sets the speed itself).
 void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed);
-
-// The flight condition in the case's units at the given speed in knots (airspeed or ground
-// speed as the options say). Throws CaseError("command line", option, reason) for an impossible
-// condition.
-trim::FlightCondition flight_condition(const FlightOptions& o, const HelicopterParameters& P, double speed_kt);
-// Applies --hold NAME=VALUE to the inputs the trim does not adjust (CaseError "command line" for
-// unknown names or adjusted unknowns).
-void apply_holds(const FlightOptions& o, trim::HarmonicBalance& hb);
-// The flight options as given (knots, ft/min, deg) for results: airspeed_kt or ground_speed_kt,
-// climb_ft_per_min, track_deg, wind, sideslip_deg or heading_offset_deg, turn_rate_deg_per_s.
-nlohmann::json flight_json(const FlightOptions& o);
 // The speed of the options in knots (0 without --speed or --ground-speed).
 double option_speed_kt(const FlightOptions& o);
+// The flight condition of the options at the given speed in knots (airspeed or ground speed as
+// the options say).
+analysis::FlightSpec flight_spec(const FlightOptions& o, double speed_kt);
+inline analysis::FlightSpec flight_spec(const FlightOptions& o) { return flight_spec(o, option_speed_kt(o)); }
 
 struct SolverOptions {
   std::string solver = "hybrid-ad";
@@ -56,13 +46,11 @@ struct SolverOptions {
 
 void add_solver_options(CLI::App* cmd, SolverOptions& o);
 
-// The run options for this harmonic balance (names checked against its unknowns; CaseError
-// "command line" otherwise; a selection that does not fit the solver names the case's trim table).
-trim::TrimRunOptions trim_run_options(const SolverOptions& o, const trim::HarmonicBalance& hb,
-                                      const std::string& case_source);
+// The trim options of the command line (flight condition and solver).
+analysis::TrimOptions trim_options(const FlightOptions& flight, const SolverOptions& solver);
 
-// Knots and feet per minute in a case's units (nondimensional cases: fractions of Omega R).
-double knots_to_case(const HelicopterParameters& P, double kt);
-double ft_min_to_case(const HelicopterParameters& P, double fpm);
+// "NAME=VALUE" and "NAME=LO:HI" as the options give them; CaseError("command line", option, ...).
+analysis::NamedValue parse_named_value(const std::string& text, const std::string& option);
+double parse_number(const std::string& text, const std::string& option);
 
 }  // namespace rotorad::cli

@@ -29,20 +29,6 @@ namespace detail {
 const std::map<std::string, std::string>& builtin_case_texts();
 }  // namespace detail
 
-namespace {
-
-std::string make_message(const std::string& file, const std::string& key,
-                         const std::string& reason) {
-  return key.empty() ? file + ": " + reason : file + ": " + key + ": " + reason;
-}
-
-}  // namespace
-
-CaseError::CaseError(const std::string& file, const std::string& key, const std::string& reason)
-    : std::runtime_error(make_message(file, key, reason)),
-      file_(file),
-      key_(key),
-      reason_(reason) {}
 
 namespace {
 

@@ -27,7 +27,7 @@
 
 #include "core/helicopter.h"
 #include "core/selection.h"
-#include "io/case_file.h"
+#include "sim/integration_settings.h"
 #include "linear/state_selection.h"
 
 #include <Eigen/Core>

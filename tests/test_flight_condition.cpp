@@ -4,6 +4,7 @@
 // slip met exactly; and the CLI's errors for bad conditions.
 #include "io/model_from_case.h"
 #include "tests/support.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <catch2/catch.hpp>
@@ -23,9 +24,10 @@ nlohmann::json trim_report(const char* case_name, const trim::FlightCondition& f
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, f);
   const trim::TrimRun run = trim::run_trim(hb, {});
-  INFO(run.report.dump(1));
+  const nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+  INFO(report.dump(1));
   REQUIRE(run.converged);
-  return run.report;
+  return report;
 }
 
 double control(const nlohmann::json& j, const std::string& name) {

@@ -5,7 +5,7 @@
 #include "io/model_from_case.h"
 #include "tests/support.h"
 #include "trim/ipopt_trim.h"
-#include "trim/trim_report.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <catch2/catch.hpp>
@@ -69,7 +69,7 @@ TEST_CASE("UH-60A stick signs: forward stick with speed, disk tilt with stick", 
     const trim::HarmonicBalance hb(model, c.trim, f);
     const trim::TrimRun run = trim::run_trim(hb, {});
     REQUIRE(run.converged);
-    return run.report;
+    return trim_summary_json(hb, run.result, run.summary);
   };
   const auto hover = trim_at(1.0), fast = trim_at(100.0);
   CHECK(percent(fast, "longitudinal") > percent(hover, "longitudinal") + 10.0);

@@ -3,6 +3,7 @@
 // seed's figure 26: the Table 8 rotor's blade equilibrium over azimuth with both reverse-flow
 // formulations, where torsion differs strongly and flap and lag little.
 #include "io/model_from_case.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <catch2/catch.hpp>
@@ -19,6 +20,7 @@ struct Trimmed {
   Case c;
   Model model;
   trim::TrimRun run;
+  nlohmann::json report;  // io/trim_json.h
 };
 
 Trimmed trim_case(const std::string& name, double speed, const std::vector<std::string>& overrides = {}) {
@@ -28,9 +30,10 @@ Trimmed trim_case(const std::string& name, double speed, const std::vector<std::
   f.speed = speed;
   const trim::HarmonicBalance hb(model, c.trim, f);
   trim::TrimRun run = trim::run_trim(hb, {});
-  INFO(run.report.dump(1));
+  nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+  INFO(report.dump(1));
   REQUIRE(run.converged);
-  return {std::move(c), std::move(model), std::move(run)};
+  return {std::move(c), std::move(model), std::move(run), std::move(report)};
 }
 
 double weight_coefficient(const HelicopterParameters& p) {
@@ -56,7 +59,7 @@ TEST_CASE("hover trims: thrust balances the weight, inflow from momentum theory"
     DYNAMIC_SECTION(name) {
       const double speed = std::string(name) == "uh60a" ? 0.5 : 0.0;  // ft/s / Omega R
       const Trimmed t = trim_case(name, speed);
-      const auto& j = t.run.report;
+      const auto& j = t.report;
       const double ct = j["power"]["thrust_coefficient"].get<double>();
       const double cw = weight_coefficient(t.c.helicopter);
       // flt-rotor has no aerodynamic fuselage; the UH-60A's download on the fuselage and tail and
@@ -72,7 +75,7 @@ TEST_CASE("hover trims: thrust balances the weight, inflow from momentum theory"
 
 TEST_CASE("hover trim of the isolated rotor has no cyclic blade motion", "[trim][physics][symmetry]") {
   const Trimmed t = trim_case("flt-rotor", 0.0);
-  for (const auto& [name, value] : t.run.report["harmonics"].items())
+  for (const auto& [name, value] : t.report["harmonics"].items())
     if (name.size() > 2 && name.substr(name.size() - 2) != "_0") CHECK(std::abs(value.get<double>()) < 1e-8);
 }
 
@@ -85,8 +88,8 @@ TEST_CASE("figure 26: reverse-flow formulation changes torsion, hardly flap and 
     double peak = 0.0, diff = 0.0;
     for (int k = 0; k < 72; ++k) {
       const double psi = 2.0 * kPi * k / 72;
-      const double a = harmonic_value(mirrored.run.report["harmonics"], type, nh, psi);
-      const double b = harmonic_value(omitted.run.report["harmonics"], type, nh, psi);
+      const double a = harmonic_value(mirrored.report["harmonics"], type, nh, psi);
+      const double b = harmonic_value(omitted.report["harmonics"], type, nh, psi);
       peak = std::max(peak, std::abs(a));
       diff = std::max(diff, std::abs(a - b));
     }

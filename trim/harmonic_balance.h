@@ -14,7 +14,7 @@
 #pragma once
 
 #include "core/helicopter.h"
-#include "io/case_file.h"
+#include "trim/trim_settings.h"
 #include "trim/flight_condition.h"
 
 #include <Eigen/Core>
@@ -97,6 +97,8 @@ struct TrimResult {
   int residual_evaluations = 0; // calls of F(V)
   int jacobian_evaluations = 0; // calls of dF/dV
   std::string message;
+  bool iteration_limit = false; // stopped at the iteration (hybrid: evaluation) limit
+  std::string solver_status;    // Ipopt's return status in words; empty for the hybrid method
 };
 
 // max |F_i| over each equation group.

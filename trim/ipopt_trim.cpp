@@ -325,6 +325,8 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   r.converged = solved && std::isfinite(r.residual_norm) && r.residual_norm <= options.tolerance;
   r.message = r.converged ? "converged (" + std::string(status_text(status)) + ")"
                           : std::string(status_text(status)) + " (max |F| = " + std::to_string(r.residual_norm) + ")";
+  r.solver_status = status_text(status);
+  r.iteration_limit = status == Ipopt::Maximum_Iterations_Exceeded;
   r.residual_evaluations = nlp->residual_evaluations;
   r.jacobian_evaluations = nlp->jacobian_evaluations;
   // the structure detection counts too

@@ -1,7 +1,5 @@
 #include "trim/trim_run.h"
 
-#include "trim/trim_report.h"
-
 #include <chrono>
 #include <stdexcept>
 
@@ -29,18 +27,18 @@ TrimRun run_trim(const HarmonicBalance& hb, const TrimRunOptions& o, const Eigen
   if (o.solver == TrimSolver::kIpopt) {
     IpoptTrimOptions io = o.ipopt;
     io.tolerance = o.tolerance;
-    io.max_iterations = std::min(o.max_iterations, io.max_iterations);
+    io.max_iterations = o.max_iterations;  // what was asked, not capped by IpoptTrimOptions' default
     run.result = solve_ipopt(hb, io, V0);
   } else {
     if (o.ipopt.objective != TrimObjective::kNone || !o.ipopt.bounds.empty())
       throw std::invalid_argument("objectives and bounds need --solver ipopt (the hybrid method solves square systems)");
     run.result = solve_hybrid(hb, o.solver == TrimSolver::kHybridAd, o.tolerance, o.max_iterations, V0);
+    // the hybrid method's limit counts residual evaluations (MINPACK's maxfev)
+    run.result.iteration_limit = !run.result.converged && run.result.residual_evaluations >= o.max_iterations;
   }
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.report = trim_report(hb, run.result, o.tolerance);
-  run.report["solver"] = to_string(o.solver);
-  run.report["wall_seconds"] = run.wall_seconds;
-  run.converged = run.report["converged"].get<bool>();
+  run.summary = summarize(hb, run.result, o.tolerance);
+  run.converged = run.summary.converged;
   return run;
 }
 

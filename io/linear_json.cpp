@@ -1,4 +1,6 @@
-#include "cli/linear_output.h"
+#include "io/linear_json.h"
+
+#include "io/trim_json.h"
 
 #include "io/atomic_file.h"
 #include "io/case_file.h"
@@ -7,7 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace rotorad::cli {
+namespace rotorad {
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
   nlohmann::json a = nlohmann::json::array();
@@ -95,4 +97,33 @@ void write_linear_output(const std::string& path, const nlohmann::json& j, const
   }
 }
 
-}  // namespace rotorad::cli
+nlohmann::json linear_model_json(const analysis::LinearModel& m) {
+  nlohmann::json j = state_space_json(m.model, m.modes);
+  j["case"] = m.trim.case_name;
+  j["flight"] = flight_json(m.trim.flight);
+  j["trim"] = trim_brief_json(m.trim);
+  j["derivatives"] = m.derivatives == linear::Derivatives::kCentralDifference ? "fd" : "ad";
+  j["reduce"] = analysis::to_string(m.reduce);
+  j["pilot_inputs"] = m.pilot_inputs;
+  j["averaged_over_points"] = m.azimuth_deg ? nlohmann::json(nullptr) : nlohmann::json(m.averaged_over_points);
+  j["azimuth_deg"] = m.azimuth_deg ? nlohmann::json(*m.azimuth_deg) : nlohmann::json(nullptr);
+  j["time_unit"] = m.time_unit;
+  j["wall_seconds"] = m.wall_seconds;
+  if (m.closed_loop) {
+    const auto& cl = *m.closed_loop;
+    j["closed_loop"] = {
+        {"commands", cl.commands},
+        {"command_trim_values", std::vector<double>(cl.command_trim_values.data(), cl.command_trim_values.data() + cl.command_trim_values.size())},
+        {"block_states", cl.block_states},
+        {"block_initial_states", std::vector<double>(cl.block_initial_states.data(), cl.block_initial_states.data() + cl.block_initial_states.size())}};
+  }
+  if (!m.frequency_responses.empty()) {
+    j["frequency_response"] = nlohmann::json::array();
+    for (const auto& fr : m.frequency_responses)
+      j["frequency_response"].push_back({{"input", fr.input}, {"output", fr.output}, {"omega", fr.omega},
+                                         {"magnitude_db", fr.magnitude_db}, {"phase_deg", fr.phase_deg}});
+  }
+  return j;
+}
+
+}  // namespace rotorad

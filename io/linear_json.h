@@ -1,6 +1,8 @@
-// JSON and file output of linear models, shared by `rotorad linearize` and `rotorad periodic`.
+// JSON and file output of linear models (analysis/linearize.h), shared by `rotorad linearize`,
+// `rotorad periodic` and the Python module.
 #pragma once
 
+#include "analysis/linearize.h"
 #include "io/matrix_export.h"
 #include "linear/modes.h"
 #include "linear/state_space.h"
@@ -8,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace rotorad::cli {
+namespace rotorad {
 
 // Row-major arrays of arrays in full precision.
 nlohmann::json matrix_json(const Eigen::MatrixXd& M);
@@ -25,4 +27,9 @@ ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss);
 // an unknown extension or a write failure.
 void write_linear_output(const std::string& path, const nlohmann::json& j, const linear::StateSpace& ss);
 
-}  // namespace rotorad::cli
+// Everything `rotorad linearize --json` writes: the state space and its modes, the case, the
+// flight condition, the trim (brief), the options, the closed loop's commands and block states,
+// and the frequency responses.
+nlohmann::json linear_model_json(const analysis::LinearModel& model);
+
+}  // namespace rotorad

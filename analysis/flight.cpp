@@ -1,0 +1,68 @@
+#include "analysis/flight.h"
+
+#include "core/case_error.h"
+#include "core/input_units.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rotorad::analysis {
+
+namespace {
+constexpr double kRad = 3.14159265358979323846 / 180.0;
+}
+
+double knots_to_case(const HelicopterParameters& P, double kt) {
+  switch (P.units) {
+    case UnitSystem::kFtSlugS: return kt * 1.6878098571;
+    case UnitSystem::kSI: return kt * 0.5144444444;
+    case UnitSystem::kNondimensional: return kt * P.rotor.omega * P.rotor.radius;
+  }
+  return kt;
+}
+
+double ft_min_to_case(const HelicopterParameters& P, double fpm) {
+  switch (P.units) {
+    case UnitSystem::kFtSlugS: return fpm / 60.0;
+    case UnitSystem::kSI: return fpm * 0.3048 / 60.0;
+    case UnitSystem::kNondimensional: return fpm * P.rotor.omega * P.rotor.radius;
+  }
+  return fpm;
+}
+
+trim::FlightCondition flight_condition(const FlightSpec& o, const HelicopterParameters& P) {
+  trim::FlightCondition f;
+  f.speed_kind = o.ground_speed ? trim::FlightCondition::Speed::kGroundSpeed : trim::FlightCondition::Speed::kAirspeed;
+  f.speed = knots_to_case(P, o.speed_kt);
+  f.climb_rate = ft_min_to_case(P, o.climb_ft_per_min);
+  f.track = o.track_deg * kRad;
+  if (o.wind) {
+    f.wind_speed = knots_to_case(P, o.wind->speed_kt);
+    f.wind_from = o.wind->from_deg * kRad;
+  }
+  f.heading_offset = o.heading_offset_deg * kRad;
+  if (o.sideslip_deg) f.sideslip = *o.sideslip_deg * kRad;
+  f.turn_rate = o.turn_rate_deg_per_s * kRad;
+  try {
+    trim::validate(f);
+  } catch (const std::invalid_argument& e) {
+    throw OptionError("flight", e.what());
+  }
+  return f;
+}
+
+void apply_holds(const FlightSpec& spec, trim::HarmonicBalance& hb) {
+  const Layout& L = hb.model().layout();
+  for (const NamedValue& h : spec.holds) {
+    const int xi = trim::input_index(L, h.name);
+    if (xi < 0) throw OptionError("hold", "\"" + h.name + "\" is not a model input");
+    if (!std::isfinite(h.value)) throw OptionError("hold", h.name + ": the value is not finite");
+    try {
+      hb.hold(xi, input_quantity(L, xi) == InputQuantity::kAngle ? h.value * kRad : h.value);
+    } catch (const std::invalid_argument& e) {
+      throw OptionError("hold", h.name + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace rotorad::analysis

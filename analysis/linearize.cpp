@@ -1,0 +1,124 @@
+#include "analysis/linearize.h"
+
+#include "core/case_error.h"
+#include "linear/reduced_models.h"
+#include "linear/trim_linearization.h"
+#include "sim/closed_loop.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace rotorad::analysis {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+Reduction reduction_from_name(const std::string& name) {
+  if (name == "none") return Reduction::kNone;
+  if (name == "quasi-static") return Reduction::kQuasiStatic;
+  if (name == "body8") return Reduction::kBody8;
+  throw OptionError("reduce", "unknown reduction \"" + name + "\"; expected none, quasi-static or body8");
+}
+
+const char* to_string(Reduction r) {
+  switch (r) {
+    case Reduction::kNone: return "none";
+    case Reduction::kQuasiStatic: return "quasi-static";
+    case Reduction::kBody8: return "body8";
+  }
+  return "none";
+}
+
+LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions& o) {
+  TrimSolution t = trim(c, model, o.trim);
+  require_converged(t, c.source, "no linear model");
+  return linearize_at(c, model, t, o);
+}
+
+LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o) {
+  require_converged(t, c.source, "no linear model");
+  const auto& P = c.helicopter;
+  if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
+  if (o.closed_loop && (o.reduce != Reduction::kNone || o.inputs == LinearInputs::kPilot))
+    throw OptionError("closed-loop", "works on the full model (no --reduce, no --inputs pilot)");
+  if (o.closed_loop && c.blocks.empty())
+    throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case or --blocks FILE");
+  if (o.inputs == LinearInputs::kPilot && P.mixer.empty())
+    throw CaseError(c.source, "mixer", "--inputs pilot needs a [mixer] in the case");
+  if (!o.bode.empty() && !(o.bode_low > 0.0 && o.bode_high > o.bode_low && std::isfinite(o.bode_high)))
+    throw OptionError("bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
+  if (!o.bode.empty() && o.bode_points < 2) throw OptionError("bode-points", "must be >= 2");
+
+  LinearModel r;
+  r.trim = t;
+  r.reduce = o.reduce;
+  r.derivatives = o.derivatives;
+  r.azimuth_deg = o.azimuth_deg;
+  r.averaged_over_points = o.azimuth_deg ? 0 : c.linearization.azimuth_points;
+  r.time_unit = P.units == UnitSystem::kNondimensional ? "1/Omega" : "s";
+  const trim::HarmonicBalance& hb = *t.balance;
+  std::optional<linear::Linearizer> lin;
+  try {
+    lin.emplace(model, c.linearization.selection, o.frame);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError(c.source, "linearization", e.what());
+  }
+  const double step = c.linearization.perturbation;
+  const auto t0 = std::chrono::steady_clock::now();
+  linear::StateSpace ss = [&] {
+    try {
+      return o.azimuth_deg ? linear::linearize_trim(*lin, hb, t.result.V, *o.azimuth_deg * kPi / 180.0, o.derivatives, step)
+                           : linear::averaged_model(*lin, hb, t.result.V, c.linearization.azimuth_points, o.derivatives, step);
+    } catch (const linear::SingularMassMatrix& e) {
+      throw CaseError(c.source, "linearization", e.what());
+    }
+  }();
+  // the closed loop of the case's blocks (seed figure 22) around G's model, the blocks
+  // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
+  if (o.closed_loop) {
+    const Eigen::VectorXd X = linear::trim_point(*lin, hb, t.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
+    Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
+    evaluate<double>(model, lin->representation(), X, E, Y);
+    try {
+      const sim::BlockWiring w(sim::block_diagram(c.blocks), sim::plant_signals(ss));
+      Eigen::VectorXd u_G0(ss.inputs.size());
+      for (size_t j = 0; j < ss.inputs.size(); ++j) u_G0(j) = X(lin->input_indices()[j]);
+      const sim::BlockInitialConditions ic =
+          sim::block_initial_conditions(w, u_G0, sim::sensed_signals(w, lin->state_of(X), Y));
+      ss = sim::closed_loop_model(ss, w, ic);
+      r.closed_loop = ClosedLoopInfo{w.command_names(), w.state_names(), ic.u_P, ic.x_blocks};
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.blocks_file(), "blocks", e.what());
+    } catch (const std::runtime_error& e) {
+      throw OperationFailed(std::string(e.what()) + "; no closed-loop model");
+    }
+  }
+  r.pilot_inputs = !o.closed_loop && (o.inputs == LinearInputs::kPilot ||
+                                      (o.inputs == LinearInputs::kAuto && o.reduce == Reduction::kBody8 && !P.mixer.empty()));
+  if (r.pilot_inputs) ss = linear::with_pilot_inputs(ss, P.mixer);
+  if (o.reduce != Reduction::kNone) ss = linear::quasi_static(ss);
+  if (o.reduce == Reduction::kBody8) {
+    try {
+      ss = linear::body8(ss);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.source, "linearization", e.what());
+    }
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.modes = linear::modes(ss, P.rotor.omega * P.rotor.radius);
+  if (!o.bode.empty()) {
+    const auto omega = linear::log_frequencies(o.bode_low, o.bode_high, o.bode_points);
+    for (const auto& [in, out] : o.bode) {
+      try {
+        r.frequency_responses.push_back(linear::frequency_response(ss, in, out, omega));
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("bode", e.what());
+      }
+    }
+  }
+  r.model = std::move(ss);
+  return r;
+}
+
+}  // namespace rotorad::analysis

@@ -1,0 +1,72 @@
+// The exact linear model about a trim as a library operation (seed eq. 225-226, 231-240): at a
+// blade azimuth or averaged over the fundamental period, in rotating or nonrotating rotor
+// coordinates, with stick inputs, reduced to quasi-static rotor and inflow or to the 8-state
+// body model, closed with the case's blocks, with its modes and frequency responses.
+#pragma once
+
+#include "analysis/trim.h"
+#include "linear/frequency_response.h"
+#include "linear/linearizer.h"
+#include "linear/modes.h"
+#include "linear/state_space.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rotorad::analysis {
+
+enum class Reduction { kNone, kQuasiStatic, kBody8 };
+Reduction reduction_from_name(const std::string& name);  // none, quasi-static, body8
+const char* to_string(Reduction r);
+
+enum class LinearInputs {
+  kAuto,      // pilot inputs for body8 with a mixer, else controls
+  kControls,  // blade and fixed controls (rad, case units)
+  kPilot,     // the mixer's stick inches
+};
+
+struct LinearizeOptions {
+  TrimOptions trim;
+  linear::Frame frame = linear::Frame::kNonrotating;
+  std::optional<double> azimuth_deg;  // default: averaged over the fundamental period
+  Reduction reduce = Reduction::kNone;
+  linear::Derivatives derivatives = linear::Derivatives::kAD;
+  LinearInputs inputs = LinearInputs::kAuto;
+  // Closes the loop of the case's blocks (Case::blocks) around the full model.
+  bool closed_loop = false;
+  // Frequency responses of INPUT -> OUTPUT pairs at log-spaced frequencies (rad per time unit).
+  std::vector<std::pair<std::string, std::string>> bode;
+  double bode_low = 0.1, bode_high = 100.0;
+  int bode_points = 200;
+};
+
+struct ClosedLoopInfo {
+  std::vector<std::string> commands, block_states;
+  Eigen::VectorXd command_trim_values, block_initial_states;
+};
+
+struct LinearModel {
+  TrimSolution trim;
+  linear::StateSpace model;
+  std::vector<linear::Mode> modes;  // sorted by frequency, labelled by dominant state
+  std::optional<ClosedLoopInfo> closed_loop;
+  std::vector<linear::FrequencyResponse> frequency_responses;
+  Reduction reduce = Reduction::kNone;
+  linear::Derivatives derivatives = linear::Derivatives::kAD;
+  std::optional<double> azimuth_deg;
+  int averaged_over_points = 0;  // 0 at an azimuth
+  bool pilot_inputs = false;
+  std::string time_unit;         // "s", or "1/Omega" for nondimensional cases
+  double wall_seconds = 0.0;     // the linearization, not the trim
+};
+
+// Trims, then linearizes. TrimNotConverged when the trim does not converge; CaseError for a
+// selection the model cannot linearize; OptionError for options that do not fit.
+LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions& options);
+
+// The linear model about a trim already solved (trim.balance refers to `model`).
+LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& trim, const LinearizeOptions& options);
+
+}  // namespace rotorad::analysis

@@ -1,0 +1,158 @@
+#include "analysis/trim.h"
+
+#include "core/case_error.h"
+#include "core/input_units.h"
+#include "core/layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rotorad::analysis {
+
+namespace {
+
+constexpr double kRad = 3.14159265358979323846 / 180.0;
+
+void require_unknown(const trim::HarmonicBalance& hb, const std::string& name, const std::string& option) {
+  const auto& names = hb.unknown_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw OptionError(option, "\"" + name + "\" is not a trim unknown; the unknowns are " + list);
+  }
+}
+
+double to_model_units(const trim::HarmonicBalance& hb, const std::string& name, double value) {
+  return is_angle_input(hb.model().layout(), name) ? value * kRad : value;
+}
+
+void add_once(std::vector<int>& v, int i) {
+  if (std::find(v.begin(), v.end(), i) == v.end()) v.push_back(i);
+}
+
+// The Ipopt options of a trim, names checked against the unknowns, and the checks that the
+// selection fits the solver.
+}  // namespace
+
+trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalance& hb, const std::string& source) {
+  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) throw OptionError("tolerance", "must be a finite number > 0");
+  if (o.max_iterations < 1) throw OptionError("max-iterations", "must be >= 1");
+  trim::IpoptTrimOptions r;
+  r.objective = o.objective;
+  r.stick_travel_bounds = o.stick_travel_bounds;
+  r.print_level = o.ipopt_print_level;
+  r.tolerance = o.tolerance;
+  r.max_iterations = o.max_iterations;
+  for (const NamedValue& ref : o.references) {
+    require_unknown(hb, ref.name, "reference");
+    if (!std::isfinite(ref.value)) throw OptionError("reference", ref.name + ": the value is not finite");
+    r.reference.emplace_back(ref.name, to_model_units(hb, ref.name, ref.value));
+  }
+  for (const NamedRange& b : o.bounds) {
+    require_unknown(hb, b.name, "bound");
+    if (std::isnan(b.lower) || std::isnan(b.upper)) throw OptionError("bound", b.name + ": the bounds are not numbers");
+    if (!(b.lower <= b.upper)) throw OptionError("bound", "lower bound above upper for " + b.name);
+    r.bounds.push_back({b.name, to_model_units(hb, b.name, b.lower), to_model_units(hb, b.name, b.upper)});
+  }
+  const bool ipopt = o.solver == TrimSolver::kIpopt;
+  if (!ipopt && (o.objective != trim::TrimObjective::kNone || !o.bounds.empty()))
+    throw OptionError("objective/bound", "objectives and bounds need --solver ipopt");
+  const int free = trim::free_unknowns(hb, r);
+  if (!ipopt && free != hb.equations())
+    throw CaseError(source, "trim",
+                    "the trim selection has " + std::to_string(free) + " free unknowns and " +
+                        std::to_string(hb.equations()) +
+                        " equations; the hybrid method needs a square system (use --solver ipopt with an objective)");
+  if (free > hb.equations() && o.objective == trim::TrimObjective::kNone)
+    throw OptionError("objective", "the trim selection has more free unknowns (" + std::to_string(free) +
+                                       ") than equations (" + std::to_string(hb.equations()) +
+                                       "): choose --objective power or control-deviation");
+  if (free < hb.equations())
+    throw CaseError(source, "trim",
+                    "more equations (" + std::to_string(hb.equations()) + ") than free unknowns (" +
+                        std::to_string(free) + ")");
+  trim::TrimRunOptions run;
+  run.solver = o.solver;
+  run.tolerance = o.tolerance;
+  run.max_iterations = o.max_iterations;
+  run.ipopt = r;
+  return run;
+}
+
+const char* to_string(TrimStatus s) {
+  switch (s) {
+    case TrimStatus::kConverged: return "converged";
+    case TrimStatus::kIterationLimit: return "iteration limit";
+    case TrimStatus::kNotConverged: return "not converged";
+    case TrimStatus::kTailRotorNotConverged: return "tail rotor not converged";
+    case TrimStatus::kNonFinite: return "residual not finite";
+    case TrimStatus::kNoPoint: return "no point";
+  }
+  return "not converged";
+}
+
+void require_point(const TrimSolution& t, const std::string& source) {
+  if (t.status == TrimStatus::kNoPoint) throw CaseError(source, "trim", t.summary.message);
+}
+
+TrimNotConverged::TrimNotConverged(const TrimSolution& t, const std::string& what_is_missing)
+    : OperationFailed("the trim did not converge (" + t.summary.message + ", " + to_string(t.status) + "); " +
+                         what_is_missing),
+      trim(std::make_shared<TrimSolution>(t)) {}
+
+void require_converged(const TrimSolution& t, const std::string& source, const std::string& what_is_missing) {
+  require_point(t, source);
+  if (!t.converged()) throw TrimNotConverged(t, what_is_missing);
+}
+
+void add_rotor_speed_dof(TrimSettings& t) {
+  add_once(t.selection.fixed_equations, kPsi);
+  add_once(t.selection.fixed_controls, kTorque);
+}
+
+void add_rotor_speed_dof(Selection& s) {
+  add_once(s.fixed_rate_dofs, kPsi);
+  add_once(s.fixed_equations, kPsi);
+  add_once(s.fixed_controls, kTorque);
+}
+
+std::shared_ptr<trim::HarmonicBalance> harmonic_balance(const Case& c, const Model& model, const TrimOptions& o) {
+  TrimSettings settings = c.trim;
+  if (o.rotor_speed_dof) add_rotor_speed_dof(settings);
+  auto hb = std::make_shared<trim::HarmonicBalance>(model, settings, flight_condition(o.flight, c.helicopter));
+  apply_holds(o.flight, *hb);
+  return hb;
+}
+
+TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
+  const std::shared_ptr<trim::HarmonicBalance> hb = harmonic_balance(c, model, o);
+  const trim::TrimRunOptions options = run_options(o, *hb, c.source);
+  if (o.initial_unknowns && o.initial_unknowns->size() != hb->unknowns())
+    throw OptionError("initial", "the starting point has " + std::to_string(o.initial_unknowns->size()) +
+                                     " unknowns, the trim " + std::to_string(hb->unknowns()));
+  const Eigen::VectorXd* V0 = o.initial_unknowns ? &*o.initial_unknowns : nullptr;
+
+  TrimSolution s;
+  s.solver = o.solver;
+  s.tolerance = o.tolerance;
+  s.case_name = c.helicopter.name;
+  s.flight = o.flight;
+  s.objective = o.objective;
+  s.settings = hb->settings();
+  trim::TrimRun run = trim::run_trim(*hb, options, V0);
+  s.result = std::move(run.result);
+  s.summary = std::move(run.summary);
+  s.wall_seconds = run.wall_seconds;
+  s.solver_status = s.result.solver_status;
+  if (s.result.V.size() != hb->unknowns()) s.status = TrimStatus::kNoPoint;
+  else if (s.summary.converged) s.status = TrimStatus::kConverged;
+  else if (!s.summary.residual_finite) s.status = TrimStatus::kNonFinite;
+  else if (s.result.converged && !s.summary.tail_rotor_converged) s.status = TrimStatus::kTailRotorNotConverged;
+  else if (s.result.iteration_limit) s.status = TrimStatus::kIterationLimit;
+  else s.status = TrimStatus::kNotConverged;
+  s.balance = hb;
+  return s;
+}
+
+}  // namespace rotorad::analysis

@@ -1,0 +1,115 @@
+// Trim as a library operation: a case, its model, a flight condition in engineering units and
+// the solver's options in; the solved harmonic balance and everything a trim reports out, with
+// its status. `rotorad trim`, every operation that starts from a trim (linearize, periodic,
+// simulate), every sweep point and the Python module call this.
+#pragma once
+
+#include "analysis/case.h"
+#include "analysis/flight.h"
+#include "trim/harmonic_balance.h"
+#include "trim/ipopt_trim.h"
+#include "trim/trim_run.h"
+
+#include <memory>
+#include <stdexcept>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotorad::analysis {
+
+using trim::TrimSolver;
+
+struct NamedRange {
+  std::string name;
+  double lower = 0.0, upper = 0.0;  // deg for angles
+};
+
+struct TrimOptions {
+  FlightSpec flight;
+  TrimSolver solver = TrimSolver::kHybridAd;
+  trim::TrimObjective objective = trim::TrimObjective::kNone;  // Ipopt only
+  std::vector<NamedValue> references;  // control-deviation reference, deg for angles
+  std::vector<NamedRange> bounds;      // bounds on trim unknowns, deg for angles (Ipopt only)
+  bool stick_travel_bounds = true;     // Ipopt: sticks within 0-100 % of travel
+  double tolerance = 1e-9;             // max |F| (scaled residuals)
+  int max_iterations = 400;            // Ipopt iterations; hybrid: residual evaluations
+  int ipopt_print_level = 0;
+  // A starting point (the unknowns in the harmonic balance's order); default its initial guess.
+  std::optional<Eigen::VectorXd> initial_unknowns;
+  // Adds the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a
+  // control: the trim then balances the torque (simulate's --rotor-speed-dof).
+  bool rotor_speed_dof = false;
+};
+
+enum class TrimStatus {
+  kConverged,
+  kIterationLimit,         // the solver stopped at max_iterations
+  kNotConverged,           // the solver stopped elsewhere (no progress, Ipopt's other statuses)
+  kTailRotorNotConverged,  // the solver converged but a tail-rotor solve over the revolution did not
+  kNonFinite,              // the residual is not finite at the solver's point
+  kNoPoint,                // the solver could not start (message says why)
+};
+const char* to_string(TrimStatus s);
+
+struct TrimSolution {
+  TrimStatus status = TrimStatus::kNoPoint;
+  bool converged() const { return status == TrimStatus::kConverged; }
+  TrimSolver solver = TrimSolver::kHybridAd;
+  std::string solver_status;  // Ipopt's return status, empty for the hybrid method
+  trim::TrimResult result;    // the solver's outcome (V, iterations, evaluations)
+  trim::TrimSummary summary;  // controls, sticks, attitude, power, residual norms
+  double tolerance = 0.0;
+  double wall_seconds = 0.0;
+  std::string case_name;
+  FlightSpec flight;  // as given (knots, ft/min, deg), holds included
+  trim::TrimObjective objective = trim::TrimObjective::kNone;
+  // The harmonic balance the trim solved (it refers to the model it was built on, which must
+  // outlive it); the operations that start from a trim use it to rebuild X at any azimuth.
+  std::shared_ptr<const trim::HarmonicBalance> balance;
+  // The settings the trim used (the case's, with the rotor-speed DOF when asked).
+  TrimSettings settings;
+};
+
+// The harmonic balance of a flight condition with the holds applied (no solve).
+std::shared_ptr<trim::HarmonicBalance> harmonic_balance(const Case& c, const Model& model, const TrimOptions& options);
+
+// The solver options of a trim in model units, names checked against the unknowns, and the
+// checks that the selection fits the solver (OptionError, or CaseError(source, "trim", ...) for
+// the case's selection).
+trim::TrimRunOptions run_options(const TrimOptions& options, const trim::HarmonicBalance& hb, const std::string& source);
+
+// Trims. Throws OptionError for options that do not fit the case (names, bounds, objectives,
+// a selection the solver cannot pose); a trim that does not converge is a result with its
+// status, not an exception.
+TrimSolution trim(const Case& c, const Model& model, const TrimOptions& options);
+
+// A trim whose solver could not start (the selection, the starting point) is an input error:
+// CaseError(source, "trim", message).
+void require_point(const TrimSolution& trim, const std::string& source);
+
+// An operation that ran on valid input and could not give its result (a trim that did not
+// converge, block initial conditions not found, an integration that failed): the CLI's exit
+// status 1 with the message, Python's rotorad.OperationFailed. Not an internal error.
+class OperationFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The error of an operation that starts from a trim that did not converge: the operation gives
+// no result (Python's rotorad.TrimNotConverged).
+class TrimNotConverged : public OperationFailed {
+ public:
+  TrimNotConverged(const TrimSolution& trim, const std::string& what_is_missing);
+  std::shared_ptr<const TrimSolution> trim;  // the trim as it ended, for reports
+};
+// require_point, then TrimNotConverged unless converged; `what_is_missing` ends the message:
+// "the trim did not converge (MESSAGE); no linear model".
+void require_converged(const TrimSolution& trim, const std::string& source, const std::string& what_is_missing);
+
+// The trim settings with the rotor-speed DOF added (fixed equation and control), and the same
+// for an integration or linearization selection.
+void add_rotor_speed_dof(TrimSettings& trim_settings);
+void add_rotor_speed_dof(Selection& selection);
+
+}  // namespace rotorad::analysis

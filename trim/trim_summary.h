@@ -1,0 +1,73 @@
+// What a solved (or failed) trim amounts to, typed: per-group residual norms, the controls as
+// blade angles and, with a mixer, as stick positions, the attitude and air data, the inflow,
+// main- and tail-rotor thrust, torque and power over the revolution, the blade harmonics, and
+// every unknown by name. io/trim_json.h writes it; `rotorad trim` prints it.
+#pragma once
+
+#include "trim/harmonic_balance.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rotorad::trim {
+
+struct TrimControl {
+  std::string name;
+  double value = 0.0;  // rad for angles, else the case's units
+  bool angle = false;
+};
+
+struct StickPosition {
+  std::string name;        // the mixer's input (collective, longitudinal, lateral, pedal)
+  double percent = 0.0;    // of travel
+  double inches = 0.0;
+  double travel_in = 0.0;
+  bool within_travel = true;
+};
+
+struct TrimAttitude {
+  double roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;
+};
+
+struct TrimAirData {
+  double airspeed = 0.0;  // case units
+  double angle_of_attack_deg = 0.0, sideslip_deg = 0.0, advance_ratio = 0.0;
+};
+
+struct TrimInflow {
+  double lambda_0 = 0.0, lambda_1s = 0.0, lambda_1c = 0.0;
+};
+
+struct TrimPower {  // revolution averages, case units
+  double main_rotor_thrust = 0.0, main_rotor_torque = 0.0, main_rotor = 0.0;
+  double tail_rotor_thrust = 0.0, tail_rotor_torque = 0.0, tail_rotor = 0.0;
+  double total = 0.0, thrust_coefficient = 0.0;
+};
+
+struct TrimSummary {
+  // The solver's verdict, the tail rotor's and the residual's together: converged only when the
+  // solver converged, every tail-rotor solve over the revolution converged and max |F| <= tolerance.
+  bool converged = false;
+  bool tail_rotor_converged = true;
+  bool residual_finite = true;
+  std::string message;
+  std::vector<std::pair<std::string, double>> residual_norms;  // per equation group
+  std::vector<std::string> unsatisfied_equations;              // |F_i| > tolerance, when not converged
+  // Empty when the solver returned no point (result.V empty).
+  std::vector<TrimControl> controls;
+  std::vector<std::pair<std::string, double>> harmonics;
+  std::vector<StickPosition> pilot_controls;  // empty without a mixer
+  TrimAttitude attitude;
+  TrimAirData air_data;
+  std::optional<TrimInflow> inflow;  // with the three-state inflow
+  TrimPower power;
+};
+
+TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& result, double tolerance);
+
+// Stick positions (percent of travel) for the given unknowns, or empty without a mixer.
+std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V);
+
+}  // namespace rotorad::trim
