@@ -137,6 +137,7 @@ add_library(rotorad_analysis STATIC
   analysis/flight.cpp
   analysis/linearize.cpp
   analysis/periodic.cpp
+  analysis/simulate.cpp
   analysis/trim.cpp
 )
 target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotorad_linear rotorad_trim)
@@ -150,6 +151,7 @@ add_library(rotorad_io STATIC
   io/trim_json.cpp
   io/linear_json.cpp
   io/periodic_json.cpp
+  io/simulation_output.cpp
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -31,6 +31,17 @@ double ft_min_to_case(const HelicopterParameters& P, double fpm) {
 }
 
 trim::FlightCondition flight_condition(const FlightSpec& o, const HelicopterParameters& P) {
+  // every number finite, named as the command line names it
+  const auto finite = [](double v, const char* option) {
+    if (!std::isfinite(v)) throw OptionError(option, "must be a finite number");
+  };
+  finite(o.speed_kt, o.ground_speed ? "ground-speed" : "speed");
+  finite(o.climb_ft_per_min, "climb");
+  finite(o.track_deg, "track");
+  if (o.wind) finite(o.wind->speed_kt, "wind"), finite(o.wind->from_deg, "wind");
+  finite(o.heading_offset_deg, "heading");
+  if (o.sideslip_deg) finite(*o.sideslip_deg, "sideslip");
+  finite(o.turn_rate_deg_per_s, "turn-rate");
   trim::FlightCondition f;
   f.speed_kind = o.ground_speed ? trim::FlightCondition::Speed::kGroundSpeed : trim::FlightCondition::Speed::kAirspeed;
   f.speed = knots_to_case(P, o.speed_kt);
@@ -46,7 +57,13 @@ trim::FlightCondition flight_condition(const FlightSpec& o, const HelicopterPara
   try {
     trim::validate(f);
   } catch (const std::invalid_argument& e) {
-    throw OptionError("flight", e.what());
+    const std::string why = e.what();
+    const char* option = why.rfind("climb", 0) == 0      ? "climb"
+                         : why.rfind("wind", 0) == 0     ? "wind"
+                         : why.rfind("side-slip", 0) == 0 || why.find("side-slip") != std::string::npos ? "sideslip"
+                         : o.ground_speed                ? "ground-speed"
+                                                         : "speed";
+    throw OptionError(option, why);
   }
   return f;
 }

@@ -42,7 +42,8 @@ struct FlightSpec {
 double knots_to_case(const HelicopterParameters& P, double kt);
 double ft_min_to_case(const HelicopterParameters& P, double fpm);
 
-// The flight condition in the case's units. OptionError("flight", reason) when impossible.
+// The flight condition in the case's units. OptionError naming the option (speed, climb, wind,
+// sideslip, ...) when a value is not finite or the condition is impossible.
 trim::FlightCondition flight_condition(const FlightSpec& spec, const HelicopterParameters& P);
 
 // Holds spec.holds on the harmonic balance. OptionError("hold", ...) for names that are not

@@ -7,6 +7,7 @@
 #include "analysis/trim.h"
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct SimulateOptions {
   Integrator integrator = Integrator::kDormandPrince54;
   bool linear = false;     // also the linearized (averaged, nonrotating) model's response
   bool open_loop = false;  // ignore the case's blocks
+  // Called as the integration advances (t, final time), e.g. for a progress line.
+  std::function<void(double t, double final_time)> progress;
 };
 
 struct BlockSummary {

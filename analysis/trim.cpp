@@ -24,7 +24,7 @@ void require_unknown(const trim::HarmonicBalance& hb, const std::string& name, c
 }
 
 double to_model_units(const trim::HarmonicBalance& hb, const std::string& name, double value) {
-  return is_angle_input(hb.model().layout(), name) ? value * kRad : value;
+  return is_angle_input(name) ? value * kRad : value;
 }
 
 void add_once(std::vector<int>& v, int i) {
@@ -97,8 +97,11 @@ void require_point(const TrimSolution& t, const std::string& source) {
 }
 
 TrimNotConverged::TrimNotConverged(const TrimSolution& t, const std::string& what_is_missing)
-    : OperationFailed("the trim did not converge (" + t.summary.message + ", " + to_string(t.status) + "); " +
-                         what_is_missing),
+    : OperationFailed("the trim did not converge (" + t.summary.message +
+                      (t.summary.message.find(to_string(t.status)) == std::string::npos
+                           ? std::string(", ") + to_string(t.status)
+                           : std::string()) +
+                      "); " + what_is_missing),
       trim(std::make_shared<TrimSolution>(t)) {}
 
 void require_converged(const TrimSolution& t, const std::string& source, const std::string& what_is_missing) {

@@ -2,13 +2,14 @@
 // with per-block differences, the worst entry and wall times. Exit status 1 when AD and the
 // differences disagree beyond the differences' truncation error.
 #include "ad/derivative_check.h"
+#include "analysis/trim.h"
 #include "cli/commands.h"
 #include "io/model_from_case.h"
-#include "trim/harmonic_balance.h"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -36,15 +37,13 @@ int run_check(const CheckOptions& o) {
   } else if (o.at == "random") {
     X = random_state(model, o.seed, 0.08);
   } else {  // trim: harmonic balance with the case's trim selection, blade 1 at psi = 0
-    trim::FlightCondition flight;
-    flight.speed = o.speed;
-    const trim::HarmonicBalance hb(model, c.trim, flight);
-    const trim::TrimResult t = trim::solve_hybrid(hb, true, 1e-9, 400);
-    if (!t.converged) {
-      fmt::print(stderr, "rotorad: error: trim did not converge ({}); no derivatives checked\n", t.message);
-      return 1;
-    }
-    X = hb.state_at(t.V, 0.0);
+    if (!std::isfinite(o.speed)) throw CaseError("command line", "--speed", "must be a finite speed");
+    analysis::TrimOptions to;
+    to.flight.speed_kt = o.speed / analysis::knots_to_case(c.helicopter, 1.0);  // --speed is in case units
+    const analysis::TrimSolution t = analysis::trim(c, model, to);
+    analysis::require_converged(t, c.source, "no derivatives checked");
+    const trim::HarmonicBalance& hb = *t.balance;
+    X = hb.state_at(t.result.V, 0.0);
     rep.controls_nonrotating = true;  // the trim's controls are multiblade components
     if (o.nonrotating) {
       throw CaseError(c.source, "--nonrotating", "not available with --at trim (the trim state is in rotating blade coordinates)");
@@ -89,7 +88,7 @@ Runner register_check_derivatives(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check-derivatives",
                                      "AD Jacobians against central differences for every block of X");
   add_case_options(cmd, o->c);
-  cmd->add_option("--speed", o->speed, "airspeed for --at trim (case velocity unit, default 0)");
+  cmd->add_option("--speed", o->speed, "airspeed for --at trim (case velocity unit, default 0)")->check(finite_number());
   cmd->add_option("--at", o->at, "where: rest, random, or trim (harmonic balance of the case's trim selection)")
       ->check(CLI::IsMember({"rest", "random", "trim"}));
   cmd->add_option("--seed", o->seed, "seed of the random state");

@@ -24,7 +24,11 @@ int run_downwash(const DownwashOptions& o) {
     throw CaseError(c.source, "tail", "the case has no tail surfaces and no tail rotor: no downwash to tabulate");
   const std::string path = o.out.empty() ? default_downwash_path(c) : o.out;
   const DownwashTableSet set = build_downwash_tables(model);
-  write_downwash_file(path, model, set);
+  try {
+    write_downwash_file(path, model, set);
+  } catch (const std::exception& e) {
+    throw CaseError(path, o.out.empty() ? "tail.wake.table_file" : "--out", std::string("cannot write file: ") + e.what());
+  }
   size_t points = 0;
   for (const auto& t : set.surfaces) points += t.values.size();
   points += set.tail_rotor.values.size();

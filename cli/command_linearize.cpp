@@ -98,7 +98,8 @@ Runner register_linearize(CLI::App& app) {
   cmd->add_option("--frame", o->frame, "rotor coordinates: nonrotating (multiblade, default) or rotating")
       ->check(CLI::IsMember({"nonrotating", "rotating"}));
   cmd->add_option("--azimuth", o->azimuth_deg,
-                  "blade-1 azimuth of the operating point, deg (default: the average over the fundamental period)");
+                  "blade-1 azimuth of the operating point, deg (default: the average over the fundamental period)")
+      ->check(finite_number());
   cmd->add_option("--reduce", o->reduce, "none, quasi-static (rotor and inflow, eq. 233-238) or body8 (eq. 239-240)")
       ->check(CLI::IsMember({"none", "quasi-static", "body8"}));
   cmd->add_option("--derivatives", o->derivatives, "ad (exact, default) or fd (the seed's central differences)")

@@ -147,7 +147,7 @@ Runner register_periodic(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--points", o->points,
                   "Gauss-Legendre azimuths M over the period (default: the case's linearization azimuth_points)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--harmonic-method", o->harmonic_method,
                   "galerkin (default: Gauss-weighted least-squares fit, exact for a trigonometric polynomial of "
                   "order N) or quadrature (the seed's eq. 227-229 with the Gauss rule literally)")
@@ -159,7 +159,7 @@ Runner register_periodic(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--floquet-tolerance", o->floquet_tolerance,
                   "error estimate of the monodromy matrix to reach with adaptive steps (default 1e-10)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--derivatives", o->derivatives, "ad (exact, default) or fd (central differences, the seed's)")
       ->check(CLI::IsMember({"ad", "fd"}));
   cmd->add_flag("--json", o->json, "write JSON");

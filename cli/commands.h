@@ -29,6 +29,11 @@ Runner register_simulate(CLI::App& app);
 Runner register_sweep(CLI::App& app);
 Runner register_periodic(CLI::App& app);
 
+// Option values: a finite number (not empty, not nan or inf), and one that is also > 0; their
+// messages are short ("must be a finite number > 0, got 0"), unlike CLI11's ranges.
+CLI::Validator finite_number();
+CLI::Validator positive_number();
+
 // Writes an --out file atomically; CaseError(path, "--out", reason) when it cannot be written.
 void write_output_file(const std::string& path, const std::string& text);
 

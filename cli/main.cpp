@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -20,6 +21,33 @@ void add_case_options(CLI::App* cmd, CaseOptions& options) {
       ->required();
   cmd->add_option("--set", options.overrides,
                   "override a case key, e.g. --set rotor.omega=27.0 (value in TOML syntax); repeatable");
+}
+
+namespace {
+
+// The number an option's text holds, or the reason it holds none.
+std::string number_error(const std::string& text, bool positive) {
+  const std::string want = positive ? "a finite number > 0" : "a finite number";
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(v) || (positive && !(v > 0.0)))
+    return "must be " + want + ", got \"" + text + "\"";
+  return {};
+}
+
+}  // namespace
+
+CLI::Validator finite_number() {
+  return CLI::Validator([](std::string& s) { return number_error(s, false); }, "NUMBER");
+}
+
+CLI::Validator positive_number() {
+  return CLI::Validator([](std::string& s) { return number_error(s, true); }, "POSITIVE");
 }
 
 void write_output_file(const std::string& path, const std::string& text) {

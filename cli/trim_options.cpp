@@ -39,19 +39,27 @@ analysis::NamedValue parse_named_value(const std::string& text, const std::strin
 void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
   if (with_speed) {
     auto* a = cmd->add_option("--speed", o.airspeed_kt,
-                              "airspeed along the flight path in knots (nondimensional cases: V / (Omega R))");
-    auto* g = cmd->add_option("--ground-speed", o.ground_speed_kt, "horizontal speed over the ground in knots");
+                              "airspeed along the flight path in knots (nondimensional cases: V / (Omega R))")
+                 ->check(finite_number());
+    auto* g = cmd->add_option("--ground-speed", o.ground_speed_kt, "horizontal speed over the ground in knots")
+                 ->check(finite_number());
     a->excludes(g);
   }
-  cmd->add_option("--climb", o.climb_ft_min, "climb rate in ft/min (nondimensional cases: V_z / (Omega R))");
-  cmd->add_option("--track", o.track_deg, "flight-path direction over the ground, deg from north (default 0)");
+  cmd->add_option("--climb", o.climb_ft_min, "climb rate in ft/min (nondimensional cases: V_z / (Omega R))")
+      ->check(finite_number());
+  cmd->add_option("--track", o.track_deg, "flight-path direction over the ground, deg from north (default 0)")
+      ->check(finite_number());
   cmd->add_option("--wind", o.wind, "wind speed in knots and the direction it blows from, deg: --wind 20 270")
-      ->expected(2);
-  auto* h = cmd->add_option("--heading", o.heading_deg, "nose direction relative to the air-relative path, deg");
+      ->expected(2)
+      ->check(finite_number());
+  auto* h = cmd->add_option("--heading", o.heading_deg, "nose direction relative to the air-relative path, deg")
+                ->check(finite_number());
   auto* b = cmd->add_option("--sideslip", o.sideslip_deg,
-                            "prescribed body-axis side slip, deg (frees the heading theta_z)");
+                            "prescribed body-axis side slip, deg (frees the heading theta_z)")
+                ->check(finite_number());
   h->excludes(b);
-  cmd->add_option("--turn-rate", o.turn_rate_deg_s, "steady turn rate, deg/s, positive to the right");
+  cmd->add_option("--turn-rate", o.turn_rate_deg_s, "steady turn rate, deg/s, positive to the right")
+      ->check(finite_number());
   cmd->add_option("--hold", o.holds,
                   "set a model input the trim does not adjust, NAME=VALUE (deg for angles), e.g. pitch_0=9; repeatable");
 }
@@ -87,12 +95,12 @@ void add_solver_options(CLI::App* cmd, SolverOptions& o) {
   cmd->add_option("--bound", o.bounds, "bound on a trim unknown for ipopt, NAME=LO:HI (deg for angles)");
   cmd->add_flag("--no-stick-bounds", o.no_stick_bounds, "ipopt: do not keep the sticks within 0-100 % of travel");
   cmd->add_option("--tolerance", o.tolerance, "convergence tolerance on max |F| (scaled residuals)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--ipopt-print-level", o.ipopt_print_level, "Ipopt's own output, 0 (none) to 12")
       ->check(CLI::Range(0, 12));
   cmd->add_option("--max-iterations", o.max_iterations,
                   "iteration limit (Ipopt iterations; hybrid: residual evaluations)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 analysis::TrimOptions trim_options(const FlightOptions& flight, const SolverOptions& o) {

@@ -169,7 +169,7 @@ void write_downwash_file(const std::string& path, const Model& model, const Down
   for (size_t i = 0; i < tables.surfaces.size(); ++i)
     j["surfaces"].push_back(table_json(tables.surfaces[i]));
   if (!tables.tail_rotor.empty()) j["tail_rotor"] = table_json(tables.tail_rotor);
-  write_file_atomically(path, j.dump() + "\n");
+  write_file_atomically(path, j.dump() + "\n", ParentDirectories::kCreate);  // a cache
 }
 
 std::optional<DownwashTableSet> read_downwash_file(const std::string& path, const Model& model) {

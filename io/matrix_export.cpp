@@ -357,10 +357,10 @@ void write_mat(const std::string& path, const ExportSet& set) {
   };
 
   const fs::path target(path);
-  if (target.has_parent_path()) {
+  if (target.has_parent_path()) {  // a missing directory is the user's to create, not ours
     std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw fail("cannot create directory " + target.parent_path().string() + ": " + ec.message());
+    if (!fs::is_directory(target.parent_path(), ec))
+      throw fail("the directory " + target.parent_path().string() + " does not exist");
   }
   TemporaryFile tmp(target.string() + ".tmp" + std::to_string(getpid()));
 

@@ -64,6 +64,22 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     throw std::invalid_argument("input \"" + spec + "\": \"" + s.name + "\" is neither a pilot input nor a control of the simulation (" + known + ")");
   }
   const std::string kind = parts[1];
+  if (kind != "csv" && kind != "step" && kind != "pulse" && kind != "doublet" && kind != "ramp" && kind != "sweep")
+    throw std::invalid_argument("input \"" + spec + "\": unknown kind \"" + kind +
+                                "\"; expected step, pulse, doublet, ramp, sweep or csv");
+  // An input larger than the stick's whole travel, or a control angle beyond 90 deg, is not a
+  // perturbation about trim the model can follow (the integration would crawl or diverge).
+  const auto check_peak = [&](double peak) {
+    if (s.pilot) {
+      const double travel = mixer.travel(in_mixer - mixer.inputs.begin());
+      if (peak > travel)
+        throw std::invalid_argument("input \"" + spec + "\": " + std::to_string(peak) + " in exceeds the whole travel of " +
+                                    s.name + " (" + std::to_string(travel) + " in)");
+    } else if (is_angle_input(s.name) && peak > 0.5 * kPi) {
+      throw std::invalid_argument("input \"" + spec + "\": " + s.name + " more than 90 deg from trim");
+    }
+    s.peak = peak;
+  };
   if (kind == "csv") {
     std::string path = spec.substr(parts[0].size() + parts[1].size() + 2);
     std::ifstream in(path);
@@ -89,7 +105,10 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       series->emplace_back(t, v);
     }
     if (series->empty()) throw std::invalid_argument(path + ": no samples");
-    const double scale = s.pilot || !is_angle_control(s.name) ? 1.0 : kPi / 180.0;  // inches, degrees or case units
+    const double scale = s.pilot || !is_angle_input(s.name) ? 1.0 : kPi / 180.0;  // inches, degrees or case units
+    double peak = 0.0;
+    for (const auto& sample : *series) peak = std::max(peak, std::abs(sample.second) * scale);
+    check_peak(peak);
     s.description = s.name + " from " + path;
     s.breaks = {series->front().first, series->back().first};
     s.value = [series, scale](double t) {
@@ -107,7 +126,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   const auto at = split(parts[2], '@');
   if (at.size() != 2) throw std::invalid_argument("input \"" + spec + "\": expected AMP@TIME");
   std::string amp_text = at[0];
-  const bool angle = !s.pilot && is_angle_control(s.name);
+  const bool angle = !s.pilot && is_angle_input(s.name);
   double scale = angle ? kPi / 180.0 : 1.0;
   if (ends_with(amp_text, "in")) {
     if (!s.pilot) throw std::invalid_argument("input \"" + spec + "\": inches only for pilot inputs");
@@ -125,6 +144,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     scale = 1.0;
   }
   const double amp = scale * number(amp_text, spec, "amplitude");
+  check_peak(std::abs(amp));
   const auto times = split(at[1], '+');
   const double t0 = seconds(times[0], spec, "start time");
   const bool needs_width = kind != "step";
@@ -158,17 +178,11 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       const double tau = t - t0;
       return amp * std::sin(2.0 * kPi * (f0 * tau + 0.5 * (f1 - f0) * tau * tau / w));
     };
-  } else {
-    throw std::invalid_argument("input \"" + spec + "\": unknown kind \"" + kind +
-                                "\"; expected step, pulse, doublet, ramp, sweep or csv");
   }
   if (kind != "sweep" && parts.size() != 3) throw std::invalid_argument("input \"" + spec + "\": too many fields");
   return s;
 }
 
-bool is_angle_control(const std::string& n) {
-  return n.rfind("pitch_", 0) == 0 || n == "theta_0TR" || n.rfind("i_TS", 0) == 0;
-}
 
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals) {
   std::vector<double> b;

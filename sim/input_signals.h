@@ -13,11 +13,12 @@
 //
 // NAME is a pilot input of the case's mixer (longitudinal, lateral, collective, pedal: AMP in
 // inches, "in", or percent of travel, "%") or a model control: angle controls (pitch_0, pitch_1s,
-// theta_0TR, i_TS1, ...) take degrees, "deg", or radians, "rad"; the others (torque, gust_x, ...)
+// theta_0TR, i_TS1, ...: core/input_units.h) take degrees, "deg", or radians, "rad"; the others (torque, gust_x, ...)
 // take the case's units. Bare numbers are inches, degrees or case units. Times in seconds, with
 // an optional "s".
 #pragma once
 
+#include "core/input_units.h"
 #include "core/mixer.h"
 
 #include <Eigen/Core>
@@ -32,19 +33,17 @@ struct InputSignal {
   bool pilot = false;        // a mixer input (value in inches) or a model control (value in rad)
   std::string description;   // normalised, for metadata
   std::function<double(double t)> value;  // inches or rad
+  double peak = 0.0;         // largest |value|: within the stick's travel, angles within 90 deg
   // Times where the value jumps or its slope does (step, pulse and doublet edges, ramp and
   // sweep ends, the first and last sample of a series): the integration restarts there.
   std::vector<double> breaks;
 };
 
-// Controls that are angles (blade pitch, tail-rotor collective, tail-surface incidences): given
-// in deg or rad; the others (torque, gusts, blade moments) in the case's units.
-bool is_angle_control(const std::string& name);
-
 // The breaks of all signals, sorted and without repeats.
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals);
 
-// Throws std::invalid_argument with the specification and the reason.
+// Throws std::invalid_argument with the specification and the reason (unknown names or kinds,
+// malformed numbers, pilot inputs beyond the stick's whole travel, angles beyond 90 deg).
 InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
                         const std::vector<std::string>& control_names);
 

@@ -161,10 +161,11 @@ TEST_CASE("write_mat/read_mat round trip is exact", "[matrix_export]") {
     write_mat(path, other);
     require_same(read_mat(path), other);
   }
-  SECTION("missing parent directories are created") {
+  SECTION("a missing parent directory is an error naming it, and is not created") {
+    // (issue 16: an --out into a directory that does not exist must not create the tree silently)
     const std::string deep = (dir / "a" / "b" / "lin.mat").string();
-    write_mat(deep, set);
-    require_same(read_mat(deep), set);
+    CHECK_THROWS_WITH(write_mat(deep, set), Contains((dir / "a" / "b").string()) && Contains("does not exist"));
+    CHECK_FALSE(fs::exists(dir / "a"));
   }
 }
 
