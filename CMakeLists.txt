@@ -47,6 +47,14 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(ROTORAD_NATIVE "compile with -march=native" ON)
 if(ROTORAD_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12's AVX-512 intrinsics initialise a dummy with itself (`__m256d __Y = __Y;` in
+  # avx512fintrin.h), which -Wmaybe-uninitialized reports at every inlined Eigen packet op
+  # (1,700+ warnings per build, none in rotorad's code). Off for that compiler and these flags
+  # only, so that real warnings show.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Built-in cases: cases/*.toml compiled into the binary so `rotorad info uh60a` needs no file.
@@ -199,3 +207,15 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# Benchmarks that cannot rot: every benchmark binary once with the smallest repetitions (a few
+# seconds in all); a benchmark that throws fails the tests. Results are written by
+# scripts/run_benchmarks.sh, never by these.
+add_test(NAME bench_smoke_trim_solvers COMMAND bench_trim_solvers --repeats=1)
+add_test(NAME bench_smoke_linearization COMMAND bench_linearization --repeats=1)
+add_test(NAME bench_smoke_simulation COMMAND bench_simulation 0.05 1e-2 1)
+add_test(NAME bench_smoke_flat_wake_profile COMMAND flat_wake_profile)
+if(benchmark_FOUND)
+  add_test(NAME bench_smoke_derivatives
+           COMMAND bench_derivatives --benchmark_min_time=0.001 --accuracy_out=${CMAKE_BINARY_DIR}/bench_smoke_accuracy.json)
+endif()

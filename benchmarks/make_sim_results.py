@@ -34,9 +34,11 @@ if flt:
               f"({flt['states']} states, {flt['solved_accelerations']} solved accelerations), from a trim with "
               "torsion. The built-in case has no torsion restraint and no torsion inertia (blade inertia "
               f"{ta['torsion_inertia']:g} about x, spring model `{ta['spring_model']}` acts on lag only): with torsion "
-              f"selected as it is, the {ta['mass_matrix_size']} x {ta['mass_matrix_size']} mass matrix is singular "
-              f"(smallest/largest singular value {ta['mass_matrix_singular_value_ratio']:.0e}) and the trim does not "
-              f"converge ({ta['trim_message']}). This model therefore adds notional torsion properties: torsion "
+              + (f"selected as it is, the {ta['mass_matrix_size']} x {ta['mass_matrix_size']} mass matrix is singular "
+                 f"(smallest/largest singular value {ta['mass_matrix_singular_value_ratio']:.0e})"
+                 if "mass_matrix_size" in ta else
+                 f"selected as it is, the simulator refuses the selection (\"{ta['simulator_refuses']}\")")
+              + f" and the trim does not converge ({ta['trim_message']}). This model therefore adds notional torsion properties: torsion "
               f"inertia {flt['torsion_inertia']:g} slug ft^2, a torsion spring of {flt['torsion_stiffness']:.0f} "
               f"ft lb/rad (nonrotating {flt['torsion_frequency_nonrotating_per_rev']:g}/rev) with "
               f"{flt['torsion_damping']:.1f} ft lb s/rad (2 % critical), torsion axis at the quarter chord "

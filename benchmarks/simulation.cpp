@@ -146,15 +146,20 @@ int main(int argc, char** argv) {
     const Model mf = build_model(cf);
     const trim::HarmonicBalance hbf(mf, cf.trim, flight);
     const trim::TrimRun runf = trim::run_trim(hbf, {});
-    const sim::Simulator s(model, ct.integration.selection, hbf.state_at(runf.result.V, 0.0));
-    const Eigen::VectorXd X = s.model_input_zero_acceleration(0.0, s.initial_state(), {});
-    Eigen::MatrixXd dE, dY;
-    ad::jacobian(model, rep, X, s.acceleration_indices(), dE, dY);
-    Eigen::MatrixXd M(s.equations().size(), dE.cols());
-    for (size_t k = 0; k < s.equations().size(); ++k) M.row(k) = dE.row(s.equations()[k]);
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
-    t["mass_matrix_size"] = M.rows();
-    t["mass_matrix_singular_value_ratio"] = sv(sv.size() - 1) / sv(0);
+    // the simulator refuses the singular selection, naming the DOF without inertia: record that
+    try {
+      const sim::Simulator s(model, ct.integration.selection, hbf.state_at(runf.result.V, 0.0));
+      const Eigen::VectorXd X = s.model_input_zero_acceleration(0.0, s.initial_state(), {});
+      Eigen::MatrixXd dE, dY;
+      ad::jacobian(model, rep, X, s.acceleration_indices(), dE, dY);
+      Eigen::MatrixXd M(s.equations().size(), dE.cols());
+      for (size_t k = 0; k < s.equations().size(); ++k) M.row(k) = dE.row(s.equations()[k]);
+      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+      t["mass_matrix_size"] = M.rows();
+      t["mass_matrix_singular_value_ratio"] = sv(sv.size() - 1) / sv(0);
+    } catch (const linear::SingularMassMatrix& e) {
+      t["simulator_refuses"] = e.what();
+    }
     const trim::HarmonicBalance hb(model, ct.trim, flight);
     const trim::TrimRun run = trim::run_trim(hb, {});
     t["trim_converged"] = run.converged;
