@@ -91,6 +91,7 @@ add_library(rotorad_trim STATIC
   trim/flight_condition.cpp
   trim/harmonic_balance.cpp
   trim/ipopt_trim.cpp
+  trim/moment_budget.cpp
   trim/trim_jacobian.cpp
   trim/trim_report.cpp
   trim/trim_run.cpp
@@ -133,6 +134,7 @@ endif()
 
 add_library(rotorad_io STATIC
   io/atomic_file.cpp
+  io/budget_json.cpp
   io/case_file.cpp
   io/downwash_tables.cpp
   io/matrix_export.cpp

@@ -6,11 +6,13 @@
 #include "cli/commands.h"
 #include "cli/linear_output.h"
 #include "cli/trim_options.h"
+#include "io/budget_json.h"
 #include "io/model_from_case.h"
 #include "linear/frequency_response.h"
 #include "linear/modes.h"
 #include "linear/reduced_models.h"
 #include "linear/trim_linearization.h"
+#include "trim/moment_budget.h"
 #include "sim/closed_loop.h"
 
 #include <fmt/core.h>
@@ -126,7 +128,8 @@ int run(const LinearizeOptions& o) {
   j["case"] = P.name;
   j["flight"] = {{"airspeed_kt", option_speed_kt(o.flight)}, {"climb_ft_per_min", o.flight.climb_ft_min}};
   j["trim"] = {{"converged", true}, {"residual_norm", trimmed.result.residual_norm},
-               {"solver", o.solver.solver}, {"attitude", trimmed.report["attitude"]}};
+               {"solver", o.solver.solver}, {"attitude", trimmed.report["attitude"]},
+               {"budget", budget_json(trim::moment_budget(hb, trimmed.result.V))}};
   j["derivatives"] = o.derivatives;
   j["reduce"] = o.reduce;
   j["averaged_over_points"] = o.azimuth_deg ? nlohmann::json(nullptr) : nlohmann::json(c.linearization.azimuth_points);

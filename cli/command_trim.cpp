@@ -5,7 +5,9 @@
 #include "cli/commands.h"
 #include "cli/trim_options.h"
 #include "io/atomic_file.h"
+#include "io/budget_json.h"
 #include "io/model_from_case.h"
+#include "trim/moment_budget.h"
 #include "trim/trim_report.h"
 
 #include <fmt/core.h>
@@ -62,6 +64,8 @@ int run(const TrimOptions& o) {
   j["flight"] = flight_json(o.flight);
   j["objective"] = o.solver.objective;
   j.update(run.report);
+  const trim::MomentBudget budget = trim::moment_budget(hb, run.result.V);  // loads by component
+  j["budget"] = budget_json(budget);
   if (!o.out.empty()) {
     try {
       write_file_atomically(o.out, j.dump(2) + "\n");
@@ -93,6 +97,7 @@ int run(const TrimOptions& o) {
   fmt::print("  C_T {:.6f}, main-rotor power {:.6g}, tail-rotor power {:.6g}\n",
              j["power"]["thrust_coefficient"].get<double>(), j["power"]["main_rotor"].get<double>(),
              j["power"]["tail_rotor"].get<double>());
+  fmt::print("{}", budget_table(budget));
   if (!run.converged) {
     fmt::print("  {}\n", j["message"].get<std::string>());
     fmt::print("  unsatisfied equations: {}\n", fmt::join(j["unsatisfied_equations"].get<std::vector<std::string>>(), " "));

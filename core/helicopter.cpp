@@ -11,6 +11,7 @@
 #include "core/rotation.h"
 #include "core/tail_rotor.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -204,6 +205,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   Vec3<T> M_H = Vec3<T>::Zero();        // rotor moment about h
   Vec3<T> F_aero_rotor = Vec3<T>::Zero();
   Vec3<T> M_aero_rotor = Vec3<T>::Zero();  // about h
+  // for the load budget only (summary): weight of blades and hub about h, and the part of M_H
+  // that the first offset e makes, sum of p_he x F_T (the hinges' own moments are the rest)
+  const bool want_loads = summary != nullptr;
+  Vec3<T> F_gravity_rotor = Vec3<T>::Zero(), M_gravity_rotor = Vec3<T>::Zero(), M_offset = Vec3<T>::Zero();
   OutputVector<T> blade_out(L.nw);
   BladeVector<T> r_eq(L.nr);
   const int n_acc = L.n_blade_accelerometers;
@@ -349,6 +354,12 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     M_H += M_T + cross3(p_hf_F, F_T);
     F_aero_rotor += F_A;
     M_aero_rotor += M_A + cross3(p_hf_F, F_A);
+    if (want_loads) {
+      const Vec3<T> W_B = rotor.blade_mass * g_F;
+      F_gravity_rotor += W_B;
+      M_gravity_rotor += cross3(Vec3<T>(p_hf_F + p_fb_F), W_B);
+      M_offset += cross3(p_he_F, F_T);
+    }
   }
 
   // Hub mass (eq. 80-81); its orientation is that of blade 1's rotor frame.
@@ -360,6 +371,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Mat3<T> I_R_F = C_FR1 * cast3<T>(rotor.hub_inertia) * C_FR1.transpose();
     Q_H += rotor.hub_mass * (g_F - h_motion.a);
     M_H += inertial_moment(I_R_F, w_R, dw_R);
+    if (want_loads) F_gravity_rotor += rotor.hub_mass * g_F;
   }
 
   // ---- Inflow equations, Pitt/Peters in the disk frame (eq. 113-135) ------------------------
@@ -455,6 +467,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, sp.area, rho, V_s_S, q_ratio);
     Q_S += F_s_F;
     L_S += cross3(p_ms_F, F_s_F);  // eq. 7: no moment at the surface itself
+    if (summary && j < static_cast<size_t>(kMaxTailSurfaces))
+      summary->loads.tail_surfaces[j] = {F_s_F, cross3(p_ms_F, F_s_F)};
   }
 
   // Tail rotor (eq. 142-151): quasi-static flapping rotor at point r, frame T.
@@ -534,6 +548,23 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     summary->tail_rotor_inflow = model.has_tail_rotor() ? tail.lambda : T(0.0);
     summary->tail_rotor_converged = tail_converged;
     summary->tail_rotor_residual = tail_residual;
+    // the terms of Q_total and L_total above, one by one (moments about m)
+    ComponentLoads<T>& ld = summary->loads;
+    ld.main_rotor = {Q_H, Vec3<T>(M_H + cross3(p_mh_F, Q_H))};
+    ld.main_rotor_aero = {F_aero_rotor, Vec3<T>(M_aero_rotor + cross3(p_mh_F, F_aero_rotor))};
+    ld.main_rotor_gravity = {F_gravity_rotor, Vec3<T>(M_gravity_rotor + cross3(p_mh_F, F_gravity_rotor))};
+    ld.main_rotor_inertia = {Vec3<T>(ld.main_rotor.force_F - ld.main_rotor_aero.force_F - ld.main_rotor_gravity.force_F),
+                             Vec3<T>(ld.main_rotor.moment_m_F - ld.main_rotor_aero.moment_m_F -
+                                     ld.main_rotor_gravity.moment_m_F)};
+    ld.hub_moment_F = M_H;
+    ld.hinge_offset_moment_F = M_offset;
+    const Vec3<T> W_F = P.fuselage.mass * g_F;
+    ld.fuselage_gravity = {W_F, cross3(p_mc_F, W_F)};
+    ld.fuselage_inertia = {Vec3<T>(Q_IG - W_F), Vec3<T>(L_IG - cross3(p_mc_F, W_F))};
+    ld.fuselage_aero = {aero.force_F, L_A};
+    ld.mount = {Q_M, L_M};
+    ld.tail_rotor = {Q_R, L_R};
+    ld.tail_surface_count = static_cast<int>(std::min<size_t>(surfaces.size(), kMaxTailSurfaces));
   }
 }
 

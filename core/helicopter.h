@@ -14,6 +14,30 @@
 
 namespace rotorad {
 
+inline constexpr int kMaxTailSurfaces = 5;
+
+// A load one component applies to the fuselage: force and moment about the body-frame origin m,
+// both resolved in F. The fixed-DOF equations (eq. 8-13) are linear in these, so loads of
+// components add and a budget can be taken about any point (trim/moment_budget.h).
+template <typename T>
+struct BodyLoad {
+  Vec3<T> force_F = Vec3<T>::Zero();
+  Vec3<T> moment_m_F = Vec3<T>::Zero();
+};
+
+// Every term of Q_total and L_total (eq. 1-13) by component. main_rotor is the hub's Q_H and
+// M_H + p_mh x Q_H; its parts (aerodynamic, the weight of blades and hub, and the rest: the
+// blades' and hub's d'Alembert inertia) sum to it. The rest sum to the fixed equations' loads.
+template <typename T>
+struct ComponentLoads {
+  BodyLoad<T> main_rotor, main_rotor_aero, main_rotor_gravity, main_rotor_inertia;
+  Vec3<T> hub_moment_F = Vec3<T>::Zero();           // M_H, about the hub center h
+  Vec3<T> hinge_offset_moment_F = Vec3<T>::Zero();  // the part of M_H from the first offset e
+  BodyLoad<T> fuselage_aero, fuselage_gravity, fuselage_inertia, mount, tail_rotor;
+  BodyLoad<T> tail_surfaces[kMaxTailSurfaces];
+  int tail_surface_count = 0;
+};
+
 // Quantities of interest computed along the way (diagnostics, trim reports).
 template <typename T>
 struct RotorSummary {
@@ -33,6 +57,7 @@ struct RotorSummary {
   T tail_rotor_thrust, tail_rotor_torque, tail_rotor_thrust_coefficient, tail_rotor_inflow;
   bool tail_rotor_converged = true;
   double tail_rotor_residual = 0.0;
+  ComponentLoads<T> loads;  // the fixed equations' loads by component
 };
 
 template <typename T>
