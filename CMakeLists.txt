@@ -50,7 +50,7 @@ if(ROTORAD_NATIVE)
 endif()
 
 # Built-in cases: cases/*.toml compiled into the binary so `rotorad info uh60a` needs no file.
-set(ROTORAD_CASES uh60a bousman flt-rotor)
+set(ROTORAD_CASES uh60a uh60a-ballin bousman flt-rotor)
 set(BUILTIN_CPP ${CMAKE_BINARY_DIR}/generated/builtin_cases.cpp)
 set(BUILTIN_DEPS)
 foreach(c ${ROTORAD_CASES})

@@ -14,7 +14,7 @@ namespace rotorad::cli {
 
 void add_case_options(CLI::App* cmd, CaseOptions& options) {
   cmd->add_option("case", options.name_or_path,
-                  "built-in case name (uh60a, bousman, flt-rotor) or path to a TOML case file")
+                  "built-in case name (uh60a, uh60a-ballin, bousman, flt-rotor) or path to a TOML case file")
       ->required();
   cmd->add_option("--set", options.overrides,
                   "override a case key, e.g. --set rotor.omega=27.0 (value in TOML syntax); repeatable");

@@ -160,6 +160,20 @@ struct FuselageParameters {
   Vec3d mount_forces = Vec3d::Zero();     // F_x, F_y, F_z in F
 };
 
+// A steady incidence schedule of a surface (the UH-60A stabilator, GenHel figure 5.1.7): the
+// surface's total incidence a_y + i_TS against the body-x airspeed of m and the position of a
+// mixer input (fraction of its travel), bilinear between the points, abscissae held at the table's
+// ends, the result limited to [min, max]. Trims fly it (trim/incidence_schedule.h) unless i_TS is
+// held; the model itself keeps i_TS an input.
+struct IncidenceSchedule {
+  std::vector<double> airspeed;   // body-x airspeed, case units, strictly increasing
+  std::vector<double> position;   // fraction of the input's travel, strictly increasing
+  std::vector<double> incidence;  // rad, row-major: airspeed.size() x position.size()
+  double min = 0.0, max = 0.0;    // rad
+  std::string input = "collective";  // the mixer input whose position the schedule reads
+  bool empty() const { return airspeed.empty(); }
+};
+
 // One empennage surface (seed eq. 136-141, figures 13-15).
 struct TailSurfaceParameters {
   std::string name;
@@ -180,6 +194,7 @@ struct TailSurfaceParameters {
   double loss_beta = 0.0;        // b_0TS, fuselage side-slip of maximum loss
   double loss_alpha_width = 1.0; // a_TS
   double loss_beta_width = 1.0;  // b_TS
+  IncidenceSchedule schedule;    // optional; empty: the incidence is a_y + i_TS as set
 };
 
 // Quasi-static tail rotor (seed eq. 142-151; core/tail_rotor.h documents the model).

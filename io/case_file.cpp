@@ -56,7 +56,7 @@ constexpr double kTriangleTolerance = 1e-6;
 // R - e = 0.7259).
 constexpr double kTipTolerance = 1e-3;
 
-const std::vector<std::string> kPreferredBuiltinOrder{"uh60a", "bousman", "flt-rotor"};
+const std::vector<std::string> kPreferredBuiltinOrder{"uh60a", "uh60a-ballin", "bousman", "flt-rotor"};
 const std::vector<std::string> kUserSpringModels{"linear-lag-damper"};
 
 std::string join(const std::vector<std::string>& items, std::string_view sep = ", ") {
@@ -800,6 +800,42 @@ void read_tail_wake(const Table& e, TailWakeParameters& w, double radius) {
   w.table_file = e.opt_string("table_file").value_or("");
 }
 
+Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std::string& key, size_t rows,
+                                size_t cols);
+
+// A surface's incidence schedule (core/parameters.h): airspeed in knots, the input's position as a
+// fraction of its travel, incidence and limits in degrees (+ trailing edge down = nose up, the
+// sense of a_y + i_TS), converted to the case's units and radians.
+void read_incidence_schedule(const Table& e, UnitSystem units, IncidenceSchedule& s) {
+  const Checker& c = e.checker();
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  if (units == UnitSystem::kNondimensional)
+    c.fail(e.path(), "a schedule in knots needs a dimensional case (units SI or ft-slug-s)");
+  const double kt = units == UnitSystem::kSI ? 0.514444444 : 1.687809857;  // case speed unit per knot
+  auto increasing = [&](std::string_view k) {
+    auto v = to_floats(c, e.require(k), e.key(k), 2, 200);
+    for (size_t i = 1; i < v.size(); ++i)
+      if (!(v[i] > v[i - 1])) c.fail(e.key(k), fmt::format("must be strictly increasing (entry {} = {} after {})", i, v[i], v[i - 1]));
+    return v;
+  };
+  const auto speeds = increasing("airspeed_kt");
+  if (speeds.front() < 0.0) c.fail(e.key("airspeed_kt"), "must be >= 0");
+  s.position = increasing("position");
+  const Eigen::MatrixXd table =
+      to_float_matrix(c, e.require("incidence_deg"), e.key("incidence_deg"), speeds.size(), s.position.size());
+  const auto limits = to_floats(c, e.require("limits_deg"), e.key("limits_deg"), 2, 2);
+  if (!(limits[0] < limits[1]) || std::abs(limits[0]) >= 90.0 || std::abs(limits[1]) >= 90.0)
+    c.fail(e.key("limits_deg"), "expected [lower, upper] with -90 < lower < upper < 90");
+  s.input = e.opt_string("input").value_or("collective");
+  s.airspeed.clear();
+  for (double v : speeds) s.airspeed.push_back(v * kt);
+  s.incidence.clear();
+  for (Eigen::Index i = 0; i < table.rows(); ++i)
+    for (Eigen::Index j = 0; j < table.cols(); ++j) s.incidence.push_back(table(i, j) * kDeg);
+  s.min = limits[0] * kDeg;
+  s.max = limits[1] * kDeg;
+}
+
 void read_tail(const Table& t, HelicopterParameters& h) {
   const Checker& c = t.checker();
   if (auto w = t.opt_table("wake", {"enabled", "alpha_bounds", "beta_bounds", "end_divisions", "middle_divisions",
@@ -818,9 +854,11 @@ void read_tail(const Table& t, HelicopterParameters& h) {
     for (size_t i = 0; i < a.size(); ++i) {
       const Table e = t.sub(*a.get(i), indexed(key, i),
                             {"name", "orientation", "incidence", "station", "buttline", "waterline",
-                             "area", "lift", "drag", "table", "loss"});
+                             "area", "lift", "drag", "table", "loss", "schedule"});
       TailSurfaceParameters s;
       read_tail_surface(e, s);
+      if (auto sc = e.opt_table("schedule", {"airspeed_kt", "position", "incidence_deg", "limits_deg", "input"}))
+        read_incidence_schedule(*sc, h.units, s.schedule);
       if (s.name.empty()) s.name = fmt::format("surface_{}", i + 1);
       h.tail_surfaces.push_back(std::move(s));
     }
@@ -851,6 +889,71 @@ Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std
 Eigen::VectorXd to_float_vector(const Table& t, std::string_view k, size_t n) {
   const auto v = to_floats(t.checker(), t.require(k), t.key(k), n, n);
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
+}
+
+// GenHel's mechanical rigging (Howlett, NASA CR-166309, section 5.5; docs/case-format.md,
+// docs/model.md "GenHel rigging"), composed into the affine mixer. In GenHel's inches X (XB
+// longitudinal + aft, XA lateral + right, XC collective + up, XP pedal + right) and degrees:
+//   THETA0 = KXCTH0 XC + BIAS_C,   THETTR = KXPTHR XP + KXCTH0 XC + BIAS_P,
+//   A1S = KXAA1S XA + MIX_AC KXCTH0 XC + BIAS_A,
+//   B1S = KXBB1S XB + MIX_BC KXCTH0 XC + MIX_BP KXPTHR XP + BIAS_B,
+// with the cyclic theta = -A1S cos(psi + DSP) - B1S sin(psi + DSP) (psi from aft in the direction
+// of rotation; DSP < 0 applies the input later in the rotation, docs/model.md). The source gives
+// no stick travels: each GenHel X is placed so that the centre of rotorad's travel gives the centre
+// of the head travel limits with the collective full down and the pedal at GenHel's zero.
+void compose_genhel_rigging(const Table& g, MixerParameters& m) {
+  const Checker& c = g.checker();
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const std::vector<std::string> expected{"longitudinal", "lateral", "collective", "pedal"};
+  if (m.inputs != expected)
+    c.fail(g.path().substr(0, g.path().rfind('.')) + ".inputs", "the rigging needs inputs = [\"longitudinal\", \"lateral\", \"collective\", \"pedal\"]");
+  const Table k = g.req_table("gains", {"KXCTH0", "KXAA1S", "KXBB1S", "KXPTHR"});
+  const Table b = g.req_table("biases_deg", {"BIAS_C", "BIAS_A", "BIAS_B", "BIAS_P"});
+  const Table x = g.req_table("mixing", {"MIX_AC", "MIX_BC", "MIX_BP"});
+  const Table lim = g.req_table("head_travel_limits_deg", {"A1S", "B1S", "THETA0", "THETTR"});
+  const double kc = k.req_float("KXCTH0"), ka = k.req_float("KXAA1S"), kb = k.req_float("KXBB1S"),
+               kp = k.req_float("KXPTHR");
+  for (const char* name : {"KXCTH0", "KXAA1S", "KXBB1S", "KXPTHR"})
+    if (k.req_float(name) == 0.0) c.fail(k.key(name), "must be non-zero");
+  const double bc = b.req_float("BIAS_C"), ba = b.req_float("BIAS_A"), bb = b.req_float("BIAS_B"),
+               bp = b.req_float("BIAS_P");
+  const double mac = x.req_float("MIX_AC"), mbc = x.req_float("MIX_BC"), mbp = x.req_float("MIX_BP");
+  const double dsp = g.req_float("swashplate_phase_deg");
+  if (!(std::abs(dsp) < 90.0)) c.fail(g.key("swashplate_phase_deg"), fmt::format("must be within +-90 deg (got {})", dsp));
+  auto centre = [&](const char* name) {
+    const auto v = to_floats(c, lim.require(name), lim.key(name), 2, 2);
+    if (!(v[0] < v[1])) c.fail(lim.key(name), "expected [lower, upper] with lower < upper");
+    return 0.5 * (v[0] + v[1]);
+  };
+  // GenHel X at the centre of rotorad's travel (collective full down, pedal at X = 0 for B1S)
+  const double xc_mid = (centre("THETA0") - bc) / kc;
+  const double xc_down = xc_mid - 0.5 * m.travel(2);
+  const double xa_mid = (centre("A1S") - ba - mac * kc * xc_down) / ka;
+  const double xp_mid = (centre("THETTR") - bp - kc * xc_down) / kp;
+  const double xb_mid = (centre("B1S") - bb - mbc * kc * xc_down) / kb;
+  // dX/d(rotorad inches) and X at zero rotorad inches, per input (longitudinal: + aft)
+  const Eigen::Vector4d sense(-1.0, 1.0, 1.0, 1.0);
+  const Eigen::Vector4d mid(xb_mid, xa_mid, xc_mid, xp_mid);
+  const Eigen::Vector4d x0 = mid - sense.cwiseProduct(0.5 * m.travel);
+  // rows THETA0, THETTR, A1S, B1S against columns XB, XA, XC, XP, then the biases (deg)
+  Eigen::Matrix4d G;
+  G << 0, 0, kc, 0,  //
+      0, 0, kc, kp,  //
+      0, ka, mac * kc, 0,  //
+      kb, 0, mbc * kc, mbp * kp;
+  const Eigen::Vector4d bias0(bc, bp, ba, bb);
+  const Eigen::Matrix4d gain_X = G * sense.asDiagonal();  // per rotorad inch
+  const Eigen::Vector4d bias_X = bias0 + G * x0;
+  // cyclic at the swashplate phase: theta_1c = -A1S cos DSP - B1S sin DSP, theta_1s = A1S sin DSP - B1S cos DSP
+  const double cd = std::cos(dsp * kDeg), sd = std::sin(dsp * kDeg);
+  Eigen::Matrix4d out;  // pitch_0, theta_0TR, pitch_1c, pitch_1s from THETA0, THETTR, A1S, B1S
+  out << 1, 0, 0, 0,  //
+      0, 1, 0, 0,  //
+      0, 0, -cd, -sd,  //
+      0, 0, sd, -cd;
+  m.controls = {"pitch_0", "theta_0TR", "pitch_1c", "pitch_1s"};
+  m.gain = kDeg * out * gain_X;
+  m.bias = kDeg * out * bias_X;
 }
 
 void read_mixer(const Table& t, HelicopterParameters& h) {
@@ -897,8 +1000,19 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
   const bool direct = t.has("gain_deg_per_in");
   const std::optional<Table> chain =
       t.opt_table("genhel", {"link", "mix", "swash", "swash_bias_deg", "tail_gain", "tail_bias_deg"});
-  if (direct == chain.has_value())
-    c.fail(t.path(), "give either gain_deg_per_in with bias_deg, or a genhel table (exactly one)");
+  const std::optional<Table> rigging = t.opt_table(
+      "rigging", {"gains", "biases_deg", "mixing", "swashplate_phase_deg", "head_travel_limits_deg"});
+  if (int(direct) + int(chain.has_value()) + int(rigging.has_value()) != 1)
+    c.fail(t.path(), "give exactly one of gain_deg_per_in with bias_deg, a genhel table or a rigging table");
+  if (rigging) {
+    if (t.has("outputs") || t.has("controls"))
+      c.fail(t.key(t.has("outputs") ? "outputs" : "controls"), "not with a rigging, which sets its controls");
+    compose_genhel_rigging(*rigging, m);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(m.gain);
+    if (lu.rank() < static_cast<int>(n) || !m.gain.allFinite())
+      c.fail(t.key("rigging"), "the mixer gain matrix is singular: stick positions could not be recovered from the controls");
+    return;
+  }
   if (direct && t.has("outputs")) c.fail(t.key("outputs"), "only with a genhel chain; a direct gain uses controls");
   if (!direct && t.has("controls")) c.fail(t.key("controls"), "not with a genhel chain, which names its outputs");
   if (direct) {
@@ -1122,8 +1236,16 @@ Case build_case(const toml::table& doc, const std::string& source) {
                 h.fuselage);
   if (auto t = root.opt_table("tail", {"surfaces", "rotor", "wake"})) read_tail(*t, h);
   if (auto t = root.opt_table("mixer", {"inputs", "travel_in", "controls", "outputs", "gain_deg_per_in", "bias_deg",
-                                        "genhel"}))
+                                        "genhel", "rigging"}))
     read_mixer(*t, h);
+  for (size_t i = 0; i < h.tail_surfaces.size(); ++i) {
+    const IncidenceSchedule& sc = h.tail_surfaces[i].schedule;
+    if (sc.empty()) continue;
+    const std::string key = indexed("tail.surfaces", i) + ".schedule.input";
+    if (std::find(h.mixer.inputs.begin(), h.mixer.inputs.end(), sc.input) == h.mixer.inputs.end())
+      c.fail(key, fmt::format("the schedule reads mixer input {}, but the case's [mixer] has {}", in_quotes(sc.input),
+                              h.mixer.empty() ? std::string("none") : join(h.mixer.inputs)));
+  }
 
   const SelectionContext ctx{h.rotor.blade_count, h.tail_surface_count, h.rotor.inflow.model};
   if (auto t = operation_table(root, "trim", "harmonics", "azimuth_points")) {

@@ -57,7 +57,7 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 // Built-in cases.
 
 TEST_CASE("builtin case names and texts", "[case_file]") {
-  CHECK(builtin_case_names() == std::vector<std::string>{"uh60a", "bousman", "flt-rotor"});
+  CHECK(builtin_case_names() == std::vector<std::string>{"uh60a", "uh60a-ballin", "bousman", "flt-rotor"});
   CHECK(builtin_case_text("uh60a") == uh60a_text());
   try {
     builtin_case_text("ah64");
@@ -65,9 +65,9 @@ TEST_CASE("builtin case names and texts", "[case_file]") {
   } catch (const CaseError& e) {
     CHECK(e.file() == "builtin:ah64");
     CHECK(e.key().empty());
-    CHECK(e.reason() == "unknown built-in case; known: uh60a, bousman, flt-rotor");
+    CHECK(e.reason() == "unknown built-in case; known: uh60a, uh60a-ballin, bousman, flt-rotor");
     CHECK(std::string(e.what()) ==
-          "builtin:ah64: unknown built-in case; known: uh60a, bousman, flt-rotor");
+          "builtin:ah64: unknown built-in case; known: uh60a, uh60a-ballin, bousman, flt-rotor");
   }
 }
 

@@ -3,7 +3,9 @@
 #include "core/layout.h"
 #include "core/multiblade.h"
 #include "core/rotation.h"
+#include "trim/incidence_schedule.h"
 
+#include <Eigen/LU>
 #include <unsupported/Eigen/NonLinearOptimization>
 
 #include <algorithm>
@@ -155,6 +157,51 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   }
   if (settings.azimuth_points < 2 * nh + 1)
     throw std::invalid_argument("trim: azimuth points must be at least 2 harmonics + 1");
+  // incidence schedules (the loader checked that the mixer has the schedule's input)
+  for (size_t j = 0; j < P.tail_surfaces.size(); ++j) {
+    const auto& sp = P.tail_surfaces[j];
+    if (sp.schedule.empty()) continue;
+    ScheduledSurface ss;
+    ss.x_index = L.u() + kTailSurface0 + static_cast<int>(j);
+    if (std::find(fixed_x_.begin(), fixed_x_.end(), ss.x_index) != fixed_x_.end()) continue;  // trimmed instead
+    ss.surface = static_cast<int>(j);
+    ss.incidence = sp.incidence;
+    const MixerParameters& mx = P.mixer;
+    const auto it = std::find(mx.inputs.begin(), mx.inputs.end(), sp.schedule.input);
+    if (it == mx.inputs.end())
+      throw std::invalid_argument("trim: the schedule of " + sp.name + " reads mixer input " + sp.schedule.input +
+                                  ", which the mixer does not have");
+    const int k = static_cast<int>(it - mx.inputs.begin());
+    const Eigen::MatrixXd G_inv = mx.gain.fullPivLu().inverse();
+    ss.row = G_inv.row(k);
+    ss.bias_term = ss.row.dot(mx.bias);
+    ss.travel = mx.travel(k);
+    for (const auto& name : mx.controls) ss.control_x.push_back(input_index(L, name));
+    scheduled_.push_back(ss);
+  }
+}
+
+std::vector<int> HarmonicBalance::scheduled_inputs() const {
+  std::vector<int> out;
+  for (const auto& ss : scheduled_) out.push_back(ss.x_index);
+  return out;
+}
+
+template <typename T>
+void HarmonicBalance::apply_schedules(VectorX<T>& X) const {
+  if (scheduled_.empty()) return;
+  const Layout& L = model_->layout();
+  // body-x airspeed of m: x_F . (R_dot - wind), both inertial
+  const Mat3<T> C_IF = rotation_about(Axis::kZ, X(L.f() + kThetaZ)) * rotation_about(Axis::kY, X(L.f() + kThetaY)) *
+                       rotation_about(Axis::kX, X(L.f() + kThetaX));
+  T u = T(0.0) * X(L.f());
+  for (int i = 0; i < 3; ++i) u += C_IF(i, 0) * (X(L.fd() + kRmx + i) - X(L.u() + kGustX + i));
+  for (const auto& ss : scheduled_) {
+    T inches = T(-ss.bias_term) + 0.0 * u;
+    for (size_t k = 0; k < ss.control_x.size(); ++k) inches += ss.row(k) * X(ss.control_x[k]);
+    const T position = inches / ss.travel;
+    X(ss.x_index) = scheduled_incidence(model_->parameters().tail_surfaces[ss.surface].schedule, u, position) - ss.incidence;
+  }
 }
 
 namespace {
@@ -182,6 +229,9 @@ void HarmonicBalance::hold(int xi, double value) {
     throw std::invalid_argument("hold: the trim adjusts this input");
   if (!std::isfinite(value)) throw std::invalid_argument("hold: the value must be finite");
   base_(xi) = value;
+  // a held incidence overrides the surface's schedule
+  scheduled_.erase(std::remove_if(scheduled_.begin(), scheduled_.end(), [&](const ScheduledSurface& ss) { return ss.x_index == xi; }),
+                   scheduled_.end());
 }
 
 Eigen::VectorXd HarmonicBalance::initial_guess() const {
@@ -219,6 +269,7 @@ void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F, T* mean_shaft
   VectorX<T> X(L.size_x()), E(L.size_e()), Y(L.size_y());
   for (int i = 0; i < L.size_x(); ++i) X(i) = T(base_(i)) + 0.0 * V(0);
   for (int i = 0; i < n_fixed; ++i) X(fixed_x_[i]) = V(i);
+  apply_schedules(X);  // the attitude and controls are constant over the revolution
   const T omega = X(L.fd() + kPsi);
   F.resize(equations());
   for (int i = 0; i < equations(); ++i) F(i) = T(0.0) + 0.0 * V(0);
@@ -260,6 +311,7 @@ Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) 
   const int n_fixed = static_cast<int>(fixed_x_.size());
   Eigen::VectorXd X = base_;
   for (int i = 0; i < n_fixed; ++i) X(fixed_x_[i]) = V(i);
+  apply_schedules(X);
   X(L.f() + kPsi) = psi;
   const double omega = X(L.fd() + kPsi);
   set_rotor_state<double>(L, rotor_types_, V, n_fixed, nh, psi, omega, X);

@@ -55,6 +55,9 @@ class HarmonicBalance {
   // the rotor is trimmed, a stabilator incidence, a fixed roll angle). Throws
   // std::invalid_argument for an adjusted unknown, a rotor DOF or the azimuth.
   void hold(int x_index, double value);
+  // Surfaces whose incidence follows their schedule (tail.surfaces[i].schedule) in this trim: those
+  // with a schedule whose i_TS is neither adjusted nor held. X indices of their i_TS inputs.
+  std::vector<int> scheduled_inputs() const;
 
   // The base state (flight condition applied) and the initial guess taken from it.
   const Eigen::VectorXd& base_state() const { return base_; }
@@ -84,6 +87,20 @@ class HarmonicBalance {
   std::vector<int> equation_augmented_;
   std::vector<double> scale_rotor_, scale_fixed_, scale_augmented_;
   bool sideslip_equation_ = false;
+  // surfaces flying their incidence schedule: i_TS = schedule(u, position) - a_y, with the input's
+  // position (fraction of travel) = (row . (c - bias)) / travel from the mixer's controls c
+  struct ScheduledSurface {
+    int x_index = -1;         // i_TS of the surface
+    int surface = 0;
+    double incidence = 0.0;   // a_y
+    Eigen::RowVectorXd row;   // the input's row of the mixer's inverse gain
+    double bias_term = 0.0;   // row . bias
+    double travel = 1.0;
+    std::vector<int> control_x;  // X indices of the mixer's controls
+  };
+  std::vector<ScheduledSurface> scheduled_;
+  template <typename T>
+  void apply_schedules(VectorX<T>& X) const;
   std::vector<std::string> unknown_names_, equation_names_;
   std::vector<EquationGroup> groups_;
 };

@@ -92,6 +92,11 @@ nlohmann::json trim_report(const HarmonicBalance& hb, const TrimResult& r, doubl
     }
   }
   const Eigen::VectorXd X0 = hb.state_at(r.V, 0.0);
+  // surfaces flying their incidence schedule: the total incidence a_y + i_TS the trim used
+  for (int xi : hb.scheduled_inputs()) {
+    const int k = xi - (L.u() + kTailSurface0);
+    j["scheduled_incidence"].push_back({{"name", P.tail_surfaces[k].name}, {"deg", (P.tail_surfaces[k].incidence + X0(xi)) * kDeg}});
+  }
   const Eigen::Vector3d theta = X0.segment<3>(L.f());
   j["attitude"] = {{"roll_deg", theta(0) * kDeg}, {"pitch_deg", theta(1) * kDeg}, {"yaw_deg", theta(2) * kDeg}};
   // air-relative velocity in body axes: angle of attack and side slip of the reference point

@@ -1,0 +1,118 @@
+// The stabilator schedule of uh60a-ballin (GenHel figure 5.1.7, tail.surfaces[i].schedule):
+// bilinear between the source's points, abscissae held at the table's ends, limited to -8..39 deg;
+// a trim flies it (the incidence the report gives is the schedule at the trimmed body-x airspeed
+// and collective), --hold overrides it, and bad schedules are rejected naming the key.
+#include "io/model_from_case.h"
+#include "support.h"
+#include "trim/incidence_schedule.h"
+#include "trim/trim_report.h"
+#include "trim/trim_run.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace rotorad;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kKnot = 1.687809857;  // ft/s
+
+double schedule_deg(const IncidenceSchedule& s, double kt, double position) {
+  return trim::scheduled_incidence<double>(s, kt * kKnot, position) / kDeg;
+}
+
+std::string edit(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("the stabilator schedule interpolates and limits as GenHel figure 5.1.7", "[schedule]") {
+  const Case c = load_case("uh60a-ballin");
+  const IncidenceSchedule& s = c.helicopter.tail_surfaces[0].schedule;
+  REQUIRE_FALSE(s.empty());
+  CHECK(c.helicopter.tail_surfaces[1].schedule.incidence == s.incidence);
+  CHECK(c.helicopter.tail_surfaces[2].schedule.empty());  // the fin
+  // the source's points
+  CHECK(schedule_deg(s, 80.0, 0.5) == Approx(5.214));
+  CHECK(schedule_deg(s, 147.0, 0.7) == Approx(1.0027));
+  CHECK(schedule_deg(s, 80.0, 0.0) == Approx(-3.001));
+  // bilinear between them
+  CHECK(schedule_deg(s, 113.5, 0.6) ==
+        Approx(0.5 * (0.5 * (5.214 + 8.5) + 0.5 * (-2.2833 + 1.0027))));
+  CHECK(schedule_deg(s, 55.0, 0.5) == Approx(0.5 * (42.0 + 5.214)));
+  // limited to -8..39 deg: 42 deg at low speed, -10.5 deg at 147 kt and collective down
+  CHECK(schedule_deg(s, 10.0, 0.4) == Approx(39.0));
+  CHECK(schedule_deg(s, 147.0, 0.0) == Approx(-8.0));
+  // abscissae held at the table's ends
+  CHECK(schedule_deg(s, 180.0, 0.8) == Approx(1.0027));
+  CHECK(schedule_deg(s, 100.0, 1.3) == Approx(schedule_deg(s, 100.0, 1.0)));
+  CHECK(schedule_deg(s, 100.0, -0.2) == Approx(schedule_deg(s, 100.0, 0.0)));
+  // the AD slope is the bilinear one between the points
+  using AD = AutoDiffN<8>;
+  AD u(100.0 * kKnot), p(0.6);
+  u.derivatives().setZero();
+  p.derivatives().setZero();
+  u.derivatives()(0) = 1.0;
+  p.derivatives()(1) = 1.0;
+  const AD v = trim::scheduled_incidence<AD>(s, u, p);
+  const double h = 1e-6;
+  CHECK(v.derivatives()(1) == Approx((trim::scheduled_incidence<double>(s, 100.0 * kKnot, 0.6 + h) -
+                                      trim::scheduled_incidence<double>(s, 100.0 * kKnot, 0.6 - h)) / (2 * h)));
+}
+
+TEST_CASE("a trim flies the schedule and --hold overrides it", "[schedule][trim]") {
+  const Case c = load_case("uh60a-ballin");
+  const Model model = build_model(c);
+  trim::FlightCondition f;
+  f.speed = 100.0 * kKnot;
+  {
+    const trim::HarmonicBalance hb(model, c.trim, f);
+    REQUIRE(hb.scheduled_inputs().size() == 2);
+    const trim::TrimRun run = trim::run_trim(hb, {});
+    REQUIRE(run.converged);
+    const auto& j = run.report;
+    const double alpha = j["air_data"]["angle_of_attack_deg"].get<double>() * kDeg;
+    const double beta = j["air_data"]["sideslip_deg"].get<double>() * kDeg;
+    const double u_kt = j["air_data"]["airspeed"].get<double>() * std::cos(alpha) * std::cos(beta) / kKnot;
+    double collective = 0.0;
+    for (const auto& p : j["pilot_controls"])
+      if (p["name"] == "collective") collective = p["percent"].get<double>() / 100.0;
+    REQUIRE(j["scheduled_incidence"].size() == 2);
+    const double expected = schedule_deg(c.helicopter.tail_surfaces[0].schedule, u_kt, collective);
+    CHECK(j["scheduled_incidence"][0]["deg"].get<double>() == Approx(expected).epsilon(1e-9));
+    CHECK(expected > 0.0);
+    CHECK(expected < 20.0);
+  }
+  {
+    trim::HarmonicBalance hb(model, c.trim, f);
+    const int i_ts1 = trim::input_index(model.layout(), "i_TS1");
+    hb.hold(i_ts1, 2.0 * kDeg);
+    REQUIRE(hb.scheduled_inputs().size() == 1);
+    CHECK(hb.state_at(hb.initial_guess(), 0.0)(i_ts1) == Approx(2.0 * kDeg));
+  }
+}
+
+TEST_CASE("bad schedules are rejected naming the key", "[schedule][case_file]") {
+  const std::string text = test::read_source_file("cases/uh60a-ballin.toml");
+  auto error_key = [](const std::string& t) -> std::string {
+    try {
+      parse_case(t, "ballin.toml");
+    } catch (const CaseError& e) {
+      return e.key() + ": " + e.reason();
+    }
+    return "no error";
+  };
+  CHECK_THAT(error_key(edit(text, "input = \"collective\"", "input = \"throttle\"")),
+             Catch::StartsWith("tail.surfaces[0].schedule.input"));
+  CHECK_THAT(error_key(edit(text, "airspeed_kt = [0.0, 30.0, 80.0, 147.0]", "airspeed_kt = [0.0, 80.0, 30.0, 147.0]")),
+             Catch::StartsWith("tail.surfaces[0].schedule.airspeed_kt"));
+  CHECK_THAT(error_key(edit(text, "limits_deg = [-8.0, 39.0]", "limits_deg = [39.0, -8.0]")),
+             Catch::StartsWith("tail.surfaces[0].schedule.limits_deg"));
+  CHECK_THAT(error_key(edit(text, "[-10.4983, -2.2833, 1.0027, 1.0027]]", "[-10.4983, -2.2833, 1.0027]]")),
+             Catch::Contains("schedule.incidence_deg"));
+}
