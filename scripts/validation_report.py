@@ -32,6 +32,7 @@ import figure42_body_model as f42  # noqa: E402
 import figure_floquet_vs_averaged as ffl  # noqa: E402
 import figure_ad_vs_fd as ffd  # noqa: E402
 import figure_closed_loop as fcl  # noqa: E402
+import figure_flight_test as fft  # noqa: E402
 
 COMMAND = "/usr/bin/python3 scripts/validation_report.py"
 # Measured with this generator on the 2-core development VM (x86_64, Release build): the full
@@ -52,6 +53,7 @@ def items(args, fig_dir):
         ("Floquet against averaged", lambda: (ffl.compute(b, jobs=j), ffl)),
         ("AD against FD", lambda: (ffd.compute(b, jobs=j), ffd)),
         ("closed loop", lambda: (fcl.compute(b, jobs=j), fcl)),
+        ("UH-60A against flight test", lambda: (fft.compute(b, jobs=j), fft)),
     ]
     smoke = [
         ("figure 32", lambda: (f32.compute(args.flat_wake_profile, fig_dir, jobs=j), f32)),
@@ -71,7 +73,7 @@ default; `bash scripts/validation_figures.sh` calls it) from the built-in case f
 and every number in the tables and in the text comes from the runs of that command, which takes
 {RUNTIME_NOTE}. It is not part of the default test run; the ctest `validation_report_smoke` runs
 a small part of it. The sections follow the seed's Results section (NASA TM-102267, figures
-26-45) and end with comparisons beyond the seed. Where a result disagrees with the seed, the
+26-45) and end with comparisons beyond the seed and the UH-60A against flight test. Where a result disagrees with the seed, the
 section says so; nothing is tuned to match a figure. The seed's own curves are mostly not
 legible in the OCR; where its numbers are (figures 42 and 44), they are set side by side.
 """

@@ -1,0 +1,287 @@
+#!/usr/bin/python3
+"""UH-60A against flight test: level-flight trims of the built-in uh60a-ballin (Ballin's condition,
+stabilator schedule, GenHel rigging) and of the seed's uh60a against the USAAEFA flight test and
+GenHel of Ballin, NASA TM-88360, figure B1 (../shared/data/validation/uh60a-level-trim-ballin-b1.csv),
+the RMS errors at the flight-test points from 50 to 140 kt, the suspects of issue 13 one at a time
+(each a single change from uh60a-ballin, with its RMS errors), the load budget at 0, 50, 100 and
+140 kt and the 100 kt body roots.
+
+Usage: figure_flight_test.py [ROTORAD] [OUT_DIR]
+Writes OUT_DIR/flight_test_trim.png and prints the markdown section. As a module: compute(), plot(),
+markdown() (used by scripts/validation_report.py). Needs Debian's python3-matplotlib.
+"""
+import csv
+import math
+import os
+
+from figure_common import plt, run_json, pmap, savefig, table, image, root_text, standalone
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "..", "..", "shared", "data", "validation", "uh60a-level-trim-ballin-b1.csv")
+PNG = "flight_test_trim.png"
+CURVE_SPEEDS = list(range(0, 161, 10))
+QUANTITIES = [  # key, label, unit of the RMS, the aim of issue 13 (None: none set)
+    ("longitudinal", "longitudinal (% from full forward)", "% of travel", 5.0),
+    ("lateral", "lateral (% from full left)", "% of travel", None),
+    ("collective", "collective (%)", "% of travel", 4.0),
+    ("pedal", "pedal (% from full left)", "% of travel", 8.0),
+    ("pitch", "pitch attitude (deg)", "deg", 1.0),
+    ("roll", "roll attitude (deg)", "deg", None),
+    ("power", "main-rotor power (hp)", "% of the flight test", 8.0),
+]
+HP = 550.0  # ft lb/s
+# one change at a time from uh60a-ballin (issue 13, item 3)
+SUSPECTS = [
+    ("uh60a-ballin as built in", "uh60a-ballin", []),
+    ("stabilator fixed at 0 deg instead of its schedule", "uh60a-ballin", ["--hold", "i_TS1=0", "--hold", "i_TS2=0"]),
+    ("no swashplate phase (0 instead of -9.7 deg)", "uh60a-ballin", ["--set", "mixer.rigging.swashplate_phase_deg=0.0"]),
+    ("swashplate phase of the opposite sign (+9.7 deg)", "uh60a-ballin", ["--set", "mixer.rigging.swashplate_phase_deg=9.7"]),
+    ("no main-rotor wake on the tail", "uh60a-ballin", ["--set", "tail.wake.enabled=false"]),
+    ("profile drag d0 only (d2 = 0 instead of 1.2)", "uh60a-ballin", ["--set", "rotor.aero.drag=[0.01, 0.0, 0.0]"]),
+    ("shaft tilted 3 deg aft instead of forward", "uh60a-ballin", ["--set", "fuselage.shaft_tilt={pitch = 0.05236, roll = 0.0}"]),
+    ("tail rotor at BL -14 in (notional data) instead of BL 0", "uh60a-ballin", ["--set", "tail.rotor.buttline=-1.16667"]),
+    ("the seed's uh60a (Table 10 condition, notional mixer, stabilator 0 deg)", "uh60a", []),
+]
+BUDGET_SPEEDS = [0, 50, 100, 140]
+
+
+def read_flight_test(path=DATA):
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    out = {"flight_test": [], "genhel": []}
+    for r in rows:
+        p = {k: (float(v) if v not in ("", None) else float("nan")) for k, v in r.items() if k != "series"}
+        p.update({"power": p["main_rotor_hp"], "pitch": p["pitch_deg"], "roll": p["roll_deg"],
+                  "longitudinal": p["longitudinal_pct"], "lateral": p["lateral_pct"],
+                  "collective": p["collective_pct"], "pedal": p["pedal_pct"], "stabilator": p["stabilator_deg"]})
+        out[r["series"]].append(p)
+    return out
+
+
+def trim_point(rotorad, case, kt, extra=()):
+    j = run_json([rotorad, "trim", case, "--speed", str(kt), "--json"] + list(extra), ok=(0, 1))
+    pc = {p["name"]: p["percent"] for p in j.get("pilot_controls", [])}
+    stab = j.get("scheduled_incidence", [])
+    return {"kt": kt, "converged": j["converged"],
+            # the flight test's longitudinal is measured from full forward, rotorad's from full aft
+            "longitudinal": 100.0 - pc["longitudinal"], "lateral": pc["lateral"], "collective": pc["collective"],
+            "pedal": pc["pedal"], "pitch": j["attitude"]["pitch_deg"], "roll": j["attitude"]["roll_deg"],
+            "power": j["power"]["main_rotor"] / HP, "stabilator": stab[0]["deg"] if stab else float("nan"),
+            "budget": j.get("budget")}
+
+
+def rms_errors(points, test):
+    """RMS of rotorad - flight test over the flight-test points 50-140 kt (power in % of the test)."""
+    pairs = [(p, t) for p, t in zip(points, test) if 50.0 <= t["kt"] <= 140.0]
+    out = {}
+    for key, _, _, _ in QUANTITIES:
+        if key == "power":
+            e = [100.0 * (p[key] - t[key]) / t[key] for p, t in pairs]
+        else:
+            e = [p[key] - t[key] for p, t in pairs]
+        out[key] = math.sqrt(sum(x * x for x in e) / len(e)) if e else float("nan")
+    out["converged"] = all(p["converged"] for p, _ in pairs)
+    return out
+
+
+def roots(rotorad, case, extra=()):
+    j = run_json([rotorad, "linearize", case, "--speed", "100", "--reduce", "body8", "--json"] + list(extra))
+    return [complex(e["re"], e["im"]) for e in j["eigenvalues"] if e["im"] >= 0.0]
+
+
+def compute(rotorad, fig_dir=None, jobs=2):
+    data = read_flight_test()
+    test = [t for t in data["flight_test"]]
+    ft_speeds = [t["kt"] for t in test]
+    out = {"test": test, "genhel": data["genhel"]}
+    out["curves"] = {case: pmap(lambda v, c=case: trim_point(rotorad, c, v), CURVE_SPEEDS, jobs)
+                     for case in ("uh60a-ballin", "uh60a")}
+    out["suspects"] = []
+    for label, case, extra in SUSPECTS:
+        pts = pmap(lambda v, c=case, e=extra: trim_point(rotorad, c, v, e), ft_speeds, jobs)
+        out["suspects"].append({"label": label, "case": case, "extra": extra, "points": pts,
+                                "rms": rms_errors(pts, test)})
+    out["budgets"] = {v: trim_point(rotorad, "uh60a-ballin", v)["budget"] for v in BUDGET_SPEEDS}
+    out["roots"] = {"uh60a": roots(rotorad, "uh60a"), "uh60a-ballin": roots(rotorad, "uh60a-ballin")}
+    return out
+
+
+def plot(data, fig_dir):
+    keys = [q for q in QUANTITIES] + [("stabilator", "stabilator (deg, TE down)", "", None)]
+    fig, axes = plt.subplots(4, 2, figsize=(10, 12), sharex=True)
+    for ax, (key, label, _, _) in zip(axes.flat, keys):
+        for case, style in (("uh60a-ballin", "-"), ("uh60a", "--")):
+            pts = [p for p in data["curves"][case] if p["converged"]]
+            ax.plot([p["kt"] for p in pts], [p[key] for p in pts], style, label=f"rotorad {case}")
+        ax.plot([t["kt"] for t in data["test"]], [t[key] for t in data["test"]], "ko", label="flight test (Ballin B1)")
+        g = [t for t in data["genhel"] if math.isfinite(t[key])]
+        ax.plot([t["kt"] for t in g], [t[key] for t in g], "s:", color="tab:green", label="GenHel (Ballin B1)")
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("true airspeed (kt)")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("UH-60A level-flight trim: 16,000 lb, c.g. FS 351.0 in, 5250 ft")
+    fig.tight_layout()
+    savefig(fig, fig_dir, PNG)
+
+
+def fmt(x, d=1):
+    return f"{x:.{d}f}" if math.isfinite(x) else "-"
+
+
+def budget_table(b):
+    rows = []
+    for e in b["components"] + [b["total"]]:
+        if e["name"] == "mount" and max(abs(v) for v in e["force"] + e["moment"]) == 0.0:
+            continue
+        rows.append([e["name"]] + [f"{v:.0f}" for v in e["force"]] + [f"{v:.0f}" for v in e["moment"]])
+    hub, off = b["hub_moment"], b["hinge_offset_moment"]
+    rows.append(["(main-rotor hub moment about the hub)", "", "", "", f"{hub[0]:.0f}", f"{hub[1]:.0f}", f"{hub[2]:.0f}"])
+    rows.append(["(of it from the 1.25 ft hinge offset)", "", "", "", f"{off[0]:.0f}", f"{off[1]:.0f}", f"{off[2]:.0f}"])
+    return table(["component", "X (lb)", "Y (lb)", "Z (lb)", "L roll (ft lb)", "M pitch (ft lb)", "N yaw (ft lb)"], rows,
+                 ["---"] + ["---:"] * 6)
+
+
+def markdown(data, fig_rel="figures"):
+    built = data["suspects"][0]
+    seed_case = data["suspects"][-1]
+    test = data["test"]
+    lines = ["## UH-60A against flight test", "",
+             "The built-in `uh60a-ballin` is the UH-60A at the condition of the USAAEFA level-flight trims of "
+             "Ballin (NASA TM-88360, 1987, figure B1): 16,000 lb, c.g. FS 351.0 in, WL 231.5 in, density "
+             "altitude 5250 ft, the stabilator on its schedule (GenHel figure 5.1.7) and GenHel's mechanical "
+             "rigging with its -9.7 deg swashplate phase (`cases/uh60a-ballin.toml`, docs/model.md). Everything "
+             "else is the seed's Table 10 model of `uh60a`. Below, `rotorad trim` at each airspeed (level flight, "
+             "roll and pitch adjusted, heading along the path) against the flight test and GenHel's own trims "
+             "of the same figure. Stick and pedal positions are in the flight test's conventions (longitudinal "
+             "from full forward); main-rotor power is rotorad's Omega times the mean shaft torque.", "",
+             image(fig_rel, PNG, "UH-60A trim against airspeed with the flight test"), "",
+             "RMS errors at the five flight-test points from 50 to 140 kt (issue 13's aims in the last row):", ""]
+    hdr = ["case"] + [f"{label.split(' (')[0]} ({unit})" for _, label, unit, _ in QUANTITIES]
+    rows = []
+    for s in (built, seed_case):
+        rows.append([f"`{s['case']}`"] + [fmt(s["rms"][k], 2 if k in ("pitch", "roll") else 1) for k, _, _, _ in QUANTITIES])
+    rows.append(["aim"] + [("<= " + fmt(a, 1)) if a is not None else "-" for _, _, _, a in QUANTITIES])
+    lines += [table(hdr, rows), ""]
+    # per-point differences of uh60a-ballin
+    rows = []
+    for p, t in zip(built["points"], test):
+        rows.append([fmt(t["kt"], 1)] + [f"{fmt(p[k], 1)} / {fmt(t[k], 1)}" for k in
+                                         ("longitudinal", "lateral", "collective", "pedal", "pitch", "roll", "power",
+                                          "stabilator")])
+    lines += ["`uh60a-ballin` against the flight test at each test point (rotorad / flight test):", "",
+              table(["kt", "longitudinal %", "lateral %", "collective %", "pedal %", "pitch deg", "roll deg",
+                     "power hp", "stabilator deg"], rows), ""]
+    # suspects
+    rows = []
+    for s in data["suspects"]:
+        rows.append([s["label"]] + [fmt(s["rms"][k], 2 if k in ("pitch", "roll") else 1) for k, _, _, _ in QUANTITIES]
+                    + ["yes" if s["rms"]["converged"] else "NO"])
+    lines += ["### Suspects, one at a time",
+              "",
+              "Each row changes one thing from `uh60a-ballin` (the first row) and gives the RMS errors at the same "
+              "five points; the last row is the seed's `uh60a` as built in.",
+              "",
+              table(["change"] + hdr[1:] + ["all trimmed"], rows), ""]
+    lines += findings(data)
+    # budgets
+    lines += ["### Load budget of `uh60a-ballin`", "",
+              "Forces and moments about the c.g. (point c) in body axes (x forward, y right, z down; L roll right, "
+              "M nose up, N nose right), averaged over the revolution like the trim's equations, from "
+              "`rotorad trim uh60a-ballin --speed KT --json` (`budget`). The lines sum to the residual (zero at a "
+              "trim); `gravity` is the fuselage's weight (the blades' is in `main_rotor`).", ""]
+    for v in BUDGET_SPEEDS:
+        b = data["budgets"][v]
+        lines += [f"{v} kt:", "", budget_table(b), ""]
+    # roots
+    seed_model = [complex(-0.5887, 1.952), complex(0.0415, 0.1862), complex(0.0428, 0.0), complex(-5.0, 0.0),
+                  complex(-0.2119, 0.0), complex(-2.108, 0.0)]
+    rows = []
+    for case, rts in data["roots"].items():
+        rows.append([f"`{case}`", ", ".join(root_text(z, 3) for z in sorted(rts, key=lambda z: -abs(z)))])
+    rows.append(["seed's model (figure 44)", ", ".join(root_text(z, 3) for z in seed_model)])
+    lines += ["### 100 kt body roots (8-state quasi-static model)", "",
+              table(["case", "roots (1/s)"], rows), ""]
+    return "\n".join(lines) + "\n"
+
+
+def findings(data):
+    """What the suspects' rows measure, in words, with their numbers."""
+    s = {x["label"]: x for x in data["suspects"]}
+    built = data["suspects"][0]
+    seed_case = data["suspects"][-1]
+    b = built["rms"]
+    r0 = s["stabilator fixed at 0 deg instead of its schedule"]["rms"]
+    ph0 = s["no swashplate phase (0 instead of -9.7 deg)"]["rms"]
+    php = s["swashplate phase of the opposite sign (+9.7 deg)"]["rms"]
+    nw = s["no main-rotor wake on the tail"]["rms"]
+    aft = s["shaft tilted 3 deg aft instead of forward"]["rms"]
+    bl = s["tail rotor at BL -14 in (notional data) instead of BL 0"]["rms"]
+    d2 = s["profile drag d0 only (d2 = 0 instead of 1.2)"]["rms"]
+    pts, test = built["points"], data["test"]
+    d_lon = [p["longitudinal"] - t["longitudinal"] for p, t in zip(pts, test)]
+    d_ped = [p["pedal"] - t["pedal"] for p, t in zip(pts, test)]
+    grad_model = pts[4]["longitudinal"] - pts[0]["longitudinal"]
+    grad_test = test[4]["longitudinal"] - test[0]["longitudinal"]
+    lon_mean = sum(d_lon) / len(d_lon)
+    ped_mean = sum(d_ped) / len(d_ped)
+    # the rigging's pedal-to-longitudinal mixing, MIX_BP KXPTHR = -0.2936 * -5.539 deg of B1S per inch of
+    # pedal, against KXBB1S = -2.83 deg/in: inches of longitudinal stick per inch of pedal
+    lon_per_ped = 0.2936 * 5.539 / 2.83
+    lon_from_ped = ped_mean / 100.0 * 5.38 * lon_per_ped / 10.0 * 100.0
+    hover = data["curves"]["uh60a-ballin"][0]
+    return [
+        "What the rows measure:", "",
+        f"- Mixer. The seed's `uh60a` uses the notional J-GenHel chain, whose composed gains are 1.59 deg/in "
+        f"longitudinal and 2.96 deg/in lateral against the rigging's 2.83 and 1.60 (docs/model.md). With "
+        f"the rigging the longitudinal RMS error falls from {fmt(seed_case['rms']['longitudinal'])} to "
+        f"{fmt(b['longitudinal'])} % and the stick's travel from {fmt(test[0]['kt'], 0)} to {fmt(test[4]['kt'], 0)} kt is "
+        f"{fmt(grad_model)} % (flight test {fmt(grad_test)} %): the gradient is now close to the aircraft's; what remains is "
+        f"an offset, rotorad's stick {fmt(lon_mean)} % further aft on average over the eight points.",
+        f"- Pedal, and the longitudinal offset. rotorad needs {fmt(ped_mean)} % more right pedal than the aircraft on "
+        f"average, nearly constant with speed: {fmt(ped_mean / 100 * 5.38 * 5.539)} deg less tail-rotor pitch than the "
+        f"rigging gives at the aircraft's pedal. Through the rigging's pedal-to-longitudinal mixing (MIX_BP) that alone "
+        f"puts the stick {fmt(lon_from_ped)} % further aft, about half of the longitudinal offset. The main-rotor power, "
+        f"and so the tail-rotor thrust needed, is {fmt(100.0 * (pts[0]['power'] / test[0]['power'] - 1.0))} % from the "
+        f"flight test's at {fmt(test[0]['kt'])} kt, so the difference is in the "
+        f"tail rotor's pitch for a given thrust: rotorad's theta_0TR is the pitch at the rotor centre with -17.2 deg of "
+        f"linear twist, delta-3 (tan 0.7002) and the seed's blockage TR_loss 0.7 (legible only with a question mark in "
+        f"the OCR); GenHel's THETTR would need about 9 deg more pitch than rotorad's at any radius. The reference of "
+        f"THETTR (and the notional data's `pitch_bias_deg = 5`, whose meaning is not given) are not settled by the data "
+        f"at hand; nothing is changed.",
+        f"- Swashplate phase. Without it the lateral RMS error is {fmt(ph0['lateral'])} %, with the source's "
+        f"-9.7 deg (sign from the flap response, docs/model.md) {fmt(b['lateral'])} %, with +9.7 deg "
+        f"{fmt(php['lateral'])} %: the sign derived from physics is also the one the flight test supports.",
+        f"- Stabilator. Fixed at 0 deg instead of scheduled, the pitch-attitude RMS error grows from "
+        f"{fmt(b['pitch'], 2)} to {fmt(r0['pitch'], 2)} deg while the longitudinal error falls from "
+        f"{fmt(b['longitudinal'])} to {fmt(r0['longitudinal'])} %: the scheduled stabilator's incidence at 50-75 kt "
+        f"lifts the tail, pitches the nose down and needs aft stick, adding to the offset. The schedule is data and is "
+        f"kept; the incidence it gives is below the flown one at 50-95 kt (table above, last column), so flying the "
+        f"flown incidence would move the stick further aft still.",
+        f"- Main-rotor wake on the tail. Off, the pitch error is {fmt(nw['pitch'], 2)} deg and the longitudinal "
+        f"{fmt(nw['longitudinal'])} % (with it: {fmt(b['pitch'], 2)} and {fmt(b['longitudinal'])}).",
+        f"- Shaft tilt. The data (the seed's Table 10 and the notional set) tilt the shaft 3 deg forward, and rotorad's "
+        f"frames do (docs/model.md 1.4). Tilted 3 deg aft instead, the longitudinal error would be {fmt(aft['longitudinal'])} % "
+        f"and the pitch error {fmt(aft['pitch'], 2)} deg: the longitudinal offset is the size of a few degrees of thrust "
+        f"tilt. A sensitivity, not a fix.",
+        f"- Tail-rotor buttline. At BL -14 in (notional data) instead of 0 the errors barely move "
+        f"(lateral {fmt(bl['lateral'])} %, roll {fmt(bl['roll'], 2)} deg).",
+        f"- Profile drag and power. The power RMS error is {fmt(b['power'])} %: rotorad is high at 50-95 kt and "
+        f"low at 140-160 kt. With d2 = 0 it is {fmt(d2['power'])} %: the seed's d2 = 1.2 is not what makes the "
+        f"power high near the bucket.",
+        f"- Hover. rotorad's hover stick is {fmt(hover['longitudinal'])} % from full forward (GenHel with the same "
+        f"rigging at {fmt(data['genhel'][0]['kt'], 0)} kt: {fmt(data['genhel'][0]['longitudinal'])} %, the flight test at "
+        f"{fmt(test[0]['kt'])} kt: {fmt(test[0]['longitudinal'])} %). The hover budget below shows the main rotor's nose-up "
+        f"moment balancing the canted tail rotor's lift behind the c.g.; the fuselage and tail surfaces carry nothing in "
+        f"hover, because rotorad has no rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2, an optional switch not "
+        f"built in this session) and the flat wake fades out below its validity limit.",
+        "- Not done: the fuselage side-force, rolling and yawing tables read against the tunnel's yaw angle "
+        "psi = -beta (rotorad reads them against beta with the side force's sign turned, docs/model.md 3.3), the "
+        "causes of the 100 kt phugoid difference (roots below).",
+        "",
+    ]
+
+
+if __name__ == "__main__":
+    standalone(compute, plot, markdown)
