@@ -56,9 +56,10 @@ struct DragAreaFuselageAero {
 struct TableFuselageAero {
   MonotoneCubic drag_alpha, drag_beta, lift_alpha, lift_beta, side_beta, roll_beta, pitch_alpha,
       pitch_beta, yaw_beta;
+  bool against_psi = false;  // FuselageTableAero::lateral_tables_against_psi
 
   TableFuselageAero() = default;
-  explicit TableFuselageAero(const FuselageTableAero& t) {
+  explicit TableFuselageAero(const FuselageTableAero& t) : against_psi(t.lateral_tables_against_psi) {
     auto mirrored = [](const std::vector<double>& abs_x, const std::vector<double>& y) {
       std::vector<double> x2, y2;
       for (size_t i = abs_x.size(); i-- > 1;) x2.push_back(-abs_x[i]), y2.push_back(y[i]);
@@ -97,13 +98,16 @@ struct TableFuselageAero {
     if (value_of(alpha_table) > 90.0) alpha_table = 180.0 - alpha_table;
     if (value_of(alpha_table) < -90.0) alpha_table = -180.0 - alpha_table;
     const T beta_deg = beta * kDeg;
+    // the lateral tables' angle: beta, or the tunnel's yaw angle psi = -beta (|beta| tables alike)
+    const T lateral_deg = against_psi ? T(-beta_deg) : beta_deg;
     const T q = 0.5 * rho * v2;
     const T D = q * (drag_alpha(alpha_table) + drag_beta(beta_deg));
-    const T L = q * (lift_alpha(alpha_table) + lift_beta(beta_deg));
-    const T Y = q * side_beta(beta_deg);
-    const T R = q * roll_beta(beta_deg);
+    const T L = q * (lift_alpha(alpha_table) + lift_beta(lateral_deg));
+    // side force positive along y_W as read against psi, to the left as read against beta
+    const T Y = against_psi ? T(-q * side_beta(lateral_deg)) : T(q * side_beta(beta_deg));
+    const T R = q * roll_beta(lateral_deg);
     const T M = q * (pitch_alpha(alpha_table) + pitch_beta(beta_deg));
-    const T N = q * yaw_beta(beta_deg);
+    const T N = q * yaw_beta(lateral_deg);
     const T ca = cos(alpha), sa = sin(alpha), cb = cos(beta), sb = sin(beta);
     Vec3<T> x_W, y_W, z_W;
     x_W << ca * cb, sb, sa * cb;

@@ -78,6 +78,23 @@ struct InflowField {
   }
 };
 
+// Bilinear lookup z(x, y) in a row-major table (rows x, columns y), both abscissae held at the ends.
+template <typename T>
+T bilinear_table(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z, T x, T y) {
+  auto interval = [](const std::vector<double>& v, T& a) {
+    if (value_of(a) <= v.front()) a = T(v.front()) + 0.0 * a;
+    if (value_of(a) >= v.back()) a = T(v.back()) + 0.0 * a;
+    const auto it = std::upper_bound(v.begin(), v.end(), value_of(a));
+    return std::clamp(static_cast<int>(it - v.begin()) - 1, 0, static_cast<int>(v.size()) - 2);
+  };
+  const int i = interval(xs, x), j = interval(ys, y);
+  const int ny = static_cast<int>(ys.size());
+  const T u = (x - xs[i]) / (xs[i + 1] - xs[i]);
+  const T w = (y - ys[j]) / (ys[j + 1] - ys[j]);
+  auto at = [&](int a, int b) { return z[static_cast<size_t>(a * ny + b)]; };
+  return T((1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) + u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1)));
+}
+
 // Euler-angle rate matrix S (eq. 171): w_F/I in F = S(theta) theta', and its time derivative.
 template <typename T>
 void euler_rate_matrix(const Vec3<T>& th, const Vec3<T>& thd, Mat3<T>& S, Mat3<T>& Sdot) {
@@ -410,7 +427,20 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
 
   const Vec3<T> p_ma_F = cast3<T>(model.p_ma_F());
   const PointMotion<T> a_motion = body_point(m_motion, w_F, dw_F, p_ma_F);
-  const FuselageAeroLoads<T> aero = model.fuselage_aero_model().calc(Vec3<T>(V_G_F - a_motion.v), rho);
+  // optional main-rotor wash at the fuselage (GenHel tables 2.5.1-2.5.2, core/parameters.h)
+  Vec3<T> V_wash_F = Vec3<T>::Zero();
+  if (P.fuselage.rotor_wash.enabled && rotor.inflow.model != InflowModel::kNone) {
+    const RotorWashOnFuselage& w = P.fuselage.rotor_wash;
+    constexpr double kDeg = 180.0 / kPi;
+    const T chi = atan2_t(T(safe_sqrt(mu2)), lambda) * kDeg;
+    const T a1 = -flap_1c * kDeg;  // + disk tilted aft
+    const T ekx = bilinear_table(w.a1_deg, w.chi_deg, w.ekx, a1, chi);
+    const T ekz = bilinear_table(w.a1_deg, w.chi_deg, w.ekz, a1, chi);
+    const T v0 = omega_r * inflow.lambda0;
+    V_wash_F = Vec3<T>(T(-ekx * v0), T(0.0 * v0), T(ekz * v0));  // air velocity: aft and down
+  }
+  const FuselageAeroLoads<T> aero =
+      model.fuselage_aero_model().calc(Vec3<T>(V_G_F + V_wash_F - a_motion.v), rho);
   const Vec3<T> L_A = aero.moment_F + cross3(p_ma_F, aero.force_F);
 
   const auto& fu = P.fuselage;

@@ -136,6 +136,23 @@ struct FuselageTableAero {
   std::vector<double> alpha_deg, beta_deg, abs_beta_deg;
   std::vector<double> drag_alpha, drag_abs_beta, lift_alpha, lift_beta, side_beta, roll_beta,
       pitch_alpha, pitch_abs_beta, yaw_beta;
+  // The angle the side-force, rolling- and yawing-moment (and beta-lift) tables are read against:
+  // false (default): beta, with the side force read as acting to the left (rotorad's reading, kept
+  // for the seed's uh60a); true: the wind tunnel's yaw angle psi = -beta of GenHel's tables, every
+  // load in its standard sense (side force along +y_W, moments about +x_W, +z_W).
+  bool lateral_tables_against_psi = false;
+};
+
+// Main-rotor wash at the fuselage (GenHel tables 2.5.1-2.5.2, Howlett NASA CR-166309 section 5.2;
+// ../shared/data/uh60a-genhel-interference.toml): with v0 = Omega R lambda_0 the rotor's uniform
+// induced velocity, the fuselage's velocity relative to the air gets EKX v0 along x_F and -EKZ v0
+// along z_F (the air moves aft and down past it) before the fuselage tables are read. EKX and EKZ
+// are bilinear in the wake skew angle chi = atan2(mu, lambda) and the longitudinal flapping a1
+// (+ disk tilted aft), held at the tables' ends. Off unless enabled.
+struct RotorWashOnFuselage {
+  bool enabled = false;
+  std::vector<double> chi_deg, a1_deg;  // strictly increasing
+  std::vector<double> ekx, ekz;         // row-major a1_deg.size() x chi_deg.size()
 };
 
 struct FuselageParameters {
@@ -153,6 +170,7 @@ struct FuselageParameters {
   double drag_area = 0.0;              // S_f (equivalent flat-plate area when C_D = 1)
   FuselageTableAero table;
   std::string user_aero_model;
+  RotorWashOnFuselage rotor_wash;      // optional (not in the seed)
   // Mount (eq. 35-39): nonorthogonal springs and dampers on the Euler angles, given forces.
   Vec3d mount_stiffness = Vec3d::Zero();  // K_Fx, K_Fy, K_Fz
   Vec3d mount_damping = Vec3d::Zero();    // C_Fx, C_Fy, C_Fz

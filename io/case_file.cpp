@@ -588,7 +588,14 @@ void read_fuselage_table(const Table& t, FuselageTableAero& a) {
                     {"yaw_beta", &a.yaw_beta}});
   read_table_group(t, "abs_beta_deg", a.abs_beta_deg,
                    {{"drag_abs_beta", &a.drag_abs_beta}, {"pitch_abs_beta", &a.pitch_abs_beta}});
+  const std::string angle = t.opt_string("lateral_angle").value_or("beta");
+  if (angle != "beta" && angle != "psi")
+    t.checker().fail(t.key("lateral_angle"), fmt::format("unknown value {}; expected one of beta, psi", in_quotes(angle)));
+  a.lateral_tables_against_psi = angle == "psi";
 }
+
+Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std::string& key, size_t rows,
+                                size_t cols);
 
 void read_fuselage(const Table& t, FuselageParameters& f) {
   const Checker& c = t.checker();
@@ -629,13 +636,31 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
       f.accelerometers.push_back(std::move(acc));
     }
   }
-  if (auto aero = t.opt_table("aero", {"model", "drag_area", "table"})) {
+  if (auto aero = t.opt_table("aero", {"model", "drag_area", "table", "rotor_wash"})) {
+    if (auto w = aero->opt_table("rotor_wash", {"enabled", "chi_deg", "a1_deg", "ekx", "ekz"})) {
+      RotorWashOnFuselage& rw = f.rotor_wash;
+      rw.enabled = w->opt_bool("enabled", true);
+      auto increasing = [&](std::string_view k) {
+        auto v = to_floats(c, w->require(k), w->key(k), 2, 100);
+        for (size_t i = 1; i < v.size(); ++i)
+          if (!(v[i] > v[i - 1])) c.fail(w->key(k), "must be strictly increasing");
+        return v;
+      };
+      rw.chi_deg = increasing("chi_deg");
+      rw.a1_deg = increasing("a1_deg");
+      for (const char* k : {"ekx", "ekz"}) {
+        const Eigen::MatrixXd m = to_float_matrix(c, w->require(k), w->key(k), rw.a1_deg.size(), rw.chi_deg.size());
+        std::vector<double>& out = std::string(k) == "ekx" ? rw.ekx : rw.ekz;
+        for (Eigen::Index i = 0; i < m.rows(); ++i)
+          for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(m(i, j));
+      }
+    }
     f.aero_model = aero->opt_enum("model", kFuselageAeroNames, FuselageAeroModel::kDragArea);
     f.drag_area = aero->opt_float("drag_area", 0.0);
     check_nonnegative(c, aero->key("drag_area"), f.drag_area);
     const std::initializer_list<std::string_view> table_keys{
         "alpha_deg", "beta_deg",  "abs_beta_deg", "drag_alpha",  "drag_abs_beta",  "lift_alpha",
-        "lift_beta", "side_beta", "roll_beta",    "pitch_alpha", "pitch_abs_beta", "yaw_beta"};
+        "lift_beta", "side_beta", "roll_beta",    "pitch_alpha", "pitch_abs_beta", "yaw_beta", "lateral_angle"};
     // A table is checked whenever given (it may stay in a case whose model is overridden).
     const std::optional<Table> tab = aero->opt_table("table", table_keys);
     if (!tab && f.aero_model == FuselageAeroModel::kTable)

@@ -40,9 +40,14 @@ SUSPECTS = [
     ("profile drag d0 only (d2 = 0 instead of 1.2)", "uh60a-ballin", ["--set", "rotor.aero.drag=[0.01, 0.0, 0.0]"]),
     ("shaft tilted 3 deg aft instead of forward", "uh60a-ballin", ["--set", "fuselage.shaft_tilt={pitch = 0.05236, roll = 0.0}"]),
     ("tail rotor at BL -14 in (notional data) instead of BL 0", "uh60a-ballin", ["--set", "tail.rotor.buttline=-1.16667"]),
+    ("rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2) switched on", "uh60a-ballin",
+     ["--set", "fuselage.aero.rotor_wash.enabled=true"]),
+    ("fuselage lateral tables against the tunnel's yaw angle psi = -beta", "uh60a-ballin",
+     ["--set", 'fuselage.aero.table.lateral_angle="psi"']),
     ("the seed's uh60a (Table 10 condition, notional mixer, stabilator 0 deg)", "uh60a", []),
 ]
 BUDGET_SPEEDS = [0, 50, 100, 140]
+PSI = ["--set", 'fuselage.aero.table.lateral_angle="psi"']
 
 
 def read_flight_test(path=DATA):
@@ -102,7 +107,12 @@ def compute(rotorad, fig_dir=None, jobs=2):
         out["suspects"].append({"label": label, "case": case, "extra": extra, "points": pts,
                                 "rms": rms_errors(pts, test)})
     out["budgets"] = {v: trim_point(rotorad, "uh60a-ballin", v)["budget"] for v in BUDGET_SPEEDS}
-    out["roots"] = {"uh60a": roots(rotorad, "uh60a"), "uh60a-ballin": roots(rotorad, "uh60a-ballin")}
+    out["roots"] = {"uh60a": roots(rotorad, "uh60a"),
+                    "uh60a, lateral tables against psi": roots(rotorad, "uh60a", PSI),
+                    "uh60a, no wake on the tail": roots(rotorad, "uh60a", ["--set", "tail.wake.enabled=false"]),
+                    "uh60a, stabilator 4 deg (the seed's figure-33 setting at 100 kt)":
+                        roots(rotorad, "uh60a", ["--hold", "i_TS1=4", "--hold", "i_TS2=4"]),
+                    "uh60a-ballin": roots(rotorad, "uh60a-ballin")}
     return out
 
 
@@ -199,10 +209,26 @@ def markdown(data, fig_rel="figures"):
                   complex(-0.2119, 0.0), complex(-2.108, 0.0)]
     rows = []
     for case, rts in data["roots"].items():
-        rows.append([f"`{case}`", ", ".join(root_text(z, 3) for z in sorted(rts, key=lambda z: -abs(z)))])
+        rows.append([case, ", ".join(root_text(z, 3) for z in sorted(rts, key=lambda z: -abs(z)))])
     rows.append(["seed's model (figure 44)", ", ".join(root_text(z, 3) for z in seed_model)])
     lines += ["### 100 kt body roots (8-state quasi-static model)", "",
+              "`rotorad linearize CASE --speed 100 --reduce body8` (the seed's figure 44 model) for the seed's "
+              "`uh60a`, three single changes of it, and `uh60a-ballin`:", "",
               table(["case", "roots (1/s)"], rows), ""]
+    # each of the seed model's roots against the nearest root of uh60a
+    mine = list(data["roots"]["uh60a"])
+    rows = []
+    for z in seed_model:
+        near = min(mine, key=lambda w: abs(w - z))
+        rows.append([root_text(z, 4), root_text(near, 4), f"{100.0 * abs(near - z) / abs(z):.0f}"])
+    outside = sum(1 for r in rows if float(r[2]) > 20.0)
+    lines += ["The seed model's roots against the nearest root of `uh60a` (issue 13's aim: within 20 %):", "",
+              table(["seed's model", "rotorad uh60a", "distance (% of the seed's root)"], rows), "",
+              f"{outside} of the {len(rows)} roots are more than 20 % away. The phugoid is the most sensitive: the "
+              "stabilator incidence alone (0 against 4 deg, rows above) turns it from a stable oscillation into two "
+              "real roots, one unstable, and the wake on the tail changes it too, so it follows the tail's pitching "
+              "moment derivatives, which rest on the lost stabilator curves of the seed's figures 14-15 (docs/model.md "
+              "3.18) and on the notional fuselage tables. Not resolved in this session.", ""]
     return "\n".join(lines) + "\n"
 
 
@@ -219,6 +245,8 @@ def findings(data):
     aft = s["shaft tilted 3 deg aft instead of forward"]["rms"]
     bl = s["tail rotor at BL -14 in (notional data) instead of BL 0"]["rms"]
     d2 = s["profile drag d0 only (d2 = 0 instead of 1.2)"]["rms"]
+    psi = s["fuselage lateral tables against the tunnel's yaw angle psi = -beta"]["rms"]
+    wash = s["rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2) switched on"]["rms"]
     pts, test = built["points"], data["test"]
     d_lon = [p["longitudinal"] - t["longitudinal"] for p, t in zip(pts, test)]
     d_ped = [p["pedal"] - t["pedal"] for p, t in zip(pts, test)]
@@ -276,9 +304,15 @@ def findings(data):
         f"moment balancing the canted tail rotor's lift behind the c.g.; the fuselage and tail surfaces carry nothing in "
         f"hover, because rotorad has no rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2, an optional switch not "
         f"built in this session) and the flat wake fades out below its validity limit.",
-        "- Not done: the fuselage side-force, rolling and yawing tables read against the tunnel's yaw angle "
-        "psi = -beta (rotorad reads them against beta with the side force's sign turned, docs/model.md 3.3), the "
-        "causes of the 100 kt phugoid difference (roots below).",
+        f"- Fuselage lateral tables against psi = -beta (the tunnel's yaw angle, docs/model.md 3.3) instead of beta: "
+        f"pedal {fmt(psi['pedal'])} %, lateral {fmt(psi['lateral'])} %, roll {fmt(psi['roll'], 2)} deg (with beta: "
+        f"{fmt(b['pedal'])}, {fmt(b['lateral'])}, {fmt(b['roll'], 2)}): the trims sit near zero side-slip, where the "
+        f"lateral tables carry little; their effect is on the Dutch roll (roots below).",
+        f"- Rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2), switched on: longitudinal {fmt(wash['longitudinal'])} %, "
+        f"collective {fmt(wash['collective'])} %, pitch {fmt(wash['pitch'], 2)} deg, power {fmt(wash['power'])} % (off: "
+        f"{fmt(b['longitudinal'])}, {fmt(b['collective'])}, {fmt(b['pitch'], 2)}, {fmt(b['power'])}). It stays off in "
+        f"`uh60a-ballin` like the other interference the seed's model does not have; the row is its measured effect.",
+        "- Not done: the causes of the 100 kt phugoid difference beyond the rows of the roots table below.",
         "",
     ]
 

@@ -113,3 +113,54 @@ TEST_CASE("UH-60A table aerodynamics at zero angles and their signs", "[fuselage
   const FuselageAeroLoads<double> h = m(Vec3d(Vec3d::Zero()), rho);
   CHECK(h.force_F.norm() == 0.0);
 }
+
+TEST_CASE("UH-60A lateral tables read against the tunnel's yaw angle psi = -beta", "[fuselage][aero]") {
+  // GenHel's tables are in wind-tunnel axes with the yaw angle psi = -beta
+  // (../shared/data/uh60a-genhel-interference.toml); fuselage.aero.table.lateral_angle = "psi" reads
+  // them so, each load in its standard sense. The side force is the same as rotorad's beta reading;
+  // the rolling and yawing moments change sign, making the tail-off fuselage directionally unstable.
+  const Case beta_case = load_case("uh60a");
+  const Case psi_case = load_case("uh60a", {"fuselage.aero.table.lateral_angle=\"psi\""});
+  REQUIRE(psi_case.helicopter.fuselage.table.lateral_tables_against_psi);
+  const TableFuselageAero b(beta_case.helicopter.fuselage.table), p(psi_case.helicopter.fuselage.table);
+  const double rho = 0.002, V = 100.0, q = 0.5 * rho * V * V;
+  const double beta = 5.0 * 3.14159265358979323846 / 180.0;
+  const Vec3d air(-V * std::cos(beta), -V * std::sin(beta), 0.0);  // body sliding right: beta = +5 deg
+  const FuselageAeroLoads<double> lb = b(air, rho), lp = p(air, rho);
+  CHECK(lp.force_F.y() == Approx(lb.force_F.y()));
+  // Y(psi = -5 deg) = -11 ft^2 along y_W, plus the drag D(0) + D(|5|) = 24.58 ft^2 along -x_W
+  CHECK(lp.force_F.y() == Approx(-q * (11.0 * std::cos(beta) + 24.58 * std::sin(beta))).epsilon(1e-9));
+  CHECK(lp.moment_F.z() < 0.0);  // N(psi = -5 deg) = -100 ft^3: nose left, away from the wind
+  CHECK(lb.moment_F.z() > 0.0);
+  CHECK(lp.force_F.x() == Approx(lb.force_F.x()));  // drag and lift are even in the angle
+  CHECK(lp.force_F.z() == Approx(lb.force_F.z()));
+  CHECK_THROWS_WITH(load_case("uh60a", {"fuselage.aero.table.lateral_angle=\"yaw\""}),
+                    Catch::Contains("fuselage.aero.table.lateral_angle"));
+}
+
+TEST_CASE("rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2): the hover download", "[fuselage][aero]") {
+  // uh60a-ballin carries the tables with the switch off; on, the fuselage in hover sits in
+  // EKZ v0 = 1.12 v0 of downward air (chi = 0, no flapping), and its table drag at alpha = -90 deg
+  // (150 ft^2) becomes a download.
+  const Case off = load_case("uh60a-ballin");
+  const Case on = load_case("uh60a-ballin", {"fuselage.aero.rotor_wash.enabled=true"});
+  REQUIRE_FALSE(off.helicopter.fuselage.rotor_wash.enabled);
+  REQUIRE(on.helicopter.fuselage.rotor_wash.enabled);
+  const Model m_off = build_model(off), m_on = build_model(on);
+  Eigen::VectorXd X = rest_state(m_on);
+  const Layout& L = m_on.layout();
+  const double lambda0 = 0.06;
+  X(L.x()) = lambda0;  // uniform inflow, blades undeflected, at rest: chi = 0, a1 = 0
+  Eigen::VectorXd E, Y;
+  RotorSummary<double> s_on, s_off;
+  ad::evaluate_double(m_on, Representation{}, X, E, Y, &s_on);
+  ad::evaluate_double(m_off, Representation{}, X, E, Y, &s_off);
+  CHECK(s_off.loads.fuselage_aero.force_F.norm() == 0.0);
+  const auto& P = on.helicopter;
+  const double v = 1.12 * P.rotor.omega * P.rotor.radius * lambda0;
+  const double q = 0.5 * P.environment.air_density * v * v;
+  CHECK(s_on.loads.fuselage_aero.force_F.z() == Approx(q * 150.0).epsilon(1e-6));  // down
+  CHECK(std::abs(s_on.loads.fuselage_aero.force_F.x()) == Approx(q * 24.0).epsilon(1e-6));  // the table's L(-90 deg)
+  CHECK_THROWS_WITH(load_case("uh60a-ballin", {"fuselage.aero.rotor_wash.chi_deg=[0.0, 0.0]"}),
+                    Catch::Contains("fuselage.aero.rotor_wash.chi_deg"));
+}
