@@ -40,6 +40,11 @@ SUSPECTS = [
     ("profile drag d0 only (d2 = 0 instead of 1.2)", "uh60a-ballin", ["--set", "rotor.aero.drag=[0.01, 0.0, 0.0]"]),
     ("shaft tilted 3 deg aft instead of forward", "uh60a-ballin", ["--set", "fuselage.shaft_tilt={pitch = 0.05236, roll = 0.0}"]),
     ("tail rotor at BL -14 in (notional data) instead of BL 0", "uh60a-ballin", ["--set", "tail.rotor.buttline=-1.16667"]),
+    ("tail-rotor delta-3 of the opposite sign (tan_delta3 -0.7002)", "uh60a-ballin",
+     ["--set", "tail.rotor.tan_delta3=-0.7002"]),
+    ("tail-rotor flap spring of the opposite sign (+9920.8)", "uh60a-ballin", ["--set", "tail.rotor.flap_spring=9920.8"]),
+    ("tail-rotor blockage of the notional data (thrust_loss 0.9 instead of 0.7)", "uh60a-ballin",
+     ["--set", "tail.rotor.thrust_loss=0.9"]),
     ("rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2) switched on", "uh60a-ballin",
      ["--set", "fuselage.aero.rotor_wash.enabled=true"]),
     ("fuselage lateral tables against the tunnel's yaw angle psi = -beta", "uh60a-ballin",
@@ -247,6 +252,9 @@ def findings(data):
     d2 = s["profile drag d0 only (d2 = 0 instead of 1.2)"]["rms"]
     psi = s["fuselage lateral tables against the tunnel's yaw angle psi = -beta"]["rms"]
     wash = s["rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2) switched on"]["rms"]
+    td3 = s["tail-rotor delta-3 of the opposite sign (tan_delta3 -0.7002)"]["rms"]
+    tks = s["tail-rotor flap spring of the opposite sign (+9920.8)"]["rms"]
+    tbl = s["tail-rotor blockage of the notional data (thrust_loss 0.9 instead of 0.7)"]["rms"]
     pts, test = built["points"], data["test"]
     d_lon = [p["longitudinal"] - t["longitudinal"] for p, t in zip(pts, test)]
     d_ped = [p["pedal"] - t["pedal"] for p, t in zip(pts, test)]
@@ -278,6 +286,9 @@ def findings(data):
         f"the OCR); GenHel's THETTR would need about 9 deg more pitch than rotorad's at any radius. The reference of "
         f"THETTR (and the notional data's `pitch_bias_deg = 5`, whose meaning is not given) are not settled by the data "
         f"at hand; nothing is changed.",
+        f"- Tail rotor's signs and blockage. Reversing the delta-3 coupling or the flap spring, or taking the notional "
+        f"data's blockage 0.9 for the seed's 0.7, makes the pedal error larger ({fmt(td3['pedal'])}, {fmt(tks['pedal'])} and "
+        f"{fmt(tbl['pedal'])} %, against {fmt(b['pedal'])}): none of them is the missing 9 deg.",
         f"- Swashplate phase. Without it the lateral RMS error is {fmt(ph0['lateral'])} %, with the source's "
         f"-9.7 deg (sign from the flap response, docs/model.md) {fmt(b['lateral'])} %, with +9.7 deg "
         f"{fmt(php['lateral'])} %: the sign derived from physics is also the one the flight test supports.",
