@@ -58,7 +58,7 @@ if(ROTORAD_NATIVE)
 endif()
 
 # Built-in cases: cases/*.toml compiled into the binary so `rotorad info uh60a` needs no file.
-set(ROTORAD_CASES uh60a bousman flt-rotor)
+set(ROTORAD_CASES uh60a uh60a-ballin bousman flt-rotor)
 set(BUILTIN_CPP ${CMAKE_BINARY_DIR}/generated/builtin_cases.cpp)
 set(BUILTIN_DEPS)
 foreach(c ${ROTORAD_CASES})
@@ -100,6 +100,7 @@ add_library(rotorad_trim STATIC
   trim/flight_condition.cpp
   trim/harmonic_balance.cpp
   trim/ipopt_trim.cpp
+  trim/moment_budget.cpp
   trim/trim_jacobian.cpp
   trim/trim_run.cpp
   trim/trim_summary.cpp
@@ -152,6 +153,7 @@ target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotor
 
 add_library(rotorad_io STATIC
   io/atomic_file.cpp
+  io/budget_json.cpp
   io/case_file.cpp
   io/downwash_tables.cpp
   io/matrix_export.cpp

@@ -154,6 +154,7 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
   else if (s.result.converged && !s.summary.tail_rotor_converged) s.status = TrimStatus::kTailRotorNotConverged;
   else if (s.result.iteration_limit) s.status = TrimStatus::kIterationLimit;
   else s.status = TrimStatus::kNotConverged;
+  if (s.status != TrimStatus::kNoPoint) s.budget = trim::moment_budget(*hb, s.result.V);
   s.balance = hb;
   return s;
 }

@@ -8,6 +8,7 @@
 #include "analysis/flight.h"
 #include "trim/harmonic_balance.h"
 #include "trim/ipopt_trim.h"
+#include "trim/moment_budget.h"
 #include "trim/trim_run.h"
 
 #include <memory>
@@ -69,6 +70,9 @@ struct TrimSolution {
   std::shared_ptr<const trim::HarmonicBalance> balance;
   // The settings the trim used (the case's, with the rotor-speed DOF when asked).
   TrimSettings settings;
+  // Force and moment about the c.g. of every component, revolution-averaged like the fixed
+  // equations (trim/moment_budget.h); empty when the solver returned no point.
+  std::optional<trim::MomentBudget> budget;
 };
 
 // The harmonic balance of a flight condition with the holds applied (no solve).

@@ -4,6 +4,7 @@
 // not converge is reported with the unsatisfied equations and exit status 1, never as converged.
 #include "cli/commands.h"
 #include "cli/trim_options.h"
+#include "io/budget_json.h"
 #include "io/model_from_case.h"
 #include "io/trim_json.h"
 
@@ -61,6 +62,7 @@ int run(const TrimOptions& o) {
   fmt::print("  C_T {:.6f}, main-rotor power {:.6g}, tail-rotor power {:.6g}\n",
              j["power"]["thrust_coefficient"].get<double>(), j["power"]["main_rotor"].get<double>(),
              j["power"]["tail_rotor"].get<double>());
+  if (t.budget) fmt::print("{}", budget_table(*t.budget));
   if (!t.converged()) {
     fmt::print("  {} ({})\n", j["message"].get<std::string>(), analysis::to_string(t.status));
     fmt::print("  unsatisfied equations: {}\n", fmt::join(j["unsatisfied_equations"].get<std::vector<std::string>>(), " "));

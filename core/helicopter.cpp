@@ -11,6 +11,7 @@
 #include "core/rotation.h"
 #include "core/tail_rotor.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -76,6 +77,23 @@ struct InflowField {
     return (omega_r * lam) * C_FA.col(2);
   }
 };
+
+// Bilinear lookup z(x, y) in a row-major table (rows x, columns y), both abscissae held at the ends.
+template <typename T>
+T bilinear_table(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z, T x, T y) {
+  auto interval = [](const std::vector<double>& v, T& a) {
+    if (value_of(a) <= v.front()) a = T(v.front()) + 0.0 * a;
+    if (value_of(a) >= v.back()) a = T(v.back()) + 0.0 * a;
+    const auto it = std::upper_bound(v.begin(), v.end(), value_of(a));
+    return std::clamp(static_cast<int>(it - v.begin()) - 1, 0, static_cast<int>(v.size()) - 2);
+  };
+  const int i = interval(xs, x), j = interval(ys, y);
+  const int ny = static_cast<int>(ys.size());
+  const T u = (x - xs[i]) / (xs[i + 1] - xs[i]);
+  const T w = (y - ys[j]) / (ys[j + 1] - ys[j]);
+  auto at = [&](int a, int b) { return z[static_cast<size_t>(a * ny + b)]; };
+  return T((1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) + u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1)));
+}
 
 // Euler-angle rate matrix S (eq. 171): w_F/I in F = S(theta) theta', and its time derivative.
 template <typename T>
@@ -204,6 +222,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   Vec3<T> M_H = Vec3<T>::Zero();        // rotor moment about h
   Vec3<T> F_aero_rotor = Vec3<T>::Zero();
   Vec3<T> M_aero_rotor = Vec3<T>::Zero();  // about h
+  // for the load budget only (summary): weight of blades and hub about h, and the part of M_H
+  // that the first offset e makes, sum of p_he x F_T (the hinges' own moments are the rest)
+  const bool want_loads = summary != nullptr;
+  Vec3<T> F_gravity_rotor = Vec3<T>::Zero(), M_gravity_rotor = Vec3<T>::Zero(), M_offset = Vec3<T>::Zero();
   OutputVector<T> blade_out(L.nw);
   BladeVector<T> r_eq(L.nr);
   const int n_acc = L.n_blade_accelerometers;
@@ -349,6 +371,12 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     M_H += M_T + cross3(p_hf_F, F_T);
     F_aero_rotor += F_A;
     M_aero_rotor += M_A + cross3(p_hf_F, F_A);
+    if (want_loads) {
+      const Vec3<T> W_B = rotor.blade_mass * g_F;
+      F_gravity_rotor += W_B;
+      M_gravity_rotor += cross3(Vec3<T>(p_hf_F + p_fb_F), W_B);
+      M_offset += cross3(p_he_F, F_T);
+    }
   }
 
   // Hub mass (eq. 80-81); its orientation is that of blade 1's rotor frame.
@@ -360,6 +388,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Mat3<T> I_R_F = C_FR1 * cast3<T>(rotor.hub_inertia) * C_FR1.transpose();
     Q_H += rotor.hub_mass * (g_F - h_motion.a);
     M_H += inertial_moment(I_R_F, w_R, dw_R);
+    if (want_loads) F_gravity_rotor += rotor.hub_mass * g_F;
   }
 
   // ---- Inflow equations, Pitt/Peters in the disk frame (eq. 113-135) ------------------------
@@ -398,7 +427,20 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
 
   const Vec3<T> p_ma_F = cast3<T>(model.p_ma_F());
   const PointMotion<T> a_motion = body_point(m_motion, w_F, dw_F, p_ma_F);
-  const FuselageAeroLoads<T> aero = model.fuselage_aero_model().calc(Vec3<T>(V_G_F - a_motion.v), rho);
+  // optional main-rotor wash at the fuselage (GenHel tables 2.5.1-2.5.2, core/parameters.h)
+  Vec3<T> V_wash_F = Vec3<T>::Zero();
+  if (P.fuselage.rotor_wash.enabled && rotor.inflow.model != InflowModel::kNone) {
+    const RotorWashOnFuselage& w = P.fuselage.rotor_wash;
+    constexpr double kDeg = 180.0 / kPi;
+    const T chi = atan2_t(T(safe_sqrt(mu2)), lambda) * kDeg;
+    const T a1 = -flap_1c * kDeg;  // + disk tilted aft
+    const T ekx = bilinear_table(w.a1_deg, w.chi_deg, w.ekx, a1, chi);
+    const T ekz = bilinear_table(w.a1_deg, w.chi_deg, w.ekz, a1, chi);
+    const T v0 = omega_r * inflow.lambda0;
+    V_wash_F = Vec3<T>(T(-ekx * v0), T(0.0 * v0), T(ekz * v0));  // air velocity: aft and down
+  }
+  const FuselageAeroLoads<T> aero =
+      model.fuselage_aero_model().calc(Vec3<T>(V_G_F + V_wash_F - a_motion.v), rho);
   const Vec3<T> L_A = aero.moment_F + cross3(p_ma_F, aero.force_F);
 
   const auto& fu = P.fuselage;
@@ -455,6 +497,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, sp.area, rho, V_s_S, q_ratio);
     Q_S += F_s_F;
     L_S += cross3(p_ms_F, F_s_F);  // eq. 7: no moment at the surface itself
+    if (summary && j < static_cast<size_t>(kMaxTailSurfaces))
+      summary->loads.tail_surfaces[j] = {F_s_F, cross3(p_ms_F, F_s_F)};
   }
 
   // Tail rotor (eq. 142-151): quasi-static flapping rotor at point r, frame T.
@@ -534,6 +578,23 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     summary->tail_rotor_inflow = model.has_tail_rotor() ? tail.lambda : T(0.0);
     summary->tail_rotor_converged = tail_converged;
     summary->tail_rotor_residual = tail_residual;
+    // the terms of Q_total and L_total above, one by one (moments about m)
+    ComponentLoads<T>& ld = summary->loads;
+    ld.main_rotor = {Q_H, Vec3<T>(M_H + cross3(p_mh_F, Q_H))};
+    ld.main_rotor_aero = {F_aero_rotor, Vec3<T>(M_aero_rotor + cross3(p_mh_F, F_aero_rotor))};
+    ld.main_rotor_gravity = {F_gravity_rotor, Vec3<T>(M_gravity_rotor + cross3(p_mh_F, F_gravity_rotor))};
+    ld.main_rotor_inertia = {Vec3<T>(ld.main_rotor.force_F - ld.main_rotor_aero.force_F - ld.main_rotor_gravity.force_F),
+                             Vec3<T>(ld.main_rotor.moment_m_F - ld.main_rotor_aero.moment_m_F -
+                                     ld.main_rotor_gravity.moment_m_F)};
+    ld.hub_moment_F = M_H;
+    ld.hinge_offset_moment_F = M_offset;
+    const Vec3<T> W_F = P.fuselage.mass * g_F;
+    ld.fuselage_gravity = {W_F, cross3(p_mc_F, W_F)};
+    ld.fuselage_inertia = {Vec3<T>(Q_IG - W_F), Vec3<T>(L_IG - cross3(p_mc_F, W_F))};
+    ld.fuselage_aero = {aero.force_F, L_A};
+    ld.mount = {Q_M, L_M};
+    ld.tail_rotor = {Q_R, L_R};
+    ld.tail_surface_count = static_cast<int>(std::min<size_t>(surfaces.size(), kMaxTailSurfaces));
   }
 }
 

@@ -1,6 +1,5 @@
 #include "core/input_units.h"
 
-#include <algorithm>
 
 namespace rotorad {
 
@@ -26,15 +25,21 @@ InputQuantity input_quantity(const Layout& L, int i) {
   return k == kTailRotorCollective || k >= kTailSurface0 ? InputQuantity::kAngle : InputQuantity::kOther;
 }
 
-InputQuantity input_quantity(const Layout& L, const std::string& name) {
-  // the blade blocks have the same size in both representations, so an index in either
-  // name list is an index of the same block
-  for (const bool nonrotating : {false, true}) {
-    const auto names = layout_names(L, nonrotating, nonrotating, false).x;
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it != names.end()) return input_quantity(L, static_cast<int>(it - names.begin()));
-  }
-  return InputQuantity::kOther;
+InputQuantity input_quantity(const std::string& name) {
+  const auto ends_with = [](const std::string& s, const std::string& t) {
+    return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+  };
+  const auto starts_with = [](const std::string& s, const std::string& t) { return s.rfind(t, 0) == 0; };
+  if (ends_with(name, "_ddot")) return InputQuantity::kOther;
+  const bool rate = ends_with(name, "_dot");
+  const std::string base = rate ? name.substr(0, name.size() - 4) : name;
+  const bool angle =
+      !starts_with(base, "flap_moment") && !starts_with(base, "lag_moment") &&
+      (starts_with(base, "flap_") || starts_with(base, "lag_") || starts_with(base, "torsion_") ||
+       starts_with(base, "pitch_") || base == "theta_x" || base == "theta_y" || base == "theta_z" || base == "psi" ||
+       base == "theta_0TR" || starts_with(base, "i_TS"));
+  if (!angle) return InputQuantity::kOther;
+  return rate ? InputQuantity::kAngularRate : InputQuantity::kAngle;
 }
 
 }  // namespace rotorad

@@ -19,13 +19,12 @@ enum class InputQuantity {
 // The quantity of entry x_index of X.
 InputQuantity input_quantity(const Layout& layout, int x_index);
 
-// The quantity of a named input in either representation of the blade quantities (flap_1 or
-// flap_1c, pitch_2 or pitch_1s, theta_x, R_mx_dot, theta_0TR, i_TS1, ...), kOther when the name
-// is not an input of this layout.
-InputQuantity input_quantity(const Layout& layout, const std::string& name);
+// The quantity of a named input by the names core/layout.cpp gives, in either representation
+// of the blade quantities (flap_1 or flap_1c, pitch_2 or pitch_1s, theta_x, R_mx_dot, psi,
+// theta_0TR, i_TS1, flap_moment_1, ...); kOther for names that are not angles or their rates.
+// Agrees with input_quantity(layout, index) on every name of every layout (tests/test_input_units).
+InputQuantity input_quantity(const std::string& name);
 
-inline bool is_angle_input(const Layout& layout, const std::string& name) {
-  return input_quantity(layout, name) == InputQuantity::kAngle;
-}
+inline bool is_angle_input(const std::string& name) { return input_quantity(name) == InputQuantity::kAngle; }
 
 }  // namespace rotorad

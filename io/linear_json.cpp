@@ -1,5 +1,6 @@
 #include "io/linear_json.h"
 
+#include "io/budget_json.h"
 #include "io/trim_json.h"
 
 #include "io/atomic_file.h"
@@ -102,6 +103,7 @@ nlohmann::json linear_model_json(const analysis::LinearModel& m) {
   j["case"] = m.trim.case_name;
   j["flight"] = flight_json(m.trim.flight);
   j["trim"] = trim_brief_json(m.trim);
+  if (m.trim.budget) j["trim"]["budget"] = budget_json(*m.trim.budget);
   j["derivatives"] = m.derivatives == linear::Derivatives::kCentralDifference ? "fd" : "ad";
   j["reduce"] = analysis::to_string(m.reduce);
   j["pilot_inputs"] = m.pilot_inputs;

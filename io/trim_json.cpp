@@ -1,6 +1,7 @@
 #include "io/trim_json.h"
 
 #include "core/case_error.h"
+#include "io/budget_json.h"
 
 #include <cmath>
 #include <fstream>
@@ -71,6 +72,7 @@ nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::Tr
                 {"main_rotor", p.main_rotor},               {"tail_rotor_thrust", p.tail_rotor_thrust},
                 {"tail_rotor_torque", p.tail_rotor_torque}, {"tail_rotor", p.tail_rotor},
                 {"total", p.total},                         {"thrust_coefficient", p.thrust_coefficient}};
+  for (const auto& [name, deg] : s.scheduled_incidence_deg) j["scheduled_incidence"].push_back({{"name", name}, {"deg", deg}});
   j["unknowns"] = nlohmann::json::object();
   for (int i = 0; i < hb.unknowns(); ++i) j["unknowns"][hb.unknown_names()[i]] = r.V(i);
   if (!s.converged) j["unsatisfied_equations"] = s.unsatisfied_equations;
@@ -87,6 +89,7 @@ nlohmann::json trim_json(const analysis::TrimSolution& t) {
   if (!t.solver_status.empty()) j["solver_status"] = t.solver_status;
   j["status"] = analysis::to_string(t.status);
   j["wall_seconds"] = t.wall_seconds;
+  if (t.budget) j["budget"] = budget_json(*t.budget);
   return j;
 }
 
