@@ -5,7 +5,7 @@
 #include "io/model_from_case.h"
 #include "support.h"
 #include "trim/incidence_schedule.h"
-#include "trim/trim_report.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <catch2/catch.hpp>
@@ -75,7 +75,7 @@ TEST_CASE("a trim flies the schedule and --hold overrides it", "[schedule][trim]
     REQUIRE(hb.scheduled_inputs().size() == 2);
     const trim::TrimRun run = trim::run_trim(hb, {});
     REQUIRE(run.converged);
-    const auto& j = run.report;
+    const nlohmann::json j = trim_summary_json(hb, run.result, run.summary);
     const double alpha = j["air_data"]["angle_of_attack_deg"].get<double>() * kDeg;
     const double beta = j["air_data"]["sideslip_deg"].get<double>() * kDeg;
     const double u_kt = j["air_data"]["airspeed"].get<double>() * std::cos(alpha) * std::cos(beta) / kKnot;

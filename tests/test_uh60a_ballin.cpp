@@ -4,6 +4,7 @@
 // control inside its travel and the stabilator following the schedule's shape (high in hover,
 // low at speed).
 #include "io/model_from_case.h"
+#include "io/trim_json.h"
 #include "trim/trim_run.h"
 
 #include <catch2/catch.hpp>
@@ -37,14 +38,15 @@ TEST_CASE("uh60a-ballin trims from hover to 160 kt in 10 kt steps", "[ballin][tr
     f.speed = kt == 0 ? 0.5 : kt * 1.6878098571;  // hover at 0.5 ft/s, off the inflow's singular point
     const trim::HarmonicBalance hb(model, c.trim, f);
     const trim::TrimRun run = trim::run_trim(hb, {}, V.size() ? &V : nullptr);
-    INFO(kt << " kt: " << run.report.value("message", std::string()));
+    const nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+    INFO(kt << " kt: " << report.value("message", std::string()));
     REQUIRE(run.converged);
     V = run.result.V;
-    for (const auto& p : run.report["pilot_controls"]) {
+    for (const auto& p : report["pilot_controls"]) {
       INFO(p["name"].get<std::string>() << " " << p["percent"].get<double>() << " %");
       CHECK(p["within_travel"].get<bool>());
     }
-    const double stab = run.report["scheduled_incidence"][0]["deg"].get<double>();
+    const double stab = report["scheduled_incidence"][0]["deg"].get<double>();
     if (kt == 0) first_stab = stab;
     last_stab = stab;
   }
