@@ -137,6 +137,7 @@ add_library(rotorad_analysis STATIC
   analysis/flight.cpp
   analysis/linearize.cpp
   analysis/periodic.cpp
+  analysis/sweep.cpp
   analysis/trim.cpp
 )
 target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotorad_linear rotorad_trim)
@@ -150,6 +151,7 @@ add_library(rotorad_io STATIC
   io/trim_json.cpp
   io/linear_json.cpp
   io/periodic_json.cpp
+  io/sweep_file.cpp
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
@@ -165,6 +167,7 @@ add_executable(rotorad
   cli/command_linearize.cpp
   cli/command_simulate.cpp
   cli/command_sweep.cpp
+  cli/sweep_runner.cpp
   cli/command_periodic.cpp
   cli/trim_options.cpp
 )

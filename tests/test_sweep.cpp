@@ -1,12 +1,14 @@
 // rotorad sweep: one converged row per speed, the same numbers from --jobs 2 and from mpirun as
 // from one process, resume after an interrupted run (a deleted last row, and a run killed while
 // it works) that recomputes only the missing points, failed points as rows marked not converged
-// (exit 1, also when a worker process dies), and bad input with exit 2.
+// (exit 1), a worker killed from outside (its finished rows kept, the rest computed by a re-run),
+// a second sweep on the same --out refused while the first runs, and bad input with exit 2.
 #include "tests/support.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -135,6 +137,79 @@ test::CommandResult run_shell(const std::string& cmd, bool stdout_only = false) 
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Starts `rotorad ARGS...` as a child process (its stderr to `log`); its pid.
+pid_t start_cli(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stderr)) _exit(126);
+    std::freopen("/dev/null", "w", stdout);
+    std::vector<char*> argv{const_cast<char*>(ROTORAD_CLI)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(ROTORAD_CLI, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The processes whose parent is `parent` (from /proc/PID/stat), in increasing pid.
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> kids;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = read_text(e.path().string() + "/stat");
+    const size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    std::string state;
+    long ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) kids.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  std::sort(kids.begin(), kids.end());
+  return kids;
+}
+
+// Data rows of a CSV or JSON sweep file being written (0 while it does not exist).
+size_t rows_in(const std::string& path) {
+  if (!std::filesystem::exists(path)) return 0;
+  const std::string text = read_text(path);
+  if (path.size() > 5 && path.substr(path.size() - 5) == ".json") {
+    const auto j = nlohmann::json::parse(text, nullptr, false);
+    return j.is_discarded() || !j.contains("points") ? 0 : j["points"].size();
+  }
+  const auto lines = lines_of(text);
+  return lines.empty() ? 0 : lines.size() - 1;
+}
+
+// Exit status of a child, waiting at most `seconds` (then SIGKILL and -1).
+int wait_exit(pid_t pid, int seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(seconds)) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+// Waits until the file has at least `rows` rows or the child ends; false when it ended first.
+bool wait_rows(pid_t pid, const std::string& path, size_t rows, int seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(seconds)) {
+    if (rows_in(path) >= rows) return true;
+    siginfo_t info{};
+    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid)
+      return false;  // it ended (still to be reaped by wait_exit)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
 }
 
 }  // namespace
@@ -335,21 +410,8 @@ TEST_CASE("failed points are rows marked not converged and never stop the sweep"
   REQUIRE(cc.rows.size() == 2);
   CHECK(cc.rows[0].at("converged") == "false");
   CHECK(cc.rows[0].at("message").find("climb") != std::string::npos);
+  CHECK(!cc.rows[0].at("wall_seconds").empty());  // a failed point has its time too
   CHECK(cc.rows[1].at("converged") == "true");
-
-  // a worker that dies: its remaining points become failed rows, and the sweep ends
-  const std::string died = temp_path("sweep-died.csv");
-  const auto k = run_shell("ROTORAD_SWEEP_TEST_ABORT_AT_KT=100 " + std::string(ROTORAD_CLI) +
-                           " sweep uh60a --speed 60:20:120 --jobs 2 --out " + died);
-  INFO(k.output);
-  CHECK(k.exit_code == 1);
-  const Csv dc = read_csv(died);
-  REQUIRE(dc.rows.size() == 4);
-  CHECK(dc.rows[0].at("converged") == "true");
-  CHECK(dc.rows[1].at("converged") == "true");
-  CHECK(dc.rows[2].at("converged") == "false");  // the worker of 100 and 120 kt died at 100 kt
-  CHECK(dc.rows[3].at("converged") == "false");
-  CHECK(dc.rows[2].at("message").find("worker process") != std::string::npos);
 }
 
 TEST_CASE("bad sweep input ends with exit status 2", "[cli][sweep]") {
@@ -411,4 +473,94 @@ TEST_CASE("the UH-60A sweep 0 to 150 kt in 5 kt steps converges everywhere, with
     REQUIRE(lines.size() == 32);
     for (size_t i = 1; i < lines.size(); ++i) CHECK(fields_of(lines[i])[1] == "true");
   }
+}
+
+// issue 16 row 8: a worker killed from outside (no fault injection in the product). The rows it
+// finished are kept, the points it never computed are not written as failures, and the same
+// command again resumes the file and completes it.
+TEST_CASE("a sweep whose worker is killed keeps the finished rows and a re-run completes it", "[cli][sweep]") {
+  const std::string speeds = "0:0.5:100";  // 201 points, about 100 per worker
+  for (const std::string ext : {".csv", ".json"}) {
+    SECTION(ext) {
+      const std::string out = temp_path("sweep-worker-killed" + ext), log = temp_path("sweep-worker-killed.log");
+      const std::vector<std::string> args{"sweep", kCase, "--speed", speeds, "--jobs", "2", "--out", out};
+      const pid_t pid = start_cli(args, log);
+      REQUIRE(wait_rows(pid, out, 10, 60));
+      const auto workers = children_of(pid);
+      INFO("workers of " << pid << ": " << workers.size());
+      REQUIRE(workers.size() == 2);
+      kill(workers.back(), SIGKILL);  // the worker of the upper block of speeds
+      const int code = wait_exit(pid, 120);
+      const std::string stderr_text = read_text(log);
+      INFO(stderr_text);
+      CHECK(code == 1);
+      CHECK(stderr_text.find("NOT COMPUTED") != std::string::npos);
+      CHECK(stderr_text.find("run the same command again") != std::string::npos);
+      const size_t kept = rows_in(out);
+      CHECK(kept < 201);
+      CHECK(!std::filesystem::exists(out + ".lock"));
+      if (ext == ".csv") {
+        for (const auto& row : read_csv(out).rows) {
+          CHECK(row.at("converged") == "true");
+          CHECK(row.at("settings_hash").size() == 16);
+        }
+      } else {
+        for (const auto& p : nlohmann::json::parse(read_text(out))["points"]) CHECK(p["converged"] == true);
+      }
+
+      const auto r = test::run_cli("sweep " + kCase + " --speed " + speeds + " --jobs 2 --out " + out);
+      INFO(r.output);
+      REQUIRE(r.exit_code == 0);
+      CHECK(r.output.find(std::to_string(kept) + " of 201 points already done") != std::string::npos);
+      CHECK(count_of(r.output, "kt converged") == static_cast<int>(201 - kept));
+      CHECK(rows_in(out) == 201);
+    }
+  }
+}
+
+// issue 16 row 9: two sweeps on the same --out at once. The second is refused (exit 2, naming the
+// lock) whatever its settings, and the first writes all of its rows.
+TEST_CASE("a second sweep on the same --out is refused while the first runs", "[cli][sweep]") {
+  const std::string out = temp_path("sweep-locked.csv"), log = temp_path("sweep-locked.log");
+  const std::string speeds = "0:0.25:100";  // 401 points: a few seconds
+  const pid_t first = start_cli({"sweep", kCase, "--speed", speeds, "--out", out}, log);
+  REQUIRE(wait_rows(first, out, 1, 60));
+  for (const char* other : {"", "--climb 200"}) {
+    const auto second = test::run_cli("sweep " + kCase + " --speed " + speeds + " --out " + out + " " + other);
+    INFO(other << "\n" << second.output);
+    CHECK(second.exit_code == 2);
+    CHECK(second.output.find("another sweep") != std::string::npos);
+    CHECK(second.output.find(out) != std::string::npos);
+  }
+  const bool still_running = rows_in(out) < 401;
+  CHECK(wait_exit(first, 120) == 0);
+  INFO(read_text(log));
+  CHECK(still_running);  // the second sweeps met the first at work
+  CHECK(read_text(log).find("wrote " + out + ": 401 of 401 points converged") != std::string::npos);
+  const Csv csv = read_csv(out);
+  REQUIRE(csv.rows.size() == 401);
+  for (const auto& row : csv.rows) CHECK(row.at("settings_hash") == csv.rows[0].at("settings_hash"));
+  CHECK(!std::filesystem::exists(out + ".lock"));  // released and removed
+
+  // once the first has ended, the same sweep resumes the complete file
+  const auto again = test::run_cli("sweep " + kCase + " --speed " + speeds + " --out " + out);
+  CHECK(again.exit_code == 0);
+  CHECK(again.output.find("401 of 401 points already done") != std::string::npos);
+}
+
+// issue 14: the flight record of every row holds the --hold values, as `rotorad trim --json` writes them
+TEST_CASE("every sweep row records its flight condition with the held inputs", "[cli][sweep]") {
+  const std::string out = temp_path("sweep-hold.json");
+  const auto r = test::run_cli("sweep bousman --speed 0:0.1:0.2 --hold pitch_0=9 --out " + out);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(read_text(out));
+  REQUIRE(j["points"].size() == 3);
+  for (const auto& p : j["points"]) {
+    CHECK(p["flight"]["hold"]["pitch_0"].get<double>() == 9.0);
+    CHECK(p["flight"]["airspeed_kt"].get<double>() == p["speed_kt"].get<double>());
+    CHECK(p["wall_seconds"].get<double>() > 0.0);
+  }
+  // the settings record (and so the settings hash) keeps the holds as NAME=VALUE
+  CHECK(j["settings"]["flight"]["hold"] == nlohmann::json::array({"pitch_0=9"}));
 }
