@@ -60,11 +60,12 @@ TEST_CASE("continuation starts from the converged neighbour nearest in speed", "
   }
   // from a resumed neighbour: the upper block starts from the nearest given start
   std::vector<analysis::SweepPoint> upper;
-  sweep.run({2, 1}, {{points[0].speed_kt, points[0].trim->result.V}},
-            [&](const analysis::SweepPoint& p) { upper.push_back(p); });
+  // (the 60 kt unknowns, labelled 50 kt so that 80 kt is nearer to 100 kt than to it)
+  sweep.run({2, 1}, {{50.0, points[0].trim->result.V}}, [&](const analysis::SweepPoint& p) { upper.push_back(p); });
   REQUIRE(upper.size() == 2);
-  CHECK(*upper[0].start_speed_kt == 60.0);
-  CHECK(*upper[1].start_speed_kt == 100.0);  // its own converged point is nearer than 60 kt
+  CHECK(*upper[0].start_speed_kt == 50.0);
+  CHECK(upper[0].converged());
+  CHECK(*upper[1].start_speed_kt == 100.0);  // its own converged point is nearer than the given one
   CHECK(upper[1].trim->result.V.isApprox(points[1].trim->result.V, 1e-6));
 
   // an exception from the callback is the caller's, never a row
