@@ -9,42 +9,35 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Every dependency comes from Debian packages (scripts/setup.sh installs them).
+include(GNUInstallDirs)
+include(CTest)  # BUILD_TESTING (default ON): the tests and benchmarks; not needed to use the library
+# The static libraries also go into shared objects (the Python module, consumers' libraries).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Every dependency comes from Debian packages (scripts/setup.sh installs them); those without a
+# CMake package are imported targets made by cmake/rotorad_dependencies.cmake, which the
+# installed package's rotoradConfig.cmake uses too.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-# ColPack (column colouring) and SuiteSparse UMFPACK have no CMake configs on Debian.
-pkg_check_modules(ADOLC REQUIRED IMPORTED_TARGET adolc)
-find_path(COLPACK_INCLUDE_DIR ColPack/ColPackHeaders.h REQUIRED)
-find_library(COLPACK_LIBRARY ColPack REQUIRED)
-find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-find_library(AMD_LIBRARY amd REQUIRED)
-find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-# SUNDIALS CVODE and IDA (sim/cvode_integrator.cpp, sim/ida_integrator.cpp): Debian's CMake config, else the plain libraries.
-find_package(SUNDIALS 6 CONFIG QUIET COMPONENTS cvode ida nvecserial sunmatrixdense sunlinsoldense)
-if(SUNDIALS_FOUND)
-  set(ROTORAD_SUNDIALS_LIBRARIES SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-      SUNDIALS::sunlinsoldense)
-else()
-  find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
-  set(ROTORAD_SUNDIALS_LIBRARIES)
-  foreach(lib sundials_cvode sundials_ida sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
-    find_library(${lib}_LIBRARY ${lib} REQUIRED)
-    list(APPEND ROTORAD_SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
-  endforeach()
+include(cmake/rotorad_dependencies.cmake)
+if(ROTORAD_MISSING_DEPENDENCIES)
+  message(FATAL_ERROR "rotorad: not found: ${ROTORAD_MISSING_DEPENDENCIES} (scripts/setup.sh installs them)")
+endif()
+if(BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
-# builds; turn off for portable binaries.
-option(ROTORAD_NATIVE "compile with -march=native" ON)
+# builds; -DROTORAD_NATIVE=OFF for portable binaries and packages. Eigen's alignment (and so the
+# layout of fixed-size types and how its heap blocks are freed) changes with the instruction set,
+# so code compiled against the libraries must use the same flags: the installed targets carry
+# -march=native in their interface when it is on.
+option(ROTORAD_NATIVE "compile with -march=native (and require it of code using the installed libraries)" ON)
 if(ROTORAD_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -74,7 +67,14 @@ add_library(rotorad_core STATIC
   core/model.cpp
   core/helicopter.cpp
 )
-target_include_directories(rotorad_core PUBLIC ${CMAKE_SOURCE_DIR})
+# Installed headers live under include/rotorad/ (consumers write <rotorad/analysis/trim.h>); they
+# include each other as "core/x.h", so include/rotorad is on the interface path too.
+target_include_directories(rotorad_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rotorad>)
+if(ROTORAD_NATIVE)
+  target_compile_options(rotorad_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
+endif()
 target_link_libraries(rotorad_core PUBLIC Eigen3::Eigen PkgConfig::ADOLC)
 
 add_library(rotorad_ad STATIC
@@ -84,9 +84,7 @@ add_library(rotorad_ad STATIC
   ad/jacobian.cpp
   ad/sparse_jacobian.cpp
 )
-target_include_directories(rotorad_ad PUBLIC ${COLPACK_INCLUDE_DIR} ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(rotorad_ad PUBLIC rotorad_core ${COLPACK_LIBRARY} ${UMFPACK_LIBRARY} ${AMD_LIBRARY}
-                      ${SUITESPARSECONFIG_LIBRARY})
+target_link_libraries(rotorad_ad PUBLIC rotorad_core rotorad_dep::ColPack rotorad_dep::UMFPACK)
 
 add_library(rotorad_trim STATIC
   trim/flight_condition.cpp
@@ -120,10 +118,7 @@ add_library(rotorad_sim STATIC
   sim/ida_integrator.cpp
   sim/implicit_form.cpp
 )
-target_link_libraries(rotorad_sim PUBLIC rotorad_linear PRIVATE ${ROTORAD_SUNDIALS_LIBRARIES})
-if(NOT SUNDIALS_FOUND)
-  target_include_directories(rotorad_sim PRIVATE ${SUNDIALS_INCLUDE_DIR})
-endif()
+target_link_libraries(rotorad_sim PUBLIC rotorad_linear PRIVATE rotorad_dep::SUNDIALS)
 
 # Debian's MUMPS (inside Ipopt) uses OpenMP; trim/ipopt_trim.cpp limits it to one thread.
 find_package(OpenMP QUIET)
@@ -176,24 +171,71 @@ if(MPI_CXX_FOUND)
   target_link_libraries(rotorad PRIVATE MPI::MPI_CXX)
 endif()
 
-# Flat-wake downwash profile for the seed's figure 32 (CSV to stdout).
-add_executable(flat_wake_profile benchmarks/flat_wake_profile.cpp)
-target_link_libraries(flat_wake_profile PRIVATE rotorad_core)
+# The libraries as one target (rotorad::rotorad: io and analysis, and through them every layer).
+add_library(rotorad_library INTERFACE)
+target_link_libraries(rotorad_library INTERFACE rotorad_io rotorad_analysis)
+set(ROTORAD_LIBRARIES rotorad_core rotorad_ad rotorad_trim rotorad_linear rotorad_periodic rotorad_sim
+    rotorad_analysis rotorad_io)
+foreach(lib ${ROTORAD_LIBRARIES})
+  string(REPLACE "rotorad_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+  add_library(rotorad::${short} ALIAS ${lib})
+endforeach()
+set_target_properties(rotorad_library PROPERTIES EXPORT_NAME rotorad)
+add_library(rotorad::rotorad ALIAS rotorad_library)
 
-# Trim solver benchmark (plain executable): scripts/run_benchmarks.sh.
-add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
-target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
-add_executable(bench_linearization benchmarks/linearization.cpp)
-target_link_libraries(bench_linearization PRIVATE rotorad_periodic rotorad_linear rotorad_io)
-add_executable(bench_simulation benchmarks/simulation.cpp)
-target_link_libraries(bench_simulation PRIVATE rotorad_sim rotorad_io)
+# Benchmarks and the figure-32 profile tool, with the tests (scripts/run_benchmarks.sh,
+# scripts/validation_report.py).
+if(BUILD_TESTING)
+  # Flat-wake downwash profile for the seed's figure 32 (CSV to stdout).
+  add_executable(flat_wake_profile benchmarks/flat_wake_profile.cpp)
+  target_link_libraries(flat_wake_profile PRIVATE rotorad_core)
 
-# Derivative benchmarks (Google Benchmark from Debian): scripts/run_benchmarks.sh.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(bench_derivatives benchmarks/derivatives.cpp)
-  target_link_libraries(bench_derivatives PRIVATE rotorad_io rotorad_ad benchmark::benchmark)
+  # Trim solver benchmark (plain executable): scripts/run_benchmarks.sh.
+  add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
+  target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
+  add_executable(bench_linearization benchmarks/linearization.cpp)
+  target_link_libraries(bench_linearization PRIVATE rotorad_periodic rotorad_linear rotorad_io)
+  add_executable(bench_simulation benchmarks/simulation.cpp)
+  target_link_libraries(bench_simulation PRIVATE rotorad_sim rotorad_io)
+
+  # Derivative benchmarks (Google Benchmark from Debian): scripts/run_benchmarks.sh.
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_derivatives benchmarks/derivatives.cpp)
+    target_link_libraries(bench_derivatives PRIVATE rotorad_io rotorad_ad benchmark::benchmark)
+  endif()
 endif()
 
-enable_testing()
-add_subdirectory(tests)
+# The Python module (pybind11 from Debian): build/python/rotorad*.so, docs/python.md.
+option(ROTORAD_PYTHON "build the Python module (needs pybind11-dev and python3-dev)" ON)
+if(ROTORAD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+# cmake --install: headers under include/rotorad/, the static libraries, the CMake package
+# (find_package(rotorad): rotorad::core ... rotorad::io, rotorad::rotorad) and the command.
+# Components: rotorad_Development (headers, libraries, package) and rotorad_Runtime (the command).
+include(CMakePackageConfigHelpers)
+set(ROTORAD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rotorad)
+foreach(dir core ad trim linear periodic sim analysis io)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotorad/${dir} COMPONENT rotorad_Development
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(TARGETS ${ROTORAD_LIBRARIES} rotorad_library EXPORT rotoradTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rotorad_Development
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rotoradTargets NAMESPACE rotorad:: DESTINATION ${ROTORAD_CMAKE_DIR} COMPONENT rotorad_Development)
+set(ROTORAD_USES_OPENMP ${OpenMP_CXX_FOUND})
+configure_package_config_file(cmake/rotoradConfig.cmake.in ${CMAKE_BINARY_DIR}/generated/rotoradConfig.cmake
+                              INSTALL_DESTINATION ${ROTORAD_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/rotoradConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/generated/rotoradConfig.cmake ${CMAKE_BINARY_DIR}/generated/rotoradConfigVersion.cmake
+              cmake/rotorad_dependencies.cmake
+        DESTINATION ${ROTORAD_CMAKE_DIR} COMPONENT rotorad_Development)
+install(TARGETS rotorad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT rotorad_Runtime)

@@ -11,6 +11,7 @@ PACKAGES=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libcolpack-dev libadolc-dev libboost-system-dev libbenchmark-dev python3
   openmpi-bin libopenmpi-dev python3-matplotlib libmatio-dev libsundials-dev
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest
 )
 
 SUDO=""

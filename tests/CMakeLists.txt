@@ -15,3 +15,21 @@ foreach(src ${ROTORAD_TEST_SOURCES})
 endforeach()
 
 add_test(NAME validation_report_smoke COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/validation_report.py --smoke --bin $<TARGET_FILE:rotorad> --flat-wake-profile $<TARGET_FILE:flat_wake_profile> --out ${CMAKE_BINARY_DIR}/validation_smoke)
+
+# The installed C++ package: install the built libraries into build/package_consumer/prefix, build
+# examples/consumer against it with find_package(rotorad), run it (cmake/package_consumer_test.cmake).
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_SOURCE_DIR}/examples/consumer
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer -DCLI=$<TARGET_FILE:rotorad>
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 "-DGENERATOR=${CMAKE_GENERATOR}" -P ${CMAKE_SOURCE_DIR}/cmake/package_consumer_test.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+
+# The Python module's pytest suite (tests/python/test_*.py) with the module from build/python.
+if(ROTORAD_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_module PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ROTORAD_CLI=$<TARGET_FILE:rotorad>;ROTORAD_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()

@@ -1,0 +1,25 @@
+# The Python module `rotorad` (pybind11 from Debian's pybind11-dev): build/python/rotorad*.so,
+# used from the build tree with PYTHONPATH=build/python (docs/python.md). Built for the system
+# interpreter (/usr/bin/python3, whose numpy and scipy come from Debian) unless
+# -DPython_EXECUTABLE=... says otherwise.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+pybind11_add_module(rotorad_python MODULE NO_EXTRAS
+  module.cpp
+  options.cpp
+  results.cpp
+)
+set_target_properties(rotorad_python PROPERTIES OUTPUT_NAME rotorad
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_compile_definitions(rotorad_python PRIVATE ROTORAD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rotorad_python PRIVATE rotorad_io rotorad_analysis nlohmann_json::nlohmann_json)
+# analysis::simulate is bound when the library has it (analysis/simulate.cpp).
+get_target_property(analysis_sources rotorad_analysis SOURCES)
+if("analysis/simulate.cpp" IN_LIST analysis_sources)
+  target_compile_definitions(rotorad_python PRIVATE ROTORAD_PYTHON_SIMULATE)
+endif()

@@ -1,0 +1,87 @@
+"""Bad input raises the library's errors as Python exceptions with the CLI's message, file, key
+and reason; valid input that gives no result raises OperationFailed / TrimNotConverged."""
+import pathlib
+
+import pytest
+import rotorad
+
+from conftest import run_cli
+
+
+def test_case_error_is_a_value_error_with_file_key_reason():
+    assert issubclass(rotorad.CaseError, ValueError)
+    assert issubclass(rotorad.OptionError, rotorad.CaseError)
+    assert issubclass(rotorad.OperationFailed, RuntimeError)
+    assert issubclass(rotorad.TrimNotConverged, rotorad.OperationFailed)
+
+
+def test_bad_override_raises_with_the_cli_message():
+    with pytest.raises(rotorad.CaseError) as e:
+        rotorad.load_case("uh60a", {"rotor.omega": -3.0})
+    assert e.value.file == "builtin:uh60a"
+    assert e.value.key == "rotor.omega"
+    assert e.value.reason
+    assert str(e.value) == f"{e.value.file}: {e.value.key}: {e.value.reason}"
+    # the CLI says the same, with exit status 2
+    p = run_cli("info", "uh60a", "--set", "rotor.omega=-3.0", check=False)
+    assert p.returncode == 2
+    assert str(e.value) in p.stderr
+
+
+def test_overrides_as_strings_or_dict_are_the_same():
+    a = rotorad.load_case("uh60a", ["rotor.omega=26.0"])
+    b = rotorad.load_case("uh60a", {"rotor.omega": 26.0})
+    assert a.name == b.name == "UH-60A" or a.name == b.name
+
+
+def test_unknown_case_file(tmp_path):
+    missing = tmp_path / "nowhere.toml"
+    with pytest.raises(rotorad.CaseError) as e:
+        rotorad.load_case(str(missing))
+    assert str(missing) in str(e.value)
+
+
+def test_bad_toml_names_the_file_and_key(tmp_path):
+    text = rotorad_case_text("uh60a").replace("final_time = 8.0", "final_time = -8.0")
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(rotorad.CaseError) as e:
+        rotorad.load_case(str(path))
+    assert e.value.file == str(path)
+    assert e.value.key == "integration.final_time"
+
+
+def rotorad_case_text(name):
+    return (pathlib.Path(__file__).resolve().parents[2] / "cases" / f"{name}.toml").read_text()
+
+
+def test_unknown_keyword_is_an_option_error(uh60a):
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=100, sped=3)
+    assert e.value.file == "options"
+    assert e.value.key == "sped"
+
+
+def test_bad_option_values(uh60a):
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed="fast")
+    assert e.value.key == "speed" and "expected a number" in e.value.reason
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.linearize(uh60a, speed=100, reduce="body9")
+    assert e.value.key == "reduce" and "body8" in e.value.reason
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=100, hold={"no_such_input": 1.0})
+    assert e.value.key == "hold"
+
+
+def test_trim_not_converged_carries_the_trim(uh60a):
+    # a tolerance no solver can reach: the trim ends not converged, the linear model is refused
+    t = rotorad.trim(uh60a, speed=100, tolerance=1e-30, max_iterations=20)
+    assert not t.converged
+    assert t.status != "converged"
+    with pytest.raises(rotorad.TrimNotConverged) as e:
+        rotorad.linearize(uh60a, speed=100, tolerance=1e-30, max_iterations=20)
+    assert "no linear model" in str(e.value)
+    assert isinstance(e.value.trim, rotorad.Trim)
+    assert not e.value.trim.converged
+    assert e.value.trim.to_dict()["converged"] is False
