@@ -6,8 +6,13 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 endif()
 set(PYBIND11_FINDPYTHON ON)
-find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+find_package(Python COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "rotorad: no Python module (needs python3-dev and pybind11-dev; scripts/setup.sh installs them, "
+                  "-DROTORAD_PYTHON=OFF silences this)")
+  return()
+endif()
 
 pybind11_add_module(rotorad_python MODULE NO_EXTRAS
   module.cpp

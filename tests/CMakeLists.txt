@@ -26,7 +26,7 @@ add_test(NAME package_consumer
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
 
 # The Python module's pytest suite (tests/python/test_*.py) with the module from build/python.
-if(ROTORAD_PYTHON)
+if(TARGET rotorad_python)
   add_test(NAME python_module
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
