@@ -11,8 +11,6 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(GNUInstallDirs)
 include(CTest)  # BUILD_TESTING (default ON): the tests and benchmarks; not needed to use the library
-# The static libraries also go into shared objects (the Python module, consumers' libraries).
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Every dependency comes from Debian packages (scripts/setup.sh installs them); those without a
 # CMake package are imported targets made by cmake/rotorad_dependencies.cmake, which the
@@ -176,6 +174,8 @@ add_library(rotorad_library INTERFACE)
 target_link_libraries(rotorad_library INTERFACE rotorad_io rotorad_analysis)
 set(ROTORAD_LIBRARIES rotorad_core rotorad_ad rotorad_trim rotorad_linear rotorad_periodic rotorad_sim
     rotorad_analysis rotorad_io)
+# The static libraries also go into shared objects (the Python module, consumers' libraries).
+set_target_properties(${ROTORAD_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(lib ${ROTORAD_LIBRARIES})
   string(REPLACE "rotorad_" "" short ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
@@ -227,8 +227,7 @@ foreach(dir core ad trim linear periodic sim analysis io)
           FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(TARGETS ${ROTORAD_LIBRARIES} rotorad_library EXPORT rotoradTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rotorad_Development
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rotorad_Development)
 install(EXPORT rotoradTargets NAMESPACE rotorad:: DESTINATION ${ROTORAD_CMAKE_DIR} COMPONENT rotorad_Development)
 set(ROTORAD_USES_OPENMP ${OpenMP_CXX_FOUND})
 configure_package_config_file(cmake/rotoradConfig.cmake.in ${CMAKE_BINARY_DIR}/generated/rotoradConfig.cmake
