@@ -121,7 +121,9 @@ PyTrim trim_case(const py::object& case_, const py::kwargs& kwargs) {
   Kwargs kw(kwargs);
   const analysis::TrimOptions o = take_trim_options(kw);
   kw.finish();
-  return PyTrim{run(c, [&] { return analysis::trim(*c.c, *c.model, o); }), c.model};
+  PyTrim t{run(c, [&] { return analysis::trim(*c.c, *c.model, o); }), c.model};
+  analysis::require_point(t.s, c.c->source);  // a solver that cannot start is an input error, as in the CLI
+  return t;
 }
 
 // One trim per speed, each started from the last converged point (continuation); a point that
@@ -208,7 +210,8 @@ void define_module(py::module_& m) {
         "or [\"rotor.omega=25.0\"] (the CLI's --set); blocks: a TOML file of [[blocks]] replacing the case's. "
         "Raises rotorad.CaseError.");
   m.def("trim", &trim_case, py::arg("case"),
-        (std::string("Trim (harmonic balance). Returns a Trim, converged or not (see .status).\n") + kTrimOptions).c_str());
+        (std::string("Trim (harmonic balance). Returns a Trim, converged or not (see .status); CaseError when the solver cannot "
+                    "start (the selection, the starting point).\n") + kTrimOptions).c_str());
   m.def("sweep", &sweep, py::arg("case"), py::arg("speeds"), py::arg("continuation") = true,
         (std::string("One trim per speed in `speeds` (kt; ground_speeds=True for speeds over the ground), each "
                      "started from the previous converged one. Returns a list of Trim. Options as trim's:\n") +

@@ -85,3 +85,19 @@ def test_trim_not_converged_carries_the_trim(uh60a):
     assert isinstance(e.value.trim, rotorad.Trim)
     assert not e.value.trim.converged
     assert e.value.trim.to_dict()["converged"] is False
+
+
+def test_bad_starting_point(uh60a):
+    import numpy as np
+
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=100, initial=np.zeros(3))
+    assert e.value.key == "initial" and "unknowns" in e.value.reason
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=100, initial="not a trim")
+    assert e.value.key == "initial"
+
+
+def test_an_operation_needs_a_case():
+    with pytest.raises(TypeError):
+        rotorad.trim("uh60a", speed=100)
