@@ -25,6 +25,9 @@ target_compile_definitions(rotorad_python PRIVATE ROTORAD_VERSION="${PROJECT_VER
 target_link_libraries(rotorad_python PRIVATE rotorad_io rotorad_analysis nlohmann_json::nlohmann_json)
 # analysis::simulate is bound when the library has it (analysis/simulate.cpp).
 get_target_property(analysis_sources rotorad_analysis SOURCES)
-if("analysis/simulate.cpp" IN_LIST analysis_sources)
+list(FILTER analysis_sources INCLUDE REGEX "(^|/)analysis/simulate\\.cpp$")
+if(analysis_sources)
   target_compile_definitions(rotorad_python PRIVATE ROTORAD_PYTHON_SIMULATE)
+else()
+  message(STATUS "rotorad: the Python module has no simulate (no analysis/simulate.cpp in rotorad_analysis)")
 endif()
