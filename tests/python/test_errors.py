@@ -29,9 +29,14 @@ def test_bad_override_raises_with_the_cli_message():
 
 
 def test_overrides_as_strings_or_dict_are_the_same():
-    a = rotorad.load_case("uh60a", ["rotor.omega=26.0"])
-    b = rotorad.load_case("uh60a", {"rotor.omega": 26.0})
-    assert a.name == b.name == "UH-60A" or a.name == b.name
+    import numpy as np
+
+    a = rotorad.trim(rotorad.load_case("uh60a", ["rotor.omega=26.0"]), speed=100)
+    b = rotorad.trim(rotorad.load_case("uh60a", {"rotor.omega": 26.0}), speed=100)
+    default = rotorad.trim(rotorad.load_case("uh60a"), speed=100)
+    assert a.converged and b.converged
+    assert np.array_equal(a.unknowns, b.unknowns)
+    assert not np.array_equal(a.unknowns, default.unknowns)
 
 
 def test_unknown_case_file(tmp_path):
