@@ -3,6 +3,7 @@
 #include "core/case_error.h"
 #include "linear/trim_linearization.h"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -35,6 +36,7 @@ PeriodicModel periodic_model(const Case& c, const Model& model, const PeriodicOp
   require_converged(r.trim, c.source, "no periodic model");
   const trim::HarmonicBalance& hb = *r.trim.balance;
   const Eigen::VectorXd& V = r.trim.result.V;
+  const auto t0 = std::chrono::steady_clock::now();
   r.points = points;
   r.rotor_speed = P.rotor.omega;
   r.period_azimuth = linear::fundamental_period(o.frame, model.layout().nb);
@@ -55,6 +57,7 @@ PeriodicModel periodic_model(const Case& c, const Model& model, const PeriodicOp
     r.floquet_lobatto_points = mo.points;
     r.floquet = periodic::floquet(*lin, hb, V, r.harmonics.constant(), mo, o.derivatives, step);
   }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

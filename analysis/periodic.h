@@ -37,6 +37,7 @@ struct PeriodicModel {
   std::optional<periodic::FloquetAnalysis> floquet;
   int floquet_lobatto_points = 0;
   PeriodicOptions options;
+  double wall_seconds = 0.0;  // the decomposition and Floquet analysis, not the trim
 };
 
 // Trims, then decomposes. TrimNotConverged when the trim does not converge; OptionError for

@@ -123,7 +123,13 @@ void add_rotor_speed_dof(Selection& s) {
 std::shared_ptr<trim::HarmonicBalance> harmonic_balance(const Case& c, const Model& model, const TrimOptions& o) {
   TrimSettings settings = c.trim;
   if (o.rotor_speed_dof) add_rotor_speed_dof(settings);
-  auto hb = std::make_shared<trim::HarmonicBalance>(model, settings, flight_condition(o.flight, c.helicopter));
+  const trim::FlightCondition flight = flight_condition(o.flight, c.helicopter);
+  std::shared_ptr<trim::HarmonicBalance> hb;
+  try {
+    hb = std::make_shared<trim::HarmonicBalance>(model, settings, flight);
+  } catch (const std::invalid_argument& e) {  // the case's selection does not make a trim
+    throw CaseError(c.source, "trim", e.what());
+  }
   apply_holds(o.flight, *hb);
   return hb;
 }
@@ -143,7 +149,15 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
   s.flight = o.flight;
   s.objective = o.objective;
   s.settings = hb->settings();
-  trim::TrimRun run = trim::run_trim(*hb, options, V0);
+  // the model's own domain checks (std::invalid_argument from core/, e.g. a state outside a
+  // table's range) end this trim as a failed operation, not as an internal error
+  trim::TrimRun run = [&] {
+    try {
+      return trim::run_trim(*hb, options, V0);
+    } catch (const std::invalid_argument& e) {
+      throw OperationFailed(std::string("the model could not be evaluated during the trim: ") + e.what());
+    }
+  }();
   s.result = std::move(run.result);
   s.summary = std::move(run.summary);
   s.wall_seconds = run.wall_seconds;

@@ -82,6 +82,7 @@ json periodic_json(const analysis::PeriodicModel& m) {
   json j;
   j["case"] = run.case_name;
   j["flight"] = flight_json(run.flight);
+  j["wall_seconds"] = m.wall_seconds;
   j["converged"] = true;
   j["frame"] = linear::to_string(o.frame);
   j["derivatives"] = o.derivatives == linear::Derivatives::kCentralDifference ? "fd" : "ad";

@@ -74,6 +74,10 @@ TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& r, double tol
                                   mx.travel(k), percent[k].second >= -1e-6 && percent[k].second <= 100.0 + 1e-6});
   }
   const Eigen::VectorXd X0 = hb.state_at(r.V, 0.0);
+  for (int xi : hb.scheduled_inputs()) {
+    const int k = xi - (L.u() + kTailSurface0);
+    s.scheduled_incidence_deg.emplace_back(P.tail_surfaces[k].name, (P.tail_surfaces[k].incidence + X0(xi)) * kDeg);
+  }
   const Eigen::Vector3d theta = X0.segment<3>(L.f());
   s.attitude = {theta(0) * kDeg, theta(1) * kDeg, theta(2) * kDeg};
   // air-relative velocity in body axes: angle of attack and side slip of the reference point

@@ -63,6 +63,8 @@ struct TrimSummary {
   TrimAirData air_data;
   std::optional<TrimInflow> inflow;  // with the three-state inflow
   TrimPower power;
+  // Surfaces flying their incidence schedule: the total incidence a_y + i_TS the trim used, deg.
+  std::vector<std::pair<std::string, double>> scheduled_incidence_deg;
 };
 
 TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& result, double tolerance);

@@ -63,6 +63,8 @@ def test_periodic_equals_cli_periodic(uh60a):
     for name, M in p.matrices.items():
         assert np.array_equal(M, np.array(j[name], dtype=float)), name
     mine = p.to_dict()
+    for d in (mine, j):
+        d.pop("wall_seconds")
     assert mine == j
     # the reconstruction at psi = 0 is the sum of the cosine harmonics
     at0 = p.at(0.0)
