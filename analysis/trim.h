@@ -47,7 +47,7 @@ enum class TrimStatus {
   kConverged,
   kIterationLimit,         // the solver stopped at max_iterations
   kNotConverged,           // the solver stopped elsewhere (no progress, Ipopt's other statuses)
-  kTailRotorNotConverged,  // the solver converged but a tail-rotor solve over the revolution did not
+  kTailRotorNotConverged,  // a tail-rotor solve over the revolution did not converge (loads not valid)
   kNonFinite,              // the residual is not finite at the solver's point
   kNoPoint,                // the solver could not start (message says why)
 };

@@ -156,6 +156,7 @@ TEST_CASE("a tail rotor that does not converge stops every operation", "[analysi
   const analysis::TrimSolution t = analysis::trim(c, model, level(60.0));
   CHECK_FALSE(t.converged());
   CHECK_FALSE(t.summary.tail_rotor_converged);
+  CHECK(t.status == analysis::TrimStatus::kTailRotorNotConverged);
   analysis::LinearizeOptions lo;
   lo.trim = level(60.0);
   CHECK_THROWS_AS(analysis::linearize(c, model, lo), analysis::TrimNotConverged);
