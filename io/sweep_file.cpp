@@ -239,9 +239,10 @@ json sweep_point_json(const analysis::Sweep& sweep, const analysis::SweepPoint& 
 OutputLock::OutputLock(const std::string& path) : lock_path_(lock_path(path)) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  // missing directories are created, as write_file_atomically does for the file itself
+  // a missing directory is the user's to create (as for every --out), not created silently
   std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  if (target.has_parent_path() && !fs::is_directory(target.parent_path(), ec))
+    throw CaseError(path, "--out", "the directory " + target.parent_path().string() + " does not exist");
   // Retry when the file was removed by the holder that released it between our open and our lock
   // (we would otherwise hold a lock on a file nobody else can find).
   for (int attempt = 0; attempt < 100; ++attempt) {

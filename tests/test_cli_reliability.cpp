@@ -83,3 +83,9 @@ TEST_CASE("check-derivatives at a trim that did not converge says so", "[cli][ch
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("did not converge") != std::string::npos);
 }
+
+TEST_CASE("a sweep into a directory that does not exist is refused, not created", "[cli][sweep][reliability]") {
+  const fs::path dir = fresh_dir("sweep-out");
+  expect_input_error("sweep uh60a --speed 0:50:100 --out " + (dir / "no" / "x.csv").string(), "does not exist");
+  CHECK_FALSE(fs::exists(dir / "no"));
+}
