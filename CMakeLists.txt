@@ -42,6 +42,28 @@ else()
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Reliability builds (docs/reliability.md). ROTORAD_SANITIZE: AddressSanitizer and
+# UndefinedBehaviorSanitizer on everything (scripts/sanitize.sh configures build-asan with it);
+# ROTORAD_FEW_SCALARS: instantiate the model for double, AutoDiffN<8> and AutoDiffDynamic only
+# (core/model.h), which more than halves the compile time of that build.
+option(ROTORAD_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(ROTORAD_FEW_SCALARS "instantiate only the scalar types the operations need (no AutoDiffN<16>, no ADOL-C)"
+       ${ROTORAD_SANITIZE})
+if(ROTORAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# ROTORAD_FUZZ: the libFuzzer target fuzz/fuzz_case (clang only; a separate build directory,
+# scripts/fuzz.sh). The corpus replay (fuzz_replay, a ctest) is in every build.
+option(ROTORAD_FUZZ "build the libFuzzer target (needs clang)" OFF)
+if(ROTORAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROTORAD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
 # builds; turn off for portable binaries.
 option(ROTORAD_NATIVE "compile with -march=native" ON)
@@ -74,6 +96,10 @@ add_library(rotorad_core STATIC
   core/helicopter.cpp
 )
 target_include_directories(rotorad_core PUBLIC ${CMAKE_SOURCE_DIR})
+if(ROTORAD_FEW_SCALARS)
+  # PUBLIC: every translation unit must see the same set (the virtual calc of core/model.h)
+  target_compile_definitions(rotorad_core PUBLIC ROTORAD_FEW_SCALARS)
+endif()
 target_link_libraries(rotorad_core PUBLIC Eigen3::Eigen PkgConfig::ADOLC)
 
 add_library(rotorad_ad STATIC
@@ -185,3 +211,4 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)

@@ -8,6 +8,10 @@ namespace rotorad::ad {
 
 void adolc_jacobian(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
                     const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
+#ifdef ROTORAD_FEW_SCALARS
+  (void)model, (void)rep, (void)X, (void)columns, (void)dE, (void)dY;
+  throw std::runtime_error("adolc_jacobian: this build (ROTORAD_FEW_SCALARS) has no ADOL-C instantiation");
+#else
   const Layout& L = model.layout();
   const int n = static_cast<int>(columns.size());
   const int m = L.size_e() + L.size_y();
@@ -36,6 +40,7 @@ void adolc_jacobian(const Model& model, const Representation& rep, const Eigen::
       if (i < L.size_e()) dE(i, j) = rows[i][j];
       else dY(i - L.size_e(), j) = rows[i][j];
     }
+#endif
 }
 
 }  // namespace rotorad::ad

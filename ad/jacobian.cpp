@@ -66,7 +66,11 @@ void jacobian_with_chunk(int chunk, const Model& model, const Representation& re
                          const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
   switch (chunk) {
     case 8: return jacobian_chunked<AutoDiffN<8>, 8>(model, rep, X, columns, dE, dY);
+#ifndef ROTORAD_FEW_SCALARS
     case 16: return jacobian_chunked<AutoDiffN<16>, 16>(model, rep, X, columns, dE, dY);
+#else
+    case 16: throw std::invalid_argument("jacobian_with_chunk: this build (ROTORAD_FEW_SCALARS) has no 16-wide chunks");
+#endif
     case 0: return jacobian_chunked<AutoDiffDynamic, 0>(model, rep, X, columns, dE, dY);
     default: throw std::invalid_argument("jacobian_with_chunk: chunk must be 8, 16 or 0 (dynamic)");
   }

@@ -21,13 +21,23 @@ namespace rotorad {
 inline constexpr int kMaxBlades = 12;
 inline constexpr int kMaxBladeAccelerometers = 8;
 
-// The closed set of scalar types every templated component is compiled for.
+// The closed set of scalar types every templated component is compiled for. A sanitizer build
+// (CMake ROTORAD_FEW_SCALARS, on with ROTORAD_SANITIZE) keeps the three that the operations need
+// (values, the 8-wide AD chunks, the dynamic AD of the blocks): the same code, in less than half
+// the compile time; the 16-wide chunks and the ADOL-C tape are then unavailable (ad/jacobian.h).
+#ifdef ROTORAD_FEW_SCALARS
+#define ROTORAD_FOR_EACH_SCALAR(X) \
+  X(double)                        \
+  X(::rotorad::AutoDiffN<8>)       \
+  X(::rotorad::AutoDiffDynamic)
+#else
 #define ROTORAD_FOR_EACH_SCALAR(X) \
   X(double)                        \
   X(::rotorad::AutoDiffN<8>)       \
   X(::rotorad::AutoDiffN<16>)      \
   X(::rotorad::AutoDiffDynamic)      \
   X(adouble)
+#endif
 
 // ---------------------------------------------------------------------------------------------
 // Replaceable component models. Each interface has one virtual `calc` per scalar type; wrap a

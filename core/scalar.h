@@ -68,10 +68,12 @@ inline T smooth_abs(const T& x, double eps) {
 }
 
 // sqrt whose derivative stays finite at 0 (value sqrt(max(x, 0)), derivative 0 at x <= 0).
-inline double safe_sqrt(double x) { return x > 0.0 ? std::sqrt(x) : 0.0; }
+// A NaN stays NaN: a non-finite input must reach the caller's finiteness checks, never become a
+// plausible 0 (issue 14).
+inline double safe_sqrt(double x) { return x > 0.0 || std::isnan(x) ? std::sqrt(x) : 0.0; }
 template <typename D>
 inline Eigen::AutoDiffScalar<D> safe_sqrt(const Eigen::AutoDiffScalar<D>& x) {
-  if (x.value() > 0.0) {
+  if (x.value() > 0.0 || std::isnan(x.value())) {
     using std::sqrt;
     return sqrt(x);
   }

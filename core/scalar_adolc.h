@@ -48,7 +48,7 @@ inline adouble atan2_t(const adouble& y, const adouble& x) {
   return r;
 }
 inline adouble safe_sqrt(const adouble& x) {
-  if (x.getValue() > 0.0) return sqrt(x);
+  if (x.getValue() > 0.0 || std::isnan(x.getValue())) return sqrt(x);  // NaN propagates (scalar.h)
   adouble r = 0.0 * x;
   return r;
 }

@@ -328,11 +328,22 @@ TailRotorResult<T> zero_result(const T& zero) {
   return r;
 }
 
+// The result of a rotor that cannot be evaluated (invalid parameters, a non-finite input, a
+// negative density, a singular flap system): every load and state NaN, so that the failure
+// reaches the caller's finiteness checks instead of passing as a rotor with no loads.
+template <typename T>
+TailRotorResult<T> failed_result(const T& zero) {
+  TailRotorResult<T> r = zero_result(T(zero + std::numeric_limits<double>::quiet_NaN()));
+  r.blockage = r.thrust;
+  return r;
+}
+
 }  // namespace tail_rotor_detail
 
 // Loads of the tail rotor on its hub. air_velocity_T: velocity of the air relative to the hub,
 // in T (downwash included, eq. 142); collective: theta_0 (rad, at the shaft axis); density:
-// air density. Never throws; check `converged`.
+// air density. Never throws; check `converged`. Invalid parameters, non-finite inputs or a
+// negative density give NaN loads (not converged), never zero loads.
 template <typename T>
 TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>& air_velocity_T,
                                     const T& collective, double air_density) {
@@ -349,8 +360,8 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
                              std::isfinite(value_of(collective)) && std::isfinite(air_density);
   // zero with the inputs' derivative layout (a plain constant when an input is not finite)
   const T zero = inputs_finite ? T(0.0 * collective + 0.0 * air_velocity_T.x()) : T(0.0);
+  if (!tail_rotor_parameters_valid(p) || !inputs_finite || !(air_density >= 0.0)) return d::failed_result(zero);
   TailRotorResult<T> out = d::zero_result(zero);
-  if (!tail_rotor_parameters_valid(p) || !inputs_finite || air_density < 0.0) return out;
 
   const double tip_speed = p.omega * p.radius;
   const T mu_x = -air_velocity_T.x() / tip_speed;
@@ -388,7 +399,7 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
     K.row(i) = rows[i]->derivatives().tail<3>().transpose();
   }
   const Eigen::FullPivLU<Eigen::Matrix3d> K_lu(K);
-  if (!K_lu.isInvertible()) return out;
+  if (!K_lu.isInvertible()) return d::failed_result(zero);
   const Eigen::Vector3d flap_const = -K_lu.solve(r_flap0);   // a(lambda) = flap_const
   const Eigen::Vector3d flap_slope = -K_lu.solve(k_lambda);  //            + flap_slope lambda
   const Eigen::Vector4d ct_grad = ct_factor * s4.ct.derivatives();

@@ -987,6 +987,26 @@ Selection read_selection(const Table& t, const SelectionContext& ctx) {
   return s;
 }
 
+// Every operation but eval starts from a trim: a case without [trim], or one whose selection
+// adjusts nothing (a file cut after "[trim]", --set trim.rotor_dofs=[] ...), has nothing to
+// solve and is refused here, by key, instead of reaching the solver (issue 16).
+void check_trim_selection(const Checker& c, const TrimSettings& t, bool present) {
+  const Selection& s = t.selection;
+  const size_t unknowns = s.fixed_dofs.size() + s.fixed_rate_dofs.size() + s.augmented.size() +
+                          s.blade_control_types.size() * s.blade_control_components.size() +
+                          s.fixed_controls.size() + s.rotor_dofs.size();
+  if (!present)
+    c.fail("trim", "missing required table (the trim selection: rotor_dofs, fixed_dofs, controls, equations)");
+  if (unknowns == 0)
+    c.fail("trim", "the trim selection is empty: it adjusts no unknown (select rotor_dofs, fixed_dofs, "
+                   "fixed_rate_dofs, augmented, blade_control_types with blade_control_components, or "
+                   "fixed_controls)");
+  const size_t equations = s.rotor_dofs.size() + s.fixed_equations.size() + s.augmented.size();
+  if (equations == 0)
+    c.fail("trim", "the trim selection is empty: it has no equation to satisfy (select fixed_equations, "
+                   "rotor_dofs or augmented)");
+}
+
 template <typename... Extra>
 std::optional<Table> operation_table(const Table& root, std::string_view k, Extra... extra) {
   const toml::node* n = root.find(k);
@@ -1088,6 +1108,98 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
   return out;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Physical ranges. Finite but absurd values (1e308 as a station, a twist, a drag coefficient)
+// passed the per-key checks and made the evaluation overflow to a non-finite equation with no
+// key named (issue 16). The bounds are envelopes of what the model describes, far outside any
+// real aircraft, not tuned values:
+//  - a point of the aircraft lies within kMaxLengthInRadii rotor radii of the datum (the UH-60A
+//    spans about 2.3 radii), the blade's cg and accelerometers within the blade's radius;
+//  - a section coefficient (drag d0..d2, camber moment, per rad^k) is at most kMaxSectionCoefficient
+//    in magnitude: ten times a flat plate's drag coefficient of about 2 (the largest a section
+//    has), and the lift slope at most kMaxSectionCoefficient per rad (thin-aerofoil theory: 2 pi);
+//  - blade pitch from twist stays within a quarter turn over the blade;
+//  - the delta-3 angle is below atan(kMaxSectionCoefficient) = 84 deg, and a flap spring gives a
+//    rotating flap frequency below kMaxFlapFrequency per rev (hingeless rotors are near 1.1).
+constexpr double kMaxLengthInRadii = 100.0;
+constexpr double kMaxSectionCoefficient = 10.0;
+constexpr double kMaxFlapFrequency = 10.0;
+
+void check_length(const Checker& c, const std::string& key, double v, double bound, const char* what) {
+  if (!(std::abs(v) <= bound))
+    c.fail(key, fmt::format("must satisfy |value| <= {} ({}) (got {})", derived(bound), what, v));
+}
+
+void check_point(const Checker& c, const std::string& key, const StationPoint& p, double bound) {
+  const char* what = "100 rotor radii: a point of the aircraft";
+  check_length(c, key + ".station", p.station, bound, what);
+  check_length(c, key + ".buttline", p.buttline, bound, what);
+  check_length(c, key + ".waterline", p.waterline, bound, what);
+}
+
+void check_coefficient(const Checker& c, const std::string& key, double v, const char* what) {
+  if (!(std::abs(v) <= kMaxSectionCoefficient))
+    c.fail(key, fmt::format("must satisfy |value| <= {} ({}) (got {})", kMaxSectionCoefficient, what, v));
+}
+
+void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
+  const RotorParameters& r = h.rotor;
+  const double bound = kMaxLengthInRadii * r.radius;
+  const FuselageParameters& f = h.fuselage;
+  check_point(c, "fuselage.reference", f.reference, bound);
+  check_point(c, "fuselage.cg", f.cg, bound);
+  check_point(c, "fuselage.aero_point", f.aero_point, bound);
+  check_point(c, "fuselage.shaft_tilt_point", f.shaft_tilt_point, bound);
+  for (size_t i = 0; i < f.accelerometers.size(); ++i)
+    check_point(c, indexed("fuselage.accelerometers", i), f.accelerometers[i].point, bound);
+  for (size_t i = 0; i < h.tail_surfaces.size(); ++i) {
+    const TailSurfaceParameters& ts = h.tail_surfaces[i];
+    check_point(c, indexed("tail.surfaces", i), ts.position, bound);
+    check_length(c, indexed("tail.surfaces", i) + ".area", ts.area, bound * bound, "(100 rotor radii)^2");
+  }
+  check_length(c, "rotor.shaft_length", r.shaft_length, bound, "100 rotor radii");
+  for (int k = 0; k < 3; ++k)
+    check_length(c, indexed("rotor.blade.cg", k), r.blade_cg(k), r.radius, "the rotor radius");
+  for (size_t i = 0; i < r.blade_accelerometers.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      check_length(c, indexed(indexed("rotor.blade.accelerometers", i) + ".position", k),
+                   r.blade_accelerometers[i].position(k), r.radius, "the rotor radius");
+
+  const SectionAeroParameters& a = r.aero;
+  check_coefficient(c, "rotor.aero.lift_slope", a.lift_slope, "per rad; thin-aerofoil theory gives 2 pi");
+  for (size_t k = 0; k < a.drag.size(); ++k)
+    check_coefficient(c, indexed("rotor.aero.drag", k), a.drag[k], "a section drag coefficient; a flat plate has 2");
+  for (size_t k = 0; k < a.camber_moment.size(); ++k)
+    check_coefficient(c, indexed("rotor.aero.camber_moment", k), a.camber_moment[k],
+                      "a section moment coefficient");
+  if (!(std::abs(a.twist_root) <= kHalfPi))
+    c.fail("rotor.aero.twist_root", fmt::format("must satisfy |value| <= pi/2 (got {})", a.twist_root));
+  if (!(std::abs(a.twist_slope) * a.x2 <= kHalfPi))
+    c.fail("rotor.aero.twist_slope",
+           fmt::format("twists the blade by {} rad from the root to x2 = {}: must be at most pi/2 (got {})",
+                       derived(std::abs(a.twist_slope) * a.x2), a.x2, a.twist_slope));
+
+  if (!h.tail_rotor.present) return;
+  const TailRotorInstallation& tr = h.tail_rotor;
+  const TailRotorParameters& p = tr.rotor;
+  check_point(c, "tail.rotor", tr.position, bound);
+  check_length(c, "tail.rotor.radius", p.radius, bound, "100 main-rotor radii");
+  check_length(c, "tail.rotor.blade_cg", p.blade_cg, p.radius, "the tail-rotor radius");
+  check_coefficient(c, "tail.rotor.lift_slope", p.lift_slope, "per rad; thin-aerofoil theory gives 2 pi");
+  const double drag[3] = {p.drag_d0, p.drag_d1, p.drag_d2};
+  for (int k = 0; k < 3; ++k)
+    check_coefficient(c, indexed("tail.rotor.drag", k), drag[k], "a section drag coefficient; a flat plate has 2");
+  if (!(std::abs(p.twist) <= kHalfPi))
+    c.fail("tail.rotor.twist", fmt::format("must satisfy |value| <= pi/2 (got {})", p.twist));
+  check_coefficient(c, "tail.rotor.tan_delta3", p.tan_delta3, "delta-3 below 84 deg");
+  const double nu2 = 1.0 + p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia +
+                     p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
+  if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency))
+    c.fail("tail.rotor.flap_spring",
+           fmt::format("gives a rotating flap frequency of {} per rev: must be at most {} (got {})",
+                       derived(std::sqrt(nu2)), kMaxFlapFrequency, p.flap_spring));
+}
+
 Case build_case(const toml::table& doc, const std::string& source) {
   const Checker c(source);
   const Table root(
@@ -1137,6 +1249,8 @@ Case build_case(const toml::table& doc, const std::string& source) {
     s.azimuth_points = check_int_range(c, t->key("azimuth_points"), points, 1);
     s.selection = read_selection(*t, ctx);
   }
+  check_trim_selection(c, out.trim, root.has("trim"));
+  check_physical_ranges(c, h);
   if (auto t = operation_table(root, "linearization", "azimuth_points", "perturbation")) {
     LinearizationSettings& s = out.linearization;
     s.azimuth_points = check_int_range(c, t->key("azimuth_points"),

@@ -211,31 +211,44 @@ std::string default_downwash_path(const Case& c) {
   return (dir / (c.helicopter.name + ".downwash.json")).string();
 }
 
-void attach_downwash(const Case& c, Model& model) {
-  if (!c.helicopter.tail_wake.enabled) return;
+DownwashAttach attach_downwash(const Case& c, Model& model, DownwashCache cache) {
+  DownwashAttach out;
+  if (!c.helicopter.tail_wake.enabled) return out;
   const std::string path = default_downwash_path(c);
-  std::optional<DownwashTableSet> set = read_downwash_file(path, model);
+  // a cache in the temporary directory is the fallback for read-only places
+  const std::string fallback =
+      (std::filesystem::temp_directory_path() / "rotorad" /
+       (c.helicopter.name + "-" + downwash_inputs_hash(model) + ".downwash.json")).string();
+  std::optional<DownwashTableSet> set;
+  if (cache != DownwashCache::kOff) {
+    for (const std::string& source : {path, fallback}) {
+      set = read_downwash_file(source, model);
+      if (set) {
+        out.read_from = source;
+        break;
+      }
+    }
+  }
   if (!set) {
-    // a cache in the temporary directory is the fallback for read-only places
-    const std::string fallback =
-        (std::filesystem::temp_directory_path() / "rotorad" /
-         (c.helicopter.name + "-" + downwash_inputs_hash(model) + ".downwash.json")).string();
-    set = read_downwash_file(fallback, model);
-    if (!set) {
-      set = build_downwash_tables(model);
-      bool written = false;
+    set = build_downwash_tables(model);
+    out.built = true;
+    if (cache == DownwashCache::kReadWrite) {
+      std::string reasons;
       for (const std::string& target : {path, fallback}) {
         try {
           write_downwash_file(target, model, *set);
-          written = true;
+          out.written_to = target;
           break;
-        } catch (const std::exception&) {
+        } catch (const std::exception& e) {
+          reasons += (reasons.empty() ? "" : "; ") + target + ": " + e.what();
         }
       }
-      if (!written) fmt::print(stderr, "rotorad: warning: downwash tables could not be cached; they are rebuilt each run\n");
+      if (out.written_to.empty())
+        out.warnings.push_back("downwash tables could not be cached (" + reasons + "); they are rebuilt each run");
     }
   }
   model.set_downwash_tables(std::move(set->surfaces), std::move(set->tail_rotor));
+  return out;
 }
 
 }  // namespace rotorad

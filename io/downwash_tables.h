@@ -40,7 +40,25 @@ std::optional<DownwashTableSet> read_downwash_file(const std::string& path, cons
 // ~/.cache/rotorad, or the temporary directory).
 std::string default_downwash_path(const Case& c);
 
-// If the case enables the wake: read the tables (or build and cache them) and attach them.
-void attach_downwash(const Case& c, Model& model);
+// What the library may do with the table cache: the caller chooses (issue 14), the library
+// never prints.
+enum class DownwashCache {
+  kReadWrite,  // read a matching cache file, else build and write it (default_downwash_path, then
+               // a file in the temporary directory for read-only places)
+  kReadOnly,   // read a matching cache file, else build in memory; never write
+  kOff,        // always build in memory; touch no file
+};
+
+// What attach_downwash did: warnings are for the caller to show (the CLI prints them).
+struct DownwashAttach {
+  bool built = false;           // tabulated in this call (no usable cache)
+  std::string read_from;        // the cache file read, if any
+  std::string written_to;       // the cache file written, if any
+  std::vector<std::string> warnings;  // e.g. a failed write, with the reason
+};
+
+// If the case enables the wake: read the tables (or build them, and cache them per `cache`) and
+// attach them. A failed cache write is a warning in the result, not an error.
+DownwashAttach attach_downwash(const Case& c, Model& model, DownwashCache cache = DownwashCache::kReadWrite);
 
 }  // namespace rotorad

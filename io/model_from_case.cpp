@@ -1,7 +1,9 @@
 #include "io/model_from_case.h"
 
+#include "core/layout.h"
 #include "io/downwash_tables.h"
 
+#include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,9 +14,36 @@
 
 namespace rotorad {
 
-Model build_model(const Case& c) {
+void check_rest_evaluation(const Case& c, const Model& model) {
+  const Layout& L = model.layout();
+  const Eigen::VectorXd X = rest_state(model);
+  Eigen::VectorXd E(L.size_e()), Y(L.size_y());
+  evaluate<double>(model, Representation{}, X, E, Y);
+  if (E.allFinite() && Y.allFinite()) return;
+  const auto names = layout_names(L, false, false, false);
+  std::string first;
+  for (Eigen::Index i = 0; i < E.size() && first.empty(); ++i)
+    if (!std::isfinite(E(i))) first = "equation " + names.e[i];
+  for (Eigen::Index i = 0; i < Y.size() && first.empty(); ++i)
+    if (!std::isfinite(Y(i))) first = "output " + names.y[i];
+  throw CaseError(c.source, "",
+                  "the model evaluates to a non-finite " + first +
+                      " at rest: a value of the case lies outside what the model can evaluate "
+                      "(docs/case-format.md, physical ranges)");
+}
+
+Model build_model(const Case& c, const ModelBuildOptions& options, std::vector<std::string>* warnings) {
   Model model(c.helicopter);
-  attach_downwash(c, model);
+  DownwashAttach d = attach_downwash(c, model, options.downwash_cache);
+  if (warnings) warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
+  check_rest_evaluation(c, model);
+  return model;
+}
+
+Model build_model(const Case& c) {
+  std::vector<std::string> warnings;
+  Model model = build_model(c, ModelBuildOptions{}, &warnings);
+  for (const std::string& w : warnings) fmt::print(stderr, "rotorad: warning: {}\n", w);
   return model;
 }
 

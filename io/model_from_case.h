@@ -3,12 +3,29 @@
 
 #include "core/helicopter.h"
 #include "io/case_file.h"
+#include "io/downwash_tables.h"
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace rotorad {
 
+struct ModelBuildOptions {
+  DownwashCache downwash_cache = DownwashCache::kReadWrite;  // io/downwash_tables.h
+};
+
+// Throws CaseError (file, no key) when the model evaluated at rest_state() is not finite: the last
+// net under the physical ranges of the loader, so that such a case never yields numbers.
+void check_rest_evaluation(const Case& c, const Model& model);
+
+// The model of a case, with its downwash tables (read, built, cached per the options), checked by
+// check_rest_evaluation. Warnings
+// (e.g. a cache that could not be written) go to `warnings` when given; the library prints
+// nothing.
+Model build_model(const Case& c, const ModelBuildOptions& options, std::vector<std::string>* warnings = nullptr);
+// Compatibility form for the command line: read-write cache, warnings printed to stderr as
+// "rotorad: warning: ...". Library callers use the form above.
 Model build_model(const Case& c);
 
 // X with the fuselage at rest and level, the blades undeflected, zero inflow and controls and

@@ -7,7 +7,9 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rotorad::linear {
 
@@ -138,6 +140,25 @@ Eigen::VectorXd Linearizer::state_of(const Eigen::VectorXd& X) const {
   return z;
 }
 
+namespace {
+
+// A non-finite derivative is an error naming the first equation or output and the input where
+// it arose (issue 16), never a number in A, B, C or D.
+[[noreturn]] void throw_not_finite(const Layout& L, const Representation& rep, const std::vector<int>& columns,
+                                   const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY) {
+  const auto names = layout_names(L, rep.rotor_nonrotating, true, rep.outputs_nonrotating);
+  for (const auto* m : {&dE, &dY})
+    for (Eigen::Index i = 0; i < m->rows(); ++i)
+      for (Eigen::Index j = 0; j < m->cols(); ++j)
+        if (!std::isfinite((*m)(i, j)))
+          throw std::runtime_error("linearization: d" + (m == &dE ? names.e[i] : names.y[i]) + "/d" +
+                                   names.x[columns[j]] + " is not finite (" + std::to_string((*m)(i, j)) +
+                                   ") at this state");
+  throw std::runtime_error("linearization: a derivative is not finite");
+}
+
+}  // namespace
+
 StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double step) const {
   const Layout& L = model_->layout();
   if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
@@ -152,6 +173,7 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
     for (size_t j = 0; j < columns.size(); ++j) h[j] = step * (1.0 + std::abs(X(columns[j])));
     ad::central_difference(*model_, rep, X, columns, h, dE, dY);
   }
+  if (!dE.allFinite() || !dY.allFinite()) throw_not_finite(L, rep, columns, dE, dY);
   const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
   Eigen::MatrixXd Ez(neq, nz), Eu(neq, nu), Macc(neq, nv + nx);
@@ -169,7 +191,13 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
       for (int i : *block) acc.push_back(names.x[i]);
     check_mass_matrix(Macc, acc, "linearization");
   }
-  const Eigen::MatrixXd lower_z = -lu.solve(Ez), lower_u = -lu.solve(Eu);
+  // Eigen's solve on an empty block (no inputs, or no rate states) binds a reference to the
+  // null data pointer of the empty matrix (undefined behaviour, UBSan): the answer is empty.
+  const auto solve = [&lu, n = nv + nx](const Eigen::MatrixXd& rhs) -> Eigen::MatrixXd {
+    if (n == 0 || rhs.cols() == 0) return Eigen::MatrixXd::Zero(n, rhs.cols());
+    return -lu.solve(rhs);
+  };
+  const Eigen::MatrixXd lower_z = solve(Ez), lower_u = solve(Eu);
   StateSpace ss;
   ss.frame = to_string(frame_);
   ss.azimuth = X(L.f() + kPsi);

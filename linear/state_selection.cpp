@@ -1,6 +1,7 @@
 #include "linear/state_selection.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -93,16 +94,44 @@ StateSelection state_selection(const Layout& L, const Selection& s, const std::s
   return out;
 }
 
+namespace {
+
+// The accelerations a kernel vector of M can move: every one without inertia, whatever the
+// pivot order of the factorisation (an orthonormal basis of the kernel has the same support
+// as any other). Zero columns first, which is what a DOF without inertia gives exactly.
+std::vector<std::string> dofs_without_inertia(const Eigen::MatrixXd& M, const Eigen::FullPivLU<Eigen::MatrixXd>& lu,
+                                              const std::vector<std::string>& names) {
+  auto name = [&](Eigen::Index i) { return i < static_cast<Eigen::Index>(names.size()) ? names[i] : "?"; };
+  std::vector<std::string> out;
+  const double scale = M.cwiseAbs().maxCoeff();
+  for (Eigen::Index j = 0; j < M.cols(); ++j)
+    if (M.col(j).cwiseAbs().maxCoeff() <= 1e-13 * scale) out.push_back(name(j));
+  if (!out.empty()) return out;
+  const Eigen::MatrixXd K = lu.kernel();
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(K);
+  const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(K.rows(), K.cols());
+  for (Eigen::Index i = 0; i < Q.rows(); ++i)
+    if (Q.row(i).norm() > 1e-8) out.push_back(name(i));
+  return out;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s + (names.size() == 1 ? " has no inertia" : " have no inertia");
+}
+
+}  // namespace
+
 void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& names, const std::string& operation) {
+  if (!M.allFinite())
+    throw std::runtime_error(operation + ": the mass matrix of the selected equations is not finite");
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
   if (lu.rank() == M.cols()) return;
-  const Eigen::MatrixXd K = lu.kernel();
-  Eigen::Index worst = 0;
-  K.col(0).cwiseAbs().maxCoeff(&worst);
-  const std::string name = worst < static_cast<Eigen::Index>(names.size()) ? names[worst] : "?";
   throw SingularMassMatrix(operation + ": the mass matrix of the selected equations is singular (rank " +
-                           std::to_string(lu.rank()) + " of " + std::to_string(M.cols()) + "): " + name +
-                           " has no inertia (e.g. torsion selected with zero torsional inertia, rotor.blade.inertia[0]); "
+                           std::to_string(lu.rank()) + " of " + std::to_string(M.cols()) + "): " +
+                           join_names(dofs_without_inertia(M, lu, names)) +
+                           " (e.g. torsion selected with zero torsional inertia, rotor.blade.inertia[0]); "
                            "give the DOF an inertia or leave it out of the selection");
 }
 

@@ -475,6 +475,19 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     b.rhs(r) = -b.E(sel_.equations[r]);
   }
   b.lu.compute(b.M);
+  // A finite mass matrix that is singular here (the constructor checked it at X0; it varies with
+  // the state) has no accelerations: say which DOF lose their inertia instead of integrating
+  // the garbage a partial-pivoting LU returns. Non-finite entries stay as they are: the
+  // integrators treat a non-finite z' as a failed trial step and retry with a smaller one.
+  if (b.M.allFinite() && !(b.lu.rcond() > std::numeric_limits<double>::epsilon())) {
+    const auto names = layout_names(L, false, true, false);
+    std::vector<std::string> acc_names;
+    for (int i : columns_) acc_names.push_back(names.x[i]);
+    const std::string where = "simulation at t = " + std::to_string(t);
+    linear::check_mass_matrix(b.M, acc_names, where);  // throws SingularMassMatrix when rank-deficient
+    throw std::runtime_error(where + ": the mass matrix of the selected equations is numerically singular "
+                             "(reciprocal condition number " + std::to_string(b.lu.rcond()) + ")");
+  }
   b.acc = b.lu.solve(b.rhs);
   const Eigen::VectorXd& acc = b.acc;
   timings_.linear_solve += seconds_since(t0);

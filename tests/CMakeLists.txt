@@ -15,3 +15,9 @@ foreach(src ${ROTORAD_TEST_SOURCES})
 endforeach()
 
 add_test(NAME validation_report_smoke COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/validation_report.py --smoke --bin $<TARGET_FILE:rotorad> --flat-wake-profile $<TARGET_FILE:flat_wake_profile> --out ${CMAKE_BINARY_DIR}/validation_smoke)
+
+# test_reliability checks that Ipopt restores the caller's OpenMP thread setting.
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(test_reliability PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_definitions(test_reliability PRIVATE ROTORAD_TEST_HAVE_OPENMP)
+endif()

@@ -11,6 +11,10 @@
 using namespace rotorad;
 
 TEST_CASE("ADOL-C and Eigen AD Jacobians agree to round-off", "[ad][adolc]") {
+#ifdef ROTORAD_FEW_SCALARS
+  WARN("skipped: this build (ROTORAD_FEW_SCALARS) has no ADOL-C instantiation");
+  return;
+#endif
   Representation nonrot;
   nonrot.rotor_nonrotating = nonrot.controls_nonrotating = nonrot.outputs_nonrotating = true;
   for (const std::string name : {"uh60a", "bousman", "flt-rotor"}) {

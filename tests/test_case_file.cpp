@@ -260,6 +260,7 @@ area = 1.0
 table = { alpha_deg = [-90, 0, 90], lift = [0, 0, 0], drag = [1, 0.01, 1] }
 [trim]
 fixed_controls = ["torque", "i_TS2"]
+fixed_equations = ["psi"]
 )";
   const Case c2 = parse_case(minimal, "test.toml");
   const RotorParameters& r = c2.helicopter.rotor;

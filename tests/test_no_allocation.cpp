@@ -9,6 +9,23 @@
 #include <atomic>
 #include <cstdlib>
 
+// AddressSanitizer replaces malloc itself: the interposition below would bypass its allocator
+// and crash, so a sanitizer build only reports the test as skipped (g++: __SANITIZE_ADDRESS__,
+// clang: __has_feature). ROTORAD_FEW_SCALARS builds have no 16-wide instantiation to count.
+#if defined(__SANITIZE_ADDRESS__)
+#define ROTORAD_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROTORAD_TEST_UNDER_ASAN 1
+#endif
+#endif
+
+#ifdef ROTORAD_TEST_UNDER_ASAN
+TEST_CASE("evaluate does not allocate", "[performance][model]") {
+  WARN("skipped: AddressSanitizer owns malloc, the allocation counter cannot interpose it");
+  SUCCEED();
+}
+#else
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
@@ -56,9 +73,12 @@ TEST_CASE("evaluate does not allocate", "[performance][model]") {
       INFO(name);
       CHECK(allocations_during_evaluate<double>(model, rep, X) == 0);
       CHECK(allocations_during_evaluate<AutoDiffN<8>>(model, rep, X) == 0);
+#ifndef ROTORAD_FEW_SCALARS
       CHECK(allocations_during_evaluate<AutoDiffN<16>>(model, rep, X) == 0);
+#endif
     }
     // the counter works: dynamic-size derivatives allocate at every operation
     CHECK(allocations_during_evaluate<AutoDiffDynamic>(model, Representation{}, X) > 100);
   }
 }
+#endif  // ROTORAD_TEST_UNDER_ASAN

@@ -486,17 +486,21 @@ TEST_CASE("no NaN: hover, zero air, reverse inflow, edgewise flow, bad input", "
   const auto vac = solve(p, Eigen::Vector3d(-100, 0, 0), 0.4, 0.0);
   CHECK(vac.converged);
   CHECK(vac.force_T.norm() == 0.0);
-  // invalid parameters and inputs: reported, not thrown, finite loads
+  // invalid parameters and inputs: reported, not thrown, NaN loads (never a plausible zero)
   TailRotorParameters bad = p;
   bad.radius = -1;
   const auto rb = solve(bad, Eigen::Vector3d::Zero(), 0.4);
   CHECK_FALSE(rb.converged);
-  CHECK(rb.force_T.allFinite());
+  CHECK(rb.force_T.hasNaN());
+  CHECK(rb.moment_T.hasNaN());
+  CHECK(std::isnan(rb.thrust));
   CHECK_FALSE(tail_rotor_parameters_valid(bad));
   CHECK(tail_rotor_parameters_valid(p));
   const auto rn = solve(p, Eigen::Vector3d(std::nan(""), 0, 0), 0.4);
   CHECK_FALSE(rn.converged);
-  CHECK(rn.force_T.allFinite());
+  CHECK(rn.force_T.hasNaN());
+  CHECK(std::isnan(rn.torque));
   const auto rneg = solve(p, Eigen::Vector3d::Zero(), 0.4, -1.0);
   CHECK_FALSE(rneg.converged);
+  CHECK(rneg.force_T.hasNaN());
 }

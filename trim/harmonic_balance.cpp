@@ -155,6 +155,11 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   }
   if (settings.azimuth_points < 2 * nh + 1)
     throw std::invalid_argument("trim: azimuth points must be at least 2 harmonics + 1");
+  // An empty selection has nothing to solve; residual() seeds from V(0), so it is refused here
+  // rather than crashing there (issue 16: a case cut after [trim], or --set trim.*=[]).
+  if (unknowns() == 0 || equations() == 0)
+    throw std::invalid_argument("trim: the selection is empty (" + std::to_string(unknowns()) + " unknowns, " +
+                                std::to_string(equations()) + " equations): select unknowns and equations in [trim]");
 }
 
 namespace {
@@ -297,7 +302,12 @@ struct HybridFunctor {
   bool use_ad;
   int* residual_calls;
   int* jacobian_calls;
+  // The iteration limit: MINPACK's iter is 1 + the accepted steps; once max_steps steps are
+  // accepted, the next trial point is refused (UserAsked), so the solver stops where it is.
+  const Eigen::Index* iter = nullptr;
+  int max_steps = 0;
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    if (iter && *iter - 1 >= max_steps) return -1;
     hb.residual<double>(x, f);
     ++*residual_calls;
     return f.allFinite() ? 0 : -1;
@@ -344,11 +354,14 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance
                 std::to_string(hb.equations()) + " equations";
     return r;
   }
+  if (hb.unknowns() == 0) {
+    r.message = "the trim selection is empty (no unknowns, no equations)";
+    return r;
+  }
+  if (max_iterations < 0) throw std::invalid_argument("solve_hybrid: max_iterations must be >= 0");
   int residual_calls = 0, jacobian_calls = 0;
   HybridFunctor f{hb, use_ad, &residual_calls, &jacobian_calls};
   Eigen::HybridNonLinearSolver<HybridFunctor> solver(f);
-  solver.parameters.xtol = 1e-14;
-  solver.parameters.maxfev = max_iterations;
   r.V = V0 ? *V0 : hb.initial_guess();
   if (r.V.size() != hb.unknowns()) {
     r.message = "the starting point has " + std::to_string(r.V.size()) + " unknowns, the trim " +
@@ -356,13 +369,27 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance
     r.V.resize(0);
     return r;
   }
-  solver.hybrj1(r.V, 1e-14);
+  // hybrj1's settings (unit scaling, xtol, 100 (n + 1) evaluations at most), but through
+  // solve() so that they are not reset, with the caller's limit on the accepted steps on top
+  // (hybrj1 overwrote maxfev: --max-iterations was ignored).
+  const Eigen::Index n = hb.unknowns();
+  solver.resetParameters();
+  solver.parameters.xtol = 1e-14;
+  solver.parameters.maxfev = 100 * (n + 1);
+  solver.diag.setConstant(n, 1.0);
+  solver.useExternalScaling = true;
+  f.iter = &solver.iter;
+  f.max_steps = max_iterations;
+  solver.solve(r.V);
+  const bool limit_reached = solver.iter - 1 >= max_iterations;
   Eigen::VectorXd F;
   hb.residual<double>(r.V, F);
   r.residual_norm = F.allFinite() ? F.cwiseAbs().maxCoeff() : INFINITY;
-  r.iterations = static_cast<int>(solver.iter);
+  r.iterations = static_cast<int>(solver.iter - 1);  // accepted steps
   r.converged = std::isfinite(r.residual_norm) && r.residual_norm <= tolerance;
-  r.message = r.converged ? "converged" : "not converged (max |F| = " + std::to_string(r.residual_norm) + ")";
+  r.message = r.converged ? "converged"
+                          : "not converged (max |F| = " + std::to_string(r.residual_norm) + ")" +
+                                (limit_reached ? ", iteration limit " + std::to_string(max_iterations) + " reached" : "");
   const int chunks = (hb.unknowns() + kChunk - 1) / kChunk;
   // each residual evaluates the model at every trim azimuth; an AD Jacobian once per chunk
   r.model_evaluations = (residual_calls + (use_ad ? jacobian_calls * chunks : 0)) * hb.azimuth_points();

@@ -37,6 +37,8 @@ struct EquationGroup {
 
 class HarmonicBalance {
  public:
+  // Throws std::invalid_argument for a selection it cannot solve: no unknowns or no equations,
+  // augmented states without Pitt/Peters inflow, too few azimuth points.
   HarmonicBalance(const Model& model, const TrimSettings& settings, const FlightCondition& flight);
 
   int unknowns() const { return static_cast<int>(unknown_names_.size()); }
@@ -104,6 +106,8 @@ std::vector<std::pair<std::string, double>> group_residual_norms(const HarmonicB
 
 // Powell's hybrid method (MINPACK hybrj, Eigen's HybridNonLinearSolver), the seed's solver,
 // with the exact AD Jacobian (use_ad) or central differences, from V0 (default: the initial guess).
+// At most max_iterations accepted steps (TrimResult::iterations counts them); reaching the limit
+// unconverged says so in the message.
 TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance = 1e-10, int max_iterations = 200,
                         const Eigen::VectorXd* V0 = nullptr);
 

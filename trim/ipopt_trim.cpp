@@ -22,6 +22,36 @@ namespace rotorad::trim {
 
 namespace {
 
+// Limits the OpenMP threads of the parallel regions started from this thread (MUMPS's) while
+// alive, and restores the previous limit afterwards; 0: no change.
+class OpenMpThreadLimit {
+ public:
+  explicit OpenMpThreadLimit(int threads) {
+#ifdef ROTORAD_HAVE_OPENMP
+    if (threads > 0) {
+      saved_ = omp_get_max_threads();
+      omp_set_num_threads(threads);
+    }
+#else
+    (void)threads;
+#endif
+  }
+  ~OpenMpThreadLimit() {
+#ifdef ROTORAD_HAVE_OPENMP
+    if (saved_ > 0) omp_set_num_threads(saved_);
+#endif
+  }
+  OpenMpThreadLimit(const OpenMpThreadLimit&) = delete;
+  OpenMpThreadLimit& operator=(const OpenMpThreadLimit&) = delete;
+
+ private:
+  int saved_ = 0;
+};
+
+}  // namespace
+
+namespace {
+
 using Ipopt::Index;
 using Ipopt::Number;
 
@@ -294,12 +324,11 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
                 std::to_string(hb.equations()) + "): choose an objective (power or control-deviation)";
     return r;
   }
-#ifdef ROTORAD_HAVE_OPENMP
   // Debian's MUMPS factorises with OpenMP threads. For trim systems of tens of unknowns they only
   // add overhead, and parallel sweeps run one process per core, where extra threads contend:
-  // one thread unless the user set OMP_NUM_THREADS.
-  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
-#endif
+  // one thread unless the user set OMP_NUM_THREADS, for this call only (the caller's setting
+  // is restored: a library does not change process-wide state, issue 14).
+  const OpenMpThreadLimit one_thread(std::getenv("OMP_NUM_THREADS") ? 0 : 1);
   Ipopt::SmartPtr<TrimNlp> nlp = new TrimNlp(hb, options, start);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");

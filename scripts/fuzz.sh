@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# libFuzzer run of the case loader (docs/reliability.md): builds fuzz_case with clang-14 in
+# build-fuzz (ROTORAD_FUZZ, ASan + UBSan, three scalar types) and fuzzes for SECONDS (default
+# 600) from fuzz/corpus with the TOML dictionary. New inputs go to build-fuzz/corpus-new; crashes
+# to build-fuzz/crashes (move each, once fixed, to fuzz/regressions). Run it under `nice -n 19`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+dir=build-fuzz
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DROTORAD_FUZZ=ON \
+  -DROTORAD_FEW_SCALARS=ON -DROTORAD_NATIVE=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
+flock /tmp/rotorad-build.lock cmake --build "$dir" -j 2 --target fuzz_case
+mkdir -p "$dir/corpus-new" "$dir/crashes"
+"$dir/fuzz/fuzz_case" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  -dict=fuzz/toml.dict -artifact_prefix="$dir/crashes/" "$dir/corpus-new" fuzz/corpus fuzz/regressions
