@@ -207,7 +207,11 @@ std::string default_downwash_path(const Case& c) {
   fs::path dir;
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) dir = fs::path(x) / "rotorad";
   else if (const char* h = std::getenv("HOME"); h && *h) dir = fs::path(h) / ".cache" / "rotorad";
-  else dir = fs::temp_directory_path() / "rotorad";
+  else {
+    std::error_code ec;
+    const fs::path tmp = fs::temp_directory_path(ec);
+    dir = (ec ? fs::path("/tmp") : tmp) / "rotorad";
+  }
   return (dir / (c.helicopter.name + ".downwash.json")).string();
 }
 
@@ -216,12 +220,16 @@ DownwashAttach attach_downwash(const Case& c, Model& model, DownwashCache cache)
   if (!c.helicopter.tail_wake.enabled) return out;
   const std::string path = default_downwash_path(c);
   // a cache in the temporary directory is the fallback for read-only places
+  // (none when the temporary directory does not exist: TMPDIR set to a missing path)
+  std::error_code ec;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
   const std::string fallback =
-      (std::filesystem::temp_directory_path() / "rotorad" /
-       (c.helicopter.name + "-" + downwash_inputs_hash(model) + ".downwash.json")).string();
+      ec ? std::string()
+         : (tmp / "rotorad" / (c.helicopter.name + "-" + downwash_inputs_hash(model) + ".downwash.json")).string();
   std::optional<DownwashTableSet> set;
   if (cache != DownwashCache::kOff) {
     for (const std::string& source : {path, fallback}) {
+      if (source.empty()) continue;
       set = read_downwash_file(source, model);
       if (set) {
         out.read_from = source;
@@ -235,6 +243,7 @@ DownwashAttach attach_downwash(const Case& c, Model& model, DownwashCache cache)
     if (cache == DownwashCache::kReadWrite) {
       std::string reasons;
       for (const std::string& target : {path, fallback}) {
+        if (target.empty()) continue;
         try {
           write_downwash_file(target, model, *set);
           out.written_to = target;

@@ -213,9 +213,14 @@ TEST_CASE("the downwash cache is a policy of the caller; a failed write is a war
   // nowhere to write (an absolute table_file and a temporary directory that are not writable):
   // the model is still built and the failure comes back as a warning naming the targets
   const Case unwritable = load_case(path, {"tail.wake.table_file=\"/proc/rotorad-no/x.downwash.json\""});
+  // first a temporary directory that does not exist: no fallback at all, still no exception
   const char* old_tmp = std::getenv("TMPDIR");
   const std::string saved = old_tmp ? old_tmp : "";
-  setenv("TMPDIR", "/proc/rotorad-no", 1);
+  setenv("TMPDIR", "/nonexistent/rotorad-no", 1);
+  std::vector<std::string> w1;
+  CHECK_NOTHROW(build_model(unwritable, ModelBuildOptions{DownwashCache::kReadWrite}, &w1));
+  CHECK(w1.size() == 1);
+  setenv("TMPDIR", "/proc", 1);  // exists, but no directory can be made in it
   std::vector<std::string> w2;
   const Model m = build_model(unwritable, ModelBuildOptions{DownwashCache::kReadWrite}, &w2);
   if (old_tmp) setenv("TMPDIR", saved.c_str(), 1); else unsetenv("TMPDIR");
