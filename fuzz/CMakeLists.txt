@@ -2,7 +2,7 @@
 # the regression inputs in every build (g++ included, as in CI); with ROTORAD_FUZZ (clang),
 # fuzz_case is the libFuzzer executable (scripts/fuzz.sh runs it).
 add_library(rotorad_fuzz_target STATIC fuzz_case.cpp)
-target_link_libraries(rotorad_fuzz_target PUBLIC rotorad_trim rotorad_io rotorad_core)
+target_link_libraries(rotorad_fuzz_target PUBLIC rotorad_sim rotorad_linear rotorad_trim rotorad_io rotorad_core)
 
 add_executable(fuzz_replay replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE rotorad_fuzz_target)
@@ -10,7 +10,7 @@ add_test(NAME fuzz_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus
 
 if(ROTORAD_FUZZ)
   add_executable(fuzz_case fuzz_case.cpp)
-  target_link_libraries(fuzz_case PRIVATE rotorad_trim rotorad_io rotorad_core)
+  target_link_libraries(fuzz_case PRIVATE rotorad_sim rotorad_linear rotorad_trim rotorad_io rotorad_core)
   target_link_options(fuzz_case PRIVATE -fsanitize=fuzzer)
   # a few seconds of fuzzing from the corpus, only in the fuzz build; new inputs go to the
   # build tree (libFuzzer writes into its first corpus directory), never into the sources

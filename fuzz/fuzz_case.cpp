@@ -1,8 +1,12 @@
 // Fuzz target: a case file as TOML bytes -> load (io/parse_case) -> model -> evaluation at rest
-// -> for cheap cases, one short trim. The contract it checks (issue 16):
-//  - bad input is a CaseError (file, key, reason), never a crash, a hang or another exception;
-//  - a case that loads evaluates to finite E and Y at rest (physical ranges at load catch the
-//    absurd values that would overflow);
+// -> linear model and simulator derivative at rest -> for cheap cases, one short trim. The
+// contract it checks (issue 16):
+//  - bad input is a CaseError (file, key, reason), never a crash, a hang or another exception
+//    (a selection the linearizer or simulator refuses is std::invalid_argument, which the CLI
+//    reports as CaseError);
+//  - a case that builds evaluates to finite E and Y at rest (the loader's physical ranges, then
+//    build_model's own check, catch the absurd values that would overflow), and so do its linear
+//    model and simulator derivative;
 //  - a trim reported converged has a finite residual within the tolerance.
 // A breach aborts, which libFuzzer (fuzz_case, ROTORAD_FUZZ) and the corpus replay
 // (fuzz_replay, a ctest of every build) report as a finding. Each execution stays cheap: the
@@ -10,6 +14,8 @@
 #include "core/helicopter.h"
 #include "io/case_file.h"
 #include "io/model_from_case.h"
+#include "linear/linearizer.h"
+#include "sim/integrator.h"
 #include "trim/harmonic_balance.h"
 
 #include <cstdint>
@@ -41,6 +47,27 @@ void check_evaluation_at_rest(const rotorad::Model& model) {
     if (!std::isfinite(Y(i))) finding("a loaded case evaluates to a non-finite " + names.y[i] + " at rest");
 }
 
+// The linear model and the simulator's first derivative at rest: a selection they refuse is an
+// std::invalid_argument (the CLI turns it into CaseError, exit 2); what they return is finite.
+void linear_and_simulation_at_rest(const rotorad::Case& c, const rotorad::Model& model) {
+  using namespace rotorad;
+  const Eigen::VectorXd X = rest_state(model);
+  try {
+    const linear::Linearizer lin(model, c.linearization.selection, linear::Frame::kRotating);
+    const linear::StateSpace ss = lin.linearize(X);
+    if (!ss.A.allFinite() || !ss.B.allFinite() || !ss.C.allFinite() || !ss.D.allFinite())
+      finding("the linear model at rest is not finite");
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    const sim::Simulator s(model, c.integration.selection, X);
+    Eigen::VectorXd dz;
+    s.derivative(0.0, s.initial_state(), Eigen::VectorXd::Zero(s.inputs()), dz);
+    if (!dz.allFinite()) finding("the simulator's z' at rest is not finite");
+  } catch (const std::invalid_argument&) {
+  }
+}
+
 // Cheap enough to trim inside one fuzz execution (a few milliseconds).
 bool cheap_trim(const rotorad::trim::HarmonicBalance& hb) {
   return hb.unknowns() <= 40 && hb.azimuth_points() <= 40 && hb.unknowns() == hb.equations();
@@ -59,12 +86,14 @@ void run_case(const std::string& text) {
   std::optional<Model> built;
   try {
     built.emplace(build_model(c, ModelBuildOptions{DownwashCache::kOff}, &warnings));
-  } catch (const CaseError& e) {
-    // build_model's own net (a non-finite evaluation at rest): the loader's ranges missed it
-    finding(std::string("a case that loads does not build: ") + e.what());
+  } catch (const CaseError&) {
+    // build_model's net under the loader's ranges (a non-finite evaluation at rest, named by
+    // equation): still an input error with exit 2, so not a finding
+    return;
   }
   const Model& model = *built;
   check_evaluation_at_rest(model);
+  linear_and_simulation_at_rest(c, model);
   const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   if (!cheap_trim(hb)) return;
   const trim::TrimResult r = trim::solve_hybrid(hb, true, 1e-9, 2);

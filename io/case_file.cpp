@@ -47,6 +47,7 @@ CaseError::CaseError(const std::string& file, const std::string& key, const std:
 namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kPi = 3.14159265358979323846;
 // Symmetry and positive semidefiniteness of inertia matrices, relative to their largest entry.
 constexpr double kInertiaTolerance = 1e-12;
 // Triangle inequality of principal moments, relative to the trace: admits data rounded to a
@@ -1121,7 +1122,15 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
 //  - blade pitch from twist stays within a quarter turn over the blade;
 //  - the delta-3 angle is below atan(kMaxSectionCoefficient) = 84 deg, and a flap spring gives a
 //    rotating flap frequency below kMaxFlapFrequency per rev (hingeless rotors are near 1.1).
+//  - dimensionless groups of the rotor, which hold in every unit system: gravity below the
+//    centripetal acceleration of the blade tip Omega^2 R (hundreds of g on real rotors); a weight
+//    coefficient C_W = m g / (rho pi R^2 (Omega R)^2) of at most 1 (rotors stall near 0.02);
+//    a Lock number gamma = rho a c R^4 / I_beta in [1e-3, 100] (real rotors: 3 to 15);
+//  - with units (SI, ft-slug-s), tip speeds below twice the sea-level speed of sound.
 constexpr double kMaxLengthInRadii = 100.0;
+constexpr double kMaxWeightCoefficient = 1.0;
+constexpr double kMinLockNumber = 1e-3, kMaxLockNumber = 100.0;
+constexpr double kMaxTipMach = 2.0;
 constexpr double kMaxSectionCoefficient = 10.0;
 constexpr double kMaxFlapFrequency = 10.0;
 
@@ -1140,6 +1149,48 @@ void check_point(const Checker& c, const std::string& key, const StationPoint& p
 void check_coefficient(const Checker& c, const std::string& key, double v, const char* what) {
   if (!(std::abs(v) <= kMaxSectionCoefficient))
     c.fail(key, fmt::format("must satisfy |value| <= {} ({}) (got {})", kMaxSectionCoefficient, what, v));
+}
+
+void check_tip_speed(const Checker& c, UnitSystem units, const std::string& key, double omega, double radius) {
+  double sound = 0.0;  // ISA sea level
+  if (units == UnitSystem::kSI) sound = 340.29;
+  if (units == UnitSystem::kFtSlugS) sound = 1116.45;
+  if (sound > 0.0 && !(omega * radius <= kMaxTipMach * sound))
+    c.fail(key, fmt::format("gives a tip speed of {} (Omega R): must be below twice the speed of sound, {} (got {})",
+                            derived(omega * radius), derived(kMaxTipMach * sound), omega));
+}
+
+void check_lock_number(const Checker& c, const std::string& key, double gamma) {
+  if (!(gamma >= kMinLockNumber && gamma <= kMaxLockNumber))
+    c.fail(key, fmt::format("gives a Lock number rho a c R^4 / I_beta of {}: must lie in [{}, {}] (real rotors: 3 to 15)",
+                            derived(gamma), kMinLockNumber, kMaxLockNumber));
+}
+
+// Gravity, weight and air against the main rotor (dimensionless, any unit system).
+void check_rotor_groups(const Checker& c, const HelicopterParameters& h) {
+  const RotorParameters& r = h.rotor;
+  const double g = h.environment.gravity, rho = h.environment.air_density;
+  const double tip_acceleration = r.omega * r.omega * r.radius;
+  if (!(g <= tip_acceleration))
+    c.fail("environment.gravity",
+           fmt::format("must be below the centripetal acceleration of the blade tip Omega^2 R = {} (got {})",
+                       derived(tip_acceleration), g));
+  check_tip_speed(c, h.units, "rotor.omega", r.omega, r.radius);
+  const double I_flap = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  if (rho > 0.0) {
+    const double gamma = rho * r.aero.lift_slope * 2.0 * r.aero.semichord * std::pow(r.radius, 4) / I_flap;
+    const bool light = gamma > kMaxLockNumber;  // blades too light for the air, or air too dense
+    if (!(gamma >= kMinLockNumber && gamma <= kMaxLockNumber))
+      check_lock_number(c, light ? "environment.air_density" : "rotor.blade.mass", gamma);
+    const double mass = h.fuselage.mass + r.blade_count * r.blade_mass + r.hub_mass;
+    const double tip_speed = r.omega * r.radius;
+    const double cw = mass * g / (rho * kPi * r.radius * r.radius * tip_speed * tip_speed);
+    if (!(cw <= kMaxWeightCoefficient))
+      c.fail("fuselage.mass",
+             fmt::format("gives a weight coefficient m g / (rho pi R^2 (Omega R)^2) of {}: must be at most {} "
+                         "(rotors stall near 0.02)",
+                         derived(cw), kMaxWeightCoefficient));
+  }
 }
 
 void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
@@ -1179,6 +1230,14 @@ void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
            fmt::format("twists the blade by {} rad from the root to x2 = {}: must be at most pi/2 (got {})",
                        derived(std::abs(a.twist_slope) * a.x2), a.x2, a.twist_slope));
 
+  check_rotor_groups(c, h);
+  if (r.springs.lag_damper_arm > r.radius)
+    c.fail("rotor.springs.lag_damper.arm",
+           fmt::format("must be <= rotor.radius = {} (got {})", r.radius, r.springs.lag_damper_arm));
+  if (!(std::abs(r.springs.lag_damper_zero_angle) <= kHalfPi))
+    c.fail("rotor.springs.lag_damper.zero_angle",
+           fmt::format("must satisfy |value| <= pi/2 (got {})", r.springs.lag_damper_zero_angle));
+
   if (!h.tail_rotor.present) return;
   const TailRotorInstallation& tr = h.tail_rotor;
   const TailRotorParameters& p = tr.rotor;
@@ -1192,6 +1251,13 @@ void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
   if (!(std::abs(p.twist) <= kHalfPi))
     c.fail("tail.rotor.twist", fmt::format("must satisfy |value| <= pi/2 (got {})", p.twist));
   check_coefficient(c, "tail.rotor.tan_delta3", p.tan_delta3, "delta-3 below 84 deg");
+  if (!(p.semichord < p.radius))
+    c.fail("tail.rotor.semichord", fmt::format("must be < tail.rotor.radius = {} (got {})", p.radius, p.semichord));
+  check_tip_speed(c, h.units, "tail.rotor.omega", p.omega, p.radius);
+  const double rho = h.environment.air_density;
+  if (rho > 0.0)
+    check_lock_number(c, "tail.rotor.blade_flap_inertia",
+                      rho * p.lift_slope * 2.0 * p.semichord * std::pow(p.radius, 4) / p.blade_flap_inertia);
   const double nu2 = 1.0 + p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia +
                      p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
   if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency))

@@ -43,7 +43,13 @@ StateSpace quasi_static(const StateSpace& m) {
     out.A = Aff, out.B = Bf, out.C = Cf, out.D = m.D;
     return out;
   }
-  const Eigen::MatrixXd X_f = lu.solve(Arf), X_u = lu.solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
+  // (an empty right-hand side, no inputs or no kept states, is built directly: Eigen's solve on
+  // an empty block binds a reference to a null pointer, undefined behaviour)
+  const auto solve = [&lu](const Eigen::MatrixXd& rhs) -> Eigen::MatrixXd {
+    if (rhs.cols() == 0) return Eigen::MatrixXd::Zero(rhs.rows(), 0);
+    return lu.solve(rhs);
+  };
+  const Eigen::MatrixXd X_f = solve(Arf), X_u = solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
   out.A = Aff - Afr * X_f;  // eq. 235
   out.B = Bf - Afr * X_u;   // eq. 236
   out.C = Cf - Cr * X_f;    // eq. 237

@@ -92,13 +92,36 @@ TEST_CASE("finite but absurd values are refused at load, by key", "[reliability]
       {"tail.rotor.flap_spring=1e308", "tail.rotor.flap_spring"},
       {"tail.rotor.station=-1e300", "tail.rotor.station"},
       {"rotor.aero.lift_slope=1e308", "rotor.aero.lift_slope"},
+      // beyond the keys of the issue: what else overflowed in a probe of every float key at 1e308
+      {"environment.gravity=1e308", "environment.gravity"},
+      {"environment.air_density=1e308", "environment.air_density"},
+      {"rotor.blade.mass=1e308", "rotor.blade.mass"},
+      {"fuselage.mass=1e308", "fuselage.mass"},
+      {"rotor.omega=1e150", "rotor.omega"},
+      {"tail.rotor.omega=1e308", "tail.rotor.omega"},
+      {"tail.rotor.semichord=1e150", "tail.rotor.semichord"},
+      {"tail.rotor.blade_flap_inertia=1e308", "tail.rotor.blade_flap_inertia"},
+      {"rotor.springs.lag_damper.arm=1e308", "rotor.springs.lag_damper.arm"},
+      {"rotor.springs.lag_damper.zero_angle=-1e308", "rotor.springs.lag_damper.zero_angle"},
   };
   for (const auto& [override, key] : cases) {
     INFO(override);
     const CaseError e = load_error(text, {override});
     CHECK(e.file() == "test.toml");
     CHECK(e.key() == key);
-    CHECK_THAT(e.reason(), Contains("must") || Contains("at most"));
+    CHECK_THAT(e.reason(), Contains("must"));
+  }
+  // the net under the ranges: parameters set past the loader (as a library caller may) that make
+  // the model overflow are refused when the model is built, naming the first non-finite equation
+  Case c = load_case("uh60a");
+  c.helicopter.fuselage.mass = 1e308;
+  c.helicopter.tail_wake.enabled = false;  // no tables to tabulate
+  try {
+    build_model(c, ModelBuildOptions{DownwashCache::kOff});
+    FAIL("built");
+  } catch (const CaseError& e) {
+    CHECK(e.file() == "builtin:uh60a");
+    CHECK_THAT(e.reason(), Contains("non-finite equation") && Contains("at rest"));
   }
   // the built-in cases lie well inside every range
   for (const std::string name : {"uh60a", "bousman", "flt-rotor"}) CHECK_NOTHROW(load_case(name));

@@ -128,6 +128,6 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   CHECK_THAT(r_torsion.output, Catch::Contains("builtin:uh60a: integration") && Catch::Contains("torsion_1_ddot, torsion_2_ddot, torsion_3_ddot, torsion_4_ddot have no inertia"));
   r_torsion = test::run_cli("linearize uh60a --set 'linearization.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
   CHECK(r_torsion.exit_code == 2);
-  CHECK_THAT(r_torsion.output, Catch::Contains("linearization") && Catch::Contains("has no inertia"));
+  CHECK_THAT(r_torsion.output, Catch::Contains("linearization") && Catch::Contains("torsion_0_ddot, torsion_d_ddot, torsion_1s_ddot, torsion_1c_ddot have no inertia"));
   CHECK(test::run_cli("simulate uh60a --tf -1").exit_code == 2);
 }
