@@ -1181,7 +1181,7 @@ void check_rotor_groups(const Checker& c, const HelicopterParameters& h) {
     const double gamma = rho * r.aero.lift_slope * 2.0 * r.aero.semichord * std::pow(r.radius, 4) / I_flap;
     const bool light = gamma > kMaxLockNumber;  // blades too light for the air, or air too dense
     if (!(gamma >= kMinLockNumber && gamma <= kMaxLockNumber))
-      check_lock_number(c, light ? "environment.air_density" : "rotor.blade.mass", gamma);
+      check_lock_number(c, light ? "environment.air_density" : "rotor.blade", gamma);
     const double mass = h.fuselage.mass + r.blade_count * r.blade_mass + r.hub_mass;
     const double tip_speed = r.omega * r.radius;
     const double cw = mass * g / (rho * kPi * r.radius * r.radius * tip_speed * tip_speed);
@@ -1260,10 +1260,13 @@ void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
                       rho * p.lift_slope * 2.0 * p.semichord * std::pow(p.radius, 4) / p.blade_flap_inertia);
   const double nu2 = 1.0 + p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia +
                      p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
-  if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency))
-    c.fail("tail.rotor.flap_spring",
+  const double mass_term = p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia;
+  if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency)) {
+    const bool by_mass = mass_term > nu2 / 2.0;  // the larger of the two stiffening terms
+    c.fail(by_mass ? "tail.rotor.blade_mass" : "tail.rotor.flap_spring",
            fmt::format("gives a rotating flap frequency of {} per rev: must be at most {} (got {})",
-                       derived(std::sqrt(nu2)), kMaxFlapFrequency, p.flap_spring));
+                       derived(std::sqrt(nu2)), kMaxFlapFrequency, by_mass ? p.blade_mass : p.flap_spring));
+  }
 }
 
 Case build_case(const toml::table& doc, const std::string& source) {

@@ -95,7 +95,8 @@ TEST_CASE("finite but absurd values are refused at load, by key", "[reliability]
       // beyond the keys of the issue: what else overflowed in a probe of every float key at 1e308
       {"environment.gravity=1e308", "environment.gravity"},
       {"environment.air_density=1e308", "environment.air_density"},
-      {"rotor.blade.mass=1e308", "rotor.blade.mass"},
+      {"rotor.blade.mass=1e308", "rotor.blade"},
+      {"tail.rotor.blade_mass=1e150", "tail.rotor.blade_mass"},
       {"fuselage.mass=1e308", "fuselage.mass"},
       {"rotor.omega=1e150", "rotor.omega"},
       {"tail.rotor.omega=1e308", "tail.rotor.omega"},
