@@ -1128,6 +1128,9 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
 //    a Lock number gamma = rho a c R^4 / I_beta in [1e-3, 100] (real rotors: 3 to 15);
 //  - with units (SI, ft-slug-s), tip speeds below twice the sea-level speed of sound.
 constexpr double kMaxLengthInRadii = 100.0;
+constexpr double kMaxRevolutions = 1e4;   // [integration] final_time (a UH-60A: 40 minutes)
+constexpr double kMinTolerance = 1e-12;   // [integration] tolerance (CVODE refuses < ~100 eps)
+constexpr int kMaxOutputPoints = 100000;  // [integration] output_points (a CSV of ~300 MB)
 constexpr double kMaxWeightCoefficient = 1.0;
 constexpr double kMinLockNumber = 1e-3, kMaxLockNumber = 100.0;
 constexpr double kMaxTipMach = 2.0;
@@ -1325,17 +1328,29 @@ Case build_case(const toml::table& doc, const std::string& source) {
     s.azimuth_points = check_int_range(c, t->key("azimuth_points"),
                                        t->opt_int("azimuth_points", s.azimuth_points), 1);
     s.perturbation = t->opt_float("perturbation", s.perturbation);
-    check_positive(c, t->key("perturbation"), s.perturbation);
+    if (!(s.perturbation > 0.0 && s.perturbation <= 0.1))
+      c.fail(t->key("perturbation"),
+             fmt::format("must be in (0, 0.1]: a relative difference step, not a change of state (got {})", s.perturbation));
     s.selection = read_selection(*t, ctx);
   }
   if (auto t = operation_table(root, "integration", "final_time", "tolerance", "output_points")) {
     IntegrationSettings& s = out.integration;
     s.final_time = t->opt_float("final_time", s.final_time);
     check_positive(c, t->key("final_time"), s.final_time);
+    // Bounds that keep a run finite in time and memory (issue 16: 1e-300 made CVODE fail with
+    // too much accuracy requested; a huge horizon or output count runs for hours): a relative
+    // tolerance a double can resolve and that still controls something, at most
+    // kMaxRevolutions rotor revolutions, at most kMaxOutputPoints rows.
+    const double revolutions = s.final_time * h.rotor.omega / (2.0 * kPi);
+    if (!(revolutions <= kMaxRevolutions))
+      c.fail(t->key("final_time"), fmt::format("is {} rotor revolutions: must be at most {} (got {})", derived(revolutions),
+                                               kMaxRevolutions, s.final_time));
     s.tolerance = t->opt_float("tolerance", s.tolerance);
-    check_positive(c, t->key("tolerance"), s.tolerance);
+    if (!(s.tolerance >= kMinTolerance && s.tolerance <= 1.0))
+      c.fail(t->key("tolerance"), fmt::format("must be in [{}, 1]: a relative tolerance a double can resolve (got {})",
+                                              kMinTolerance, s.tolerance));
     s.output_points = check_int_range(c, t->key("output_points"),
-                                      t->opt_int("output_points", s.output_points), 2);
+                                      t->opt_int("output_points", s.output_points), 2, kMaxOutputPoints);
     s.selection = read_selection(*t, ctx);
   }
   out.blocks = read_blocks(root);

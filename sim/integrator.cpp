@@ -505,8 +505,11 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
 
 SimulationResult Simulator::simulate(double final_time, double tolerance, int output_points, const Input& u,
                                      RkMethod method) const {
-  if (!(final_time > 0.0)) throw std::invalid_argument("simulation: final_time must be positive");
-  if (!(tolerance > 0.0)) throw std::invalid_argument("simulation: the tolerance must be positive");
+  // finite, and a tolerance a double resolves: inf ran forever, 1e-300 never finished (issue 16)
+  if (!(final_time > 0.0) || !std::isfinite(final_time))
+    throw std::invalid_argument("simulation: final_time must be positive and finite");
+  if (!(tolerance >= 1e-12 && tolerance <= 1.0))
+    throw std::invalid_argument("simulation: the tolerance must be in [1e-12, 1]");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(inputs());
   auto input = [&](double t) -> Eigen::VectorXd {
     if (!u) return zero;

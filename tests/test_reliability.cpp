@@ -112,6 +112,16 @@ TEST_CASE("finite but absurd values are refused at load, by key", "[reliability]
     CHECK(e.key() == key);
     CHECK_THAT(e.reason(), Contains("must"));
   }
+  // [integration] and [linearization] settings that would run for hours or fail inside the solver
+  for (const auto& [override, key] : std::vector<std::pair<std::string, std::string>>{
+           {"integration.tolerance=1e-300", "integration.tolerance"},
+           {"integration.tolerance=2.0", "integration.tolerance"},
+           {"integration.final_time=1e300", "integration.final_time"},
+           {"integration.output_points=100000000", "integration.output_points"},
+           {"linearization.perturbation=1e308", "linearization.perturbation"}}) {
+    INFO(override);
+    CHECK(load_error(text, {override}).key() == key);
+  }
   // the net under the ranges: parameters set past the loader (as a library caller may) that make
   // the model overflow are refused when the model is built, naming the first non-finite equation
   Case c = load_case("uh60a");
