@@ -61,7 +61,7 @@ if(ROTORAD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ROTORAD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++-14)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
