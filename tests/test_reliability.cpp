@@ -9,6 +9,7 @@
 #include "io/model_from_case.h"
 #include "linear/linearizer.h"
 #include "linear/state_selection.h"
+#include "sim/integrator.h"
 #include "trim/harmonic_balance.h"
 #include "trim/ipopt_trim.h"
 #include "tests/support.h"
@@ -262,4 +263,13 @@ TEST_CASE("the downwash cache is a policy of the caller; a failed write is a war
   CHECK_THAT(w2[0], Contains("could not be cached") && Contains("/proc/rotorad-no/x.downwash.json"));
   CHECK(m.has_downwash());
   fs::remove(cache);
+}
+
+TEST_CASE("the simulator refuses an infinite horizon and an unresolvable tolerance", "[reliability][sim]") {
+  const Case c = load_case("bousman");
+  const Model model = build_model(c);
+  const sim::Simulator s(model, c.integration.selection, rest_state(model));
+  CHECK_THROWS_AS(s.simulate(std::numeric_limits<double>::infinity(), 1e-3, 3), std::invalid_argument);
+  CHECK_THROWS_AS(s.simulate(0.1, 1e-300, 3), std::invalid_argument);
+  CHECK_THROWS_AS(s.simulate(0.1, std::numeric_limits<double>::quiet_NaN(), 3), std::invalid_argument);
 }
