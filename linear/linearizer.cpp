@@ -183,8 +183,11 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
     Eu.row(r) = row.segment(nz, nu);
     Macc.row(r) = row.segment(nz + nu, nv + nx);
   }
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Macc);
-  if (lu.rank() < nv + nx) {
+  // (no factorisation of an empty block: Eigen's FullPivLU takes the norm of the empty matrix,
+  // undefined behaviour; found by the fuzz target under the sanitizer build)
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  if (nv + nx > 0) lu.compute(Macc);
+  if (nv + nx > 0 && lu.rank() < nv + nx) {
     const auto names = layout_names(L, rep.rotor_nonrotating, true, rep.outputs_nonrotating);
     std::vector<std::string> acc;
     for (const auto* block : {&sel_.a, &sel_.xd})

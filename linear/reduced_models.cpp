@@ -30,7 +30,8 @@ StateSpace quasi_static(const StateSpace& m) {
   const Eigen::MatrixXd Aff = pick(m.A, f, f), Afr = pick(m.A, f, r), Arf = pick(m.A, r, f), Arr = pick(m.A, r, r);
   const Eigen::MatrixXd Bf = pick(m.B, f, all_u), Br = pick(m.B, r, all_u);
   const Eigen::MatrixXd Cf = pick(m.C, all_y, f), Cr = pick(m.C, all_y, r);
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Arr);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;  // (not of an empty matrix: its norm is undefined in Eigen)
+  if (!r.empty()) lu.compute(Arr);
   if (!r.empty() && lu.rank() < static_cast<int>(r.size()))
     throw std::runtime_error("quasi-static reduction: the rotor and inflow block A_rr is singular");
   StateSpace out;

@@ -124,6 +124,7 @@ std::string join_names(const std::vector<std::string>& names) {
 }  // namespace
 
 void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& names, const std::string& operation) {
+  if (M.size() == 0) return;  // nothing selected: nothing to invert
   if (!M.allFinite())
     throw std::runtime_error(operation + ": the mass matrix of the selected equations is not finite");
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);

@@ -474,12 +474,14 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     b.M.row(r) = b.dE.row(sel_.equations[r]);
     b.rhs(r) = -b.E(sel_.equations[r]);
   }
-  b.lu.compute(b.M);
+  // (an empty selection has no accelerations: no factorisation, whose norm of an empty matrix
+  // is undefined behaviour in Eigen; found by the fuzz target under the sanitizer build)
+  if (neq > 0) b.lu.compute(b.M);
   // A finite mass matrix that is singular here (the constructor checked it at X0; it varies with
   // the state) has no accelerations: say which DOF lose their inertia instead of integrating
   // the garbage a partial-pivoting LU returns. Non-finite entries stay as they are: the
   // integrators treat a non-finite z' as a failed trial step and retry with a smaller one.
-  if (b.M.allFinite() && !(b.lu.rcond() > std::numeric_limits<double>::epsilon())) {
+  if (neq > 0 && b.M.allFinite() && !(b.lu.rcond() > std::numeric_limits<double>::epsilon())) {
     const auto names = layout_names(L, false, true, false);
     std::vector<std::string> acc_names;
     for (int i : columns_) acc_names.push_back(names.x[i]);
@@ -488,7 +490,8 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     throw std::runtime_error(where + ": the mass matrix of the selected equations is numerically singular "
                              "(reciprocal condition number " + std::to_string(b.lu.rcond()) + ")");
   }
-  b.acc = b.lu.solve(b.rhs);
+  if (neq > 0) b.acc = b.lu.solve(b.rhs);
+  else b.acc.resize(0);
   const Eigen::VectorXd& acc = b.acc;
   timings_.linear_solve += seconds_since(t0);
   const int nq = static_cast<int>(sel_.q.size());
