@@ -178,10 +178,12 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
   Eigen::MatrixXd Ez(neq, nz), Eu(neq, nu), Macc(neq, nv + nx);
   for (int r = 0; r < neq; ++r) {
+    // (a row of a matrix without columns, e.g. Eu without inputs, is a null pointer plus an
+    // offset: undefined behaviour, UBSan in the fuzzing run)
     const auto row = dE.row(sel_.equations[r]);
-    Ez.row(r) = row.segment(0, nz);
-    Eu.row(r) = row.segment(nz, nu);
-    Macc.row(r) = row.segment(nz + nu, nv + nx);
+    if (nz > 0) Ez.row(r) = row.segment(0, nz);
+    if (nu > 0) Eu.row(r) = row.segment(nz, nu);
+    if (nv + nx > 0) Macc.row(r) = row.segment(nz + nu, nv + nx);
   }
   // (no factorisation of an empty block: Eigen's FullPivLU takes the norm of the empty matrix,
   // undefined behaviour; found by the fuzz target under the sanitizer build)
