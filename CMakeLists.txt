@@ -30,6 +30,28 @@ if(BUILD_TESTING)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Reliability builds (docs/reliability.md). ROTORAD_SANITIZE: AddressSanitizer and
+# UndefinedBehaviorSanitizer on everything (scripts/sanitize.sh configures build-asan with it);
+# ROTORAD_FEW_SCALARS: instantiate the model for double, AutoDiffN<8> and AutoDiffDynamic only
+# (core/model.h), which more than halves the compile time of that build.
+option(ROTORAD_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(ROTORAD_FEW_SCALARS "instantiate only the scalar types the operations need (no AutoDiffN<16>, no ADOL-C)"
+       ${ROTORAD_SANITIZE})
+if(ROTORAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# ROTORAD_FUZZ: the libFuzzer target fuzz/fuzz_case (clang only; a separate build directory,
+# scripts/fuzz.sh). The corpus replay (fuzz_replay, a ctest) is in every build.
+option(ROTORAD_FUZZ "build the libFuzzer target (needs clang)" OFF)
+if(ROTORAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROTORAD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
 # builds; -DROTORAD_NATIVE=OFF for portable binaries and packages. Eigen's alignment (and so the
 # layout of fixed-size types and how its heap blocks are freed) changes with the instruction set,
@@ -80,6 +102,10 @@ target_include_directories(rotorad_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rotorad>)
 if(ROTORAD_NATIVE)
   target_compile_options(rotorad_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
+endif()
+if(ROTORAD_FEW_SCALARS)
+  # PUBLIC: every translation unit must see the same set (the virtual calc of core/model.h)
+  target_compile_definitions(rotorad_core PUBLIC ROTORAD_FEW_SCALARS)
 endif()
 target_link_libraries(rotorad_core PUBLIC Eigen3::Eigen PkgConfig::ADOLC)
 
@@ -230,6 +256,7 @@ endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
   # Benchmarks that cannot rot: every benchmark binary once with the smallest repetitions (a few
   # seconds in all); a benchmark that throws fails the tests. Results are written by
   # scripts/run_benchmarks.sh, never by these.

@@ -30,7 +30,8 @@ StateSpace quasi_static(const StateSpace& m) {
   const Eigen::MatrixXd Aff = pick(m.A, f, f), Afr = pick(m.A, f, r), Arf = pick(m.A, r, f), Arr = pick(m.A, r, r);
   const Eigen::MatrixXd Bf = pick(m.B, f, all_u), Br = pick(m.B, r, all_u);
   const Eigen::MatrixXd Cf = pick(m.C, all_y, f), Cr = pick(m.C, all_y, r);
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Arr);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;  // (not of an empty matrix: its norm is undefined in Eigen)
+  if (!r.empty()) lu.compute(Arr);
   if (!r.empty() && lu.rank() < static_cast<int>(r.size()))
     throw std::runtime_error("quasi-static reduction: the rotor and inflow block A_rr is singular");
   StateSpace out;
@@ -43,7 +44,13 @@ StateSpace quasi_static(const StateSpace& m) {
     out.A = Aff, out.B = Bf, out.C = Cf, out.D = m.D;
     return out;
   }
-  const Eigen::MatrixXd X_f = lu.solve(Arf), X_u = lu.solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
+  // (an empty right-hand side, no inputs or no kept states, is built directly: Eigen's solve on
+  // an empty block binds a reference to a null pointer, undefined behaviour)
+  const auto solve = [&lu](const Eigen::MatrixXd& rhs) -> Eigen::MatrixXd {
+    if (rhs.cols() == 0) return Eigen::MatrixXd::Zero(rhs.rows(), 0);
+    return lu.solve(rhs);
+  };
+  const Eigen::MatrixXd X_f = solve(Arf), X_u = solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
   out.A = Aff - Afr * X_f;  // eq. 235
   out.B = Bf - Afr * X_u;   // eq. 236
   out.C = Cf - Cr * X_f;    // eq. 237

@@ -474,8 +474,24 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     b.M.row(r) = b.dE.row(sel_.equations[r]);
     b.rhs(r) = -b.E(sel_.equations[r]);
   }
-  b.lu.compute(b.M);
-  b.acc = b.lu.solve(b.rhs);
+  // (an empty selection has no accelerations: no factorisation, whose norm of an empty matrix
+  // is undefined behaviour in Eigen; found by the fuzz target under the sanitizer build)
+  if (neq > 0) b.lu.compute(b.M);
+  // A finite mass matrix that is singular here (the constructor checked it at X0; it varies with
+  // the state) has no accelerations: say which DOF lose their inertia instead of integrating
+  // the garbage a partial-pivoting LU returns. Non-finite entries stay as they are: the
+  // integrators treat a non-finite z' as a failed trial step and retry with a smaller one.
+  if (neq > 0 && b.M.allFinite() && !(b.lu.rcond() > std::numeric_limits<double>::epsilon())) {
+    const auto names = layout_names(L, false, true, false);
+    std::vector<std::string> acc_names;
+    for (int i : columns_) acc_names.push_back(names.x[i]);
+    const std::string where = "simulation at t = " + std::to_string(t);
+    linear::check_mass_matrix(b.M, acc_names, where);  // throws SingularMassMatrix when rank-deficient
+    throw std::runtime_error(where + ": the mass matrix of the selected equations is numerically singular "
+                             "(reciprocal condition number " + std::to_string(b.lu.rcond()) + ")");
+  }
+  if (neq > 0) b.acc = b.lu.solve(b.rhs);
+  else b.acc.resize(0);
   const Eigen::VectorXd& acc = b.acc;
   timings_.linear_solve += seconds_since(t0);
   const int nq = static_cast<int>(sel_.q.size());
@@ -492,8 +508,11 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
 
 SimulationResult Simulator::simulate(double final_time, double tolerance, int output_points, const Input& u,
                                      RkMethod method) const {
-  if (!(final_time > 0.0)) throw std::invalid_argument("simulation: final_time must be positive");
-  if (!(tolerance > 0.0)) throw std::invalid_argument("simulation: the tolerance must be positive");
+  // finite, and a tolerance a double resolves: inf ran forever, 1e-300 never finished (issue 16)
+  if (!(final_time > 0.0) || !std::isfinite(final_time))
+    throw std::invalid_argument("simulation: final_time must be positive and finite");
+  if (!(tolerance >= 1e-12 && tolerance <= 1.0))
+    throw std::invalid_argument("simulation: the tolerance must be in [1e-12, 1]");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(inputs());
   auto input = [&](double t) -> Eigen::VectorXd {
     if (!u) return zero;

@@ -33,3 +33,9 @@ if(TARGET rotorad_python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ROTORAD_CLI=$<TARGET_FILE:rotorad>;ROTORAD_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
+
+# test_reliability checks that Ipopt restores the caller's OpenMP thread setting.
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(test_reliability PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_definitions(test_reliability PRIVATE ROTORAD_TEST_HAVE_OPENMP)
+endif()
