@@ -52,12 +52,13 @@ if(ROTORAD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# Native code (e.g. AVX for the 8/16-wide AD derivative chunks): on by default for source
-# builds; -DROTORAD_NATIVE=OFF for portable binaries and packages. Eigen's alignment (and so the
+# Native code (e.g. AVX for the 8/16-wide AD derivative chunks): off by default, so that an
+# installed or packaged build runs on any x86-64; scripts/setup.sh turns it on for the source
+# build that the quick start, the tests and the benchmarks use. Eigen's alignment (and so the
 # layout of fixed-size types and how its heap blocks are freed) changes with the instruction set,
 # so code compiled against the libraries must use the same flags: the installed targets carry
 # -march=native in their interface when it is on.
-option(ROTORAD_NATIVE "compile with -march=native (and require it of code using the installed libraries)" ON)
+option(ROTORAD_NATIVE "compile with -march=native (and require it of code using the installed libraries)" OFF)
 if(ROTORAD_NATIVE)
   add_compile_options(-march=native)
   # GCC 12's AVX-512 intrinsics initialise a dummy with itself (`__m256d __Y = __Y;` in

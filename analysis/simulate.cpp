@@ -25,9 +25,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
-constexpr double kMaxFinalTime = 3600.0;   // s
+constexpr double kMaxRevolutions = 1e4;    // a UH-60A: 40 minutes; as integration.final_time at load
 constexpr double kMinTolerance = 1e-12;
-constexpr int kMaxOutputPoints = 1000000;
+constexpr int kMaxOutputPoints = 100000;  // as integration.output_points at load
 
 // Rows of a matrix from a list of vectors (all of one size).
 Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& v, int cols) {
@@ -71,10 +71,12 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   if (o.output_points) settings.output_points = *o.output_points;
   if (!(settings.final_time > 0.0) || !std::isfinite(settings.final_time))
     throw OptionError("tf", "must be a finite time > 0");
-  // bounds that keep a run finite: an hour of flight at most, a tolerance double precision can
-  // meet, and an output that fits in memory and on disk
-  if (settings.final_time > kMaxFinalTime)
-    throw OptionError("tf", fmt::format("{} s is longer than the {} s a run may last", settings.final_time, kMaxFinalTime));
+  // bounds that keep a run finite: 1e4 rotor revolutions at most, a tolerance double precision
+  // can meet, and an output that fits in memory and on disk
+  const double revolutions = settings.final_time * P.rotor.omega / (2.0 * kPi);
+  if (revolutions > kMaxRevolutions)
+    throw OptionError("tf", fmt::format("{:g} is {:.0f} rotor revolutions: at most {:g} (as integration.final_time)",
+                                        settings.final_time, revolutions, kMaxRevolutions));
   if (!(settings.tolerance >= kMinTolerance && settings.tolerance <= 1.0))
     throw OptionError("tolint", fmt::format("must be within [{:g}, 1] (got {:g})", kMinTolerance, settings.tolerance));
   if (settings.output_points < 2 || settings.output_points > kMaxOutputPoints)

@@ -164,8 +164,8 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
   s.solver_status = s.result.solver_status;
   if (s.result.V.size() != hb->unknowns()) s.status = TrimStatus::kNoPoint;
   else if (s.summary.converged) s.status = TrimStatus::kConverged;
-  else if (!s.summary.residual_finite) s.status = TrimStatus::kNonFinite;
   else if (!s.summary.tail_rotor_converged) s.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
+  else if (!s.summary.residual_finite) s.status = TrimStatus::kNonFinite;
   else if (s.result.iteration_limit) s.status = TrimStatus::kIterationLimit;
   else s.status = TrimStatus::kNotConverged;
   if (s.status != TrimStatus::kNoPoint) s.budget = trim::moment_budget(*hb, s.result.V);

@@ -27,7 +27,7 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 JOBS=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROTORAD_NATIVE=ON  # native for this machine's source build
 cmake --build build -j "$JOBS"
 
 if [ "${1:-}" != "--no-run" ]; then

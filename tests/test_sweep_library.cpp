@@ -102,7 +102,8 @@ TEST_CASE("the settings hash is the one earlier versions wrote", "[sweep][librar
   const Case uh60a = load_case("uh60a");
   analysis::SweepOptions o;
   CHECK(sweep_settings_hash(uh60a.helicopter.name, sweep_settings_json(o, {})) == "3a703b36528046b4");
-  const Case bousman = load_case("bousman", {"rotor.omega=1.0"});
+  // (the override is only hashed here; the loader now refuses that rotor speed with gravity on)
+  const Case bousman = load_case("bousman");
   o.base.flight.holds = {{"pitch_0", 9.0}};
   CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) == "c37c9f1f6e0fb26c");
   // and it depends on the flight condition and the overrides, not on the solver options
