@@ -133,6 +133,7 @@ add_library(rotorad_linear STATIC
   linear/linearizer.cpp
   linear/frequency_response.cpp
   linear/modes.cpp
+  linear/eigenvalue_derivatives.cpp
   linear/reduced_models.cpp
   linear/state_selection.cpp
   linear/trim_linearization.cpp
@@ -166,6 +167,7 @@ add_library(rotorad_analysis STATIC
   analysis/flight.cpp
   analysis/linearize.cpp
   analysis/periodic.cpp
+  analysis/sensitivity.cpp
   analysis/simulate.cpp
   analysis/sweep.cpp
   analysis/trim.cpp
@@ -184,6 +186,8 @@ add_library(rotorad_io STATIC
   io/periodic_json.cpp
   io/simulation_output.cpp
   io/sweep_file.cpp
+  io/case_parameter.cpp
+  io/sensitivity_output.cpp
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
@@ -201,6 +205,7 @@ add_executable(rotorad
   cli/command_sweep.cpp
   cli/sweep_runner.cpp
   cli/command_periodic.cpp
+  cli/command_sensitivity.cpp
   cli/trim_options.cpp
 )
 target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt)

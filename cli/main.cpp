@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
       {"simulate", cli::register_simulate(app)},
       {"sweep", cli::register_sweep(app)},
       {"periodic", cli::register_periodic(app)},
+      {"sensitivity", cli::register_sensitivity(app)},
   };
   try {
     app.parse(argc, argv);

@@ -1643,11 +1643,16 @@ std::vector<BlockParameters> load_blocks_file(const std::string& path) {
   return read_blocks(root);
 }
 
-Case load_case(const std::string& name_or_path, const std::vector<std::string>& overrides) {
-  const auto& texts = detail::builtin_case_texts();
-  if (const auto it = texts.find(name_or_path); it != texts.end())
-    return parse_case(it->second, "builtin:" + name_or_path, overrides);
+namespace {
 
+// The TOML text of a case by built-in name or path, and its source name for messages.
+std::string case_text(const std::string& name_or_path, std::string& source) {
+  const auto& texts = detail::builtin_case_texts();
+  if (const auto it = texts.find(name_or_path); it != texts.end()) {
+    source = "builtin:" + name_or_path;
+    return it->second;
+  }
+  source = name_or_path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_path, ec))
     throw CaseError(name_or_path, "", "cannot read file");
@@ -1656,7 +1661,52 @@ Case load_case(const std::string& name_or_path, const std::vector<std::string>& 
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw CaseError(name_or_path, "", "cannot read file");
-  return parse_case(ss.str(), name_or_path, overrides);
+  return ss.str();
+}
+
+}  // namespace
+
+Case load_case(const std::string& name_or_path, const std::vector<std::string>& overrides) {
+  std::string source;
+  const std::string text = case_text(name_or_path, source);
+  return parse_case(text, source, overrides);
+}
+
+double case_number(const std::string& name_or_path, const std::vector<std::string>& overrides, const std::string& key) {
+  std::string source;
+  const std::string text = case_text(name_or_path, source);
+  // the whole case must load (so that its keys are known and valid) before one is read
+  parse_case(text, source, overrides);
+  toml::table doc = toml::parse(text, source);
+  for (const auto& o : overrides) apply_override(doc, o, source);
+  const auto path = split_path(key);
+  if (!path) throw CaseError(source, key, fmt::format("invalid key path {}", in_quotes(key)));
+  const toml::node* cur = &doc;
+  std::string walked;
+  for (const PathSegment& seg : *path) {
+    const toml::table* tbl = cur->as_table();
+    if (!tbl) throw CaseError(source, key, fmt::format("{} is not a table", walked));
+    walked += (walked.empty() ? "" : ".") + seg.name;
+    cur = tbl->get(seg.name);
+    if (!cur)
+      throw CaseError(source, key,
+                      fmt::format("{} is not in the case (a default applies or the key does not exist); give it "
+                                  "explicitly with --set {}=VALUE to differentiate with respect to it",
+                                  walked, key));
+    if (seg.index) {
+      const toml::array* arr = cur->as_array();
+      if (!arr) throw CaseError(source, key, fmt::format("{} is not an array", walked));
+      if (*seg.index >= arr->size())
+        throw CaseError(source, key, fmt::format("index {} out of range ({} has {} entries)", *seg.index, walked, arr->size()));
+      walked = indexed(walked, *seg.index);
+      cur = arr->get(*seg.index);
+    }
+  }
+  if (const auto* f = cur->as_floating_point()) return f->get();
+  if (const auto* i = cur->as_integer()) return static_cast<double>(i->get());
+  const char* what = cur->is_boolean() ? "a boolean" : cur->is_string() ? "a string" : cur->is_table() ? "a table"
+                     : cur->is_array() ? "an array (name one entry, e.g. KEY[0])" : "not a number";
+  throw CaseError(source, key, fmt::format("is {}, not a number: only numeric keys are parameters", what));
 }
 
 }  // namespace rotorad

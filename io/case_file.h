@@ -23,6 +23,10 @@ const std::string& builtin_case_text(const std::string& name);
 // Load a case by built-in name or path, then apply "key.path=value" overrides (the CLI's
 // --set), each parsed as a TOML value. Throws CaseError.
 Case load_case(const std::string& name_or_path, const std::vector<std::string>& overrides = {});
+// The numeric value of a key ("rotor.blade.mass", "tail.surfaces[0].area", "rotor.aero.drag[2]")
+// in a case after the overrides, in the case's units, as --set names it; the case must load.
+// CaseError naming the key: not in the file, not a number (a string, boolean, table or array).
+double case_number(const std::string& name_or_path, const std::vector<std::string>& overrides, const std::string& key);
 // The [[blocks]] of a separate TOML file that holds only them (a control system kept apart from
 // the helicopter; the CLI's --blocks). Throws CaseError naming the file.
 std::vector<BlockParameters> load_blocks_file(const std::string& path);

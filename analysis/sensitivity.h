@@ -1,0 +1,106 @@
+// Parameter sensitivities (issue 17): derivatives of a trim, of the linear model about it and of
+// its eigenvalues with respect to case parameters, through the whole chain.
+//
+// With F(V, p) = 0 the harmonic balance (trim/harmonic_balance.h), the trim moves as
+//   dV*/dp = -(dF/dV)^-1 dF/dp                      (implicit function theorem)
+// with dF/dV the exact AD Jacobian at the trim, factorised once for every parameter. Any quantity
+// q(V, p) computed from the trim (reported outputs, the linear model's A, B, C, D in any frame and
+// reduction) then has the total derivative
+//   dq/dp = d/ds q(V* + s dV*/dp, p + s) at s = 0,
+// the derivative along the trim's tangent: no re-trim is needed. Everything in the state is exact
+// (AD); the partial derivatives in p are taken on the model rebuilt at p +- h and p +- h/2 and
+// combined by Richardson extrapolation (error O(h^4), no solver tolerance in it, since V is held);
+// docs/sensitivity.md gives the accuracy measured against closed forms. Eigenvalue derivatives
+// follow from dA/dp (linear/eigenvalue_derivatives.h), for simple eigenvalues only.
+#pragma once
+
+#include "analysis/linearize.h"
+#include "linear/eigenvalue_derivatives.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotorad::analysis {
+
+// A case and its model at another value of one parameter.
+struct RebuiltCase {
+  Case c;
+  std::shared_ptr<const Model> model;
+};
+
+// A parameter: its name (as --set names it), its value in the case's units and how to rebuild
+// the case at another value (io/case_parameter.h gives one for any numeric case key; a program may
+// give its own). rebuild throws CaseError for a value the case does not accept.
+struct CaseParameter {
+  std::string name;
+  double value = 0.0;
+  std::function<RebuiltCase(double)> rebuild;
+};
+
+enum class SensitivityOf { kTrim, kLinear, kEigenvalues };
+SensitivityOf sensitivity_of_from_name(const std::string& name);  // trim, linear, eigenvalues
+const char* to_string(SensitivityOf of);
+
+struct SensitivityOptions {
+  LinearizeOptions linearize;  // the trim (linearize.trim), frame, azimuth, reduction, inputs
+  SensitivityOf of = SensitivityOf::kEigenvalues;
+  // The step in p: relative_step * |p|, or relative_step (in the case's units) where p = 0.
+  double relative_step = 1e-3;
+};
+
+struct ParameterStep {
+  std::string name;
+  double value = 0.0;
+  double step = 0.0;
+};
+
+// Columns are parameters, in the order given.
+struct TrimSensitivity {
+  std::vector<std::string> unknowns;  // the harmonic balance's unknowns
+  Eigen::VectorXd values;             // V*
+  Eigen::MatrixXd d_dp;               // dV*/dp
+  // Reported quantities: stick positions (percent), attitude (deg), main- and tail-rotor and
+  // total power, thrust coefficient, inflow.
+  std::vector<std::string> outputs;
+  Eigen::VectorXd output_values;
+  Eigen::MatrixXd outputs_d_dp;
+};
+
+struct LinearSensitivity {
+  std::vector<Eigen::MatrixXd> A, B, C, D;  // one per parameter: dA/dp, ...
+};
+
+// Rows are the eigenvalues of A (sorted as linear::modes()), columns the parameters.
+struct EigenvalueSensitivity {
+  std::vector<std::string> labels;  // dominant state
+  linear::EigenDecomposition decomposition;
+  Eigen::VectorXd frequency, damping;
+  Eigen::MatrixXcd d_dp;            // d lambda / dp (NaN where not simple)
+  Eigen::MatrixXd frequency_d_dp, damping_d_dp;
+};
+
+struct SensitivityResult {
+  SensitivityOf of = SensitivityOf::kEigenvalues;
+  std::vector<ParameterStep> parameters;
+  TrimSolution trim;
+  std::optional<LinearModel> linear;  // the model about the trim (kLinear, kEigenvalues)
+  TrimSensitivity trim_sensitivity;
+  std::optional<LinearSensitivity> linear_sensitivity;
+  std::optional<EigenvalueSensitivity> eigenvalue_sensitivity;
+  double wall_seconds = 0.0;
+  int model_rebuilds = 0;
+};
+
+// Trims (TrimNotConverged if it does not converge), then takes the derivatives. OptionError for a
+// trim the implicit function theorem does not cover (an optimised trim, unknowns != equations) or
+// bad steps; OperationFailed for a singular trim Jacobian (a trim that is not locally unique).
+SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
+                              const SensitivityOptions& options);
+
+// The reported outputs of a trim, by name (TrimSensitivity::outputs).
+std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary& s);
+
+}  // namespace rotorad::analysis

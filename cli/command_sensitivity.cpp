@@ -1,0 +1,151 @@
+// rotorad sensitivity: derivatives of the trim, of the linear model about it and of its
+// eigenvalues with respect to case parameters (analysis/sensitivity.h), with a table that ranks,
+// for each mode, the parameters that move its damping most (normalised as d lambda / d ln p).
+#include "analysis/sensitivity.h"
+#include "cli/commands.h"
+#include "cli/trim_options.h"
+#include "io/case_parameter.h"
+#include "io/model_from_case.h"
+#include "io/sensitivity_output.h"
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <optional>
+
+namespace rotorad::cli {
+
+namespace {
+
+struct SensitivityCliOptions {
+  CaseOptions c;
+  FlightOptions flight;
+  SolverOptions solver;
+  std::vector<std::string> parameters;
+  std::string of = "eigenvalues";
+  std::string frame = "nonrotating";
+  std::optional<double> azimuth_deg;
+  std::string reduce = "none";
+  std::string inputs = "auto";
+  double relative_step = 1e-3;
+  int top = 5;
+  bool json = false;
+  std::string out;
+};
+
+void print_trim(const analysis::SensitivityResult& r) {
+  const auto& ts = r.trim_sensitivity;
+  fmt::print("trim sensitivities, p dq/dp (the change of q per unit relative change of p):\n");
+  fmt::print("  {:<22} {:>14}", "quantity", "value");
+  for (const auto& p : r.parameters) fmt::print(" {:>14.14}", p.name.size() > 14 ? p.name.substr(p.name.size() - 14) : p.name);
+  fmt::print("\n");
+  const auto rows = [&](const std::vector<std::string>& names, const Eigen::VectorXd& v, const Eigen::MatrixXd& d) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      fmt::print("  {:<22} {:>14.6g}", names[i], v(static_cast<Eigen::Index>(i)));
+      for (size_t k = 0; k < r.parameters.size(); ++k)
+        fmt::print(" {:>14.5g}", r.parameters[k].value * d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)));
+      fmt::print("\n");
+    }
+  };
+  rows(ts.outputs, ts.output_values, ts.outputs_d_dp);
+  rows(ts.unknowns, ts.values, ts.d_dp);
+}
+
+void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
+  const auto& es = *r.eigenvalue_sensitivity;
+  const auto& d = es.decomposition;
+  fmt::print("eigenvalue sensitivities, ranked by |p d Re(lambda)/dp| (p d lambda/dp: the change per unit relative change of p):\n");
+  for (Eigen::Index i = 0; i < d.eigenvalues.size(); ++i) {
+    const std::complex<double> l = d.eigenvalues(i);
+    if (l.imag() < 0.0) continue;  // one line per complex pair
+    fmt::print("  {:<16} {:>11.5g} {:+.5g}j  frequency {:.5g}, damping ratio {:.4f}\n", es.labels[static_cast<size_t>(i)],
+               l.real(), l.imag(), es.frequency(i), es.damping(i));
+    if (!d.simple[static_cast<size_t>(i)]) {
+      fmt::print("      no derivative: {}\n", d.reason[static_cast<size_t>(i)]);
+      continue;
+    }
+    std::vector<size_t> order(r.parameters.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto weight = [&](size_t k) {
+      return std::abs(r.parameters[k].value * es.d_dp(i, static_cast<Eigen::Index>(k)).real());
+    };
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return weight(a) > weight(b); });
+    for (size_t n = 0; n < order.size() && n < static_cast<size_t>(top); ++n) {
+      const size_t k = order[n];
+      const double p = r.parameters[k].value;
+      const std::complex<double> dl = es.d_dp(i, static_cast<Eigen::Index>(k));
+      fmt::print("      {:<36} p dlambda/dp {:>11.4g} {:+.4g}j   p dzeta/dp {:>10.4g}\n", r.parameters[k].name,
+                 p * dl.real(), p * dl.imag(), p * es.damping_d_dp(i, static_cast<Eigen::Index>(k)));
+    }
+  }
+}
+
+int run(const SensitivityCliOptions& o) {
+  const Case c = load_case(o.c.name_or_path, o.c.overrides);
+  const Model model = build_model(c);
+  std::vector<analysis::CaseParameter> parameters;
+  for (const auto& name : o.parameters) parameters.push_back(case_parameter(o.c.name_or_path, o.c.overrides, name));
+  analysis::SensitivityOptions so;
+  so.of = analysis::sensitivity_of_from_name(o.of);
+  so.relative_step = o.relative_step;
+  so.linearize.trim = trim_options(o.flight, o.solver);
+  so.linearize.frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
+  so.linearize.azimuth_deg = o.azimuth_deg;
+  so.linearize.reduce = analysis::reduction_from_name(o.reduce);
+  so.linearize.inputs = o.inputs == "pilot" ? analysis::LinearInputs::kPilot
+                        : o.inputs == "controls" ? analysis::LinearInputs::kControls
+                                                 : analysis::LinearInputs::kAuto;
+  const analysis::SensitivityResult r = analysis::sensitivity(c, model, parameters, so);
+  if (!o.out.empty()) write_sensitivity_output(o.out, r);
+  if (o.json) {
+    std::cout << sensitivity_json(r).dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("sensitivities of {} at {} kt ({}): {} parameters, {} model rebuilds, {:.3f} s\n", c.helicopter.name,
+             option_speed_kt(o.flight), o.of, r.parameters.size(), r.model_rebuilds, r.wall_seconds);
+  for (const auto& p : r.parameters) fmt::print("  {} = {:.10g} (step {:.3g})\n", p.name, p.value, p.step);
+  if (r.eigenvalue_sensitivity) print_eigenvalues(r, o.top);
+  else if (r.linear_sensitivity)
+    fmt::print("linear-model derivatives dA/dp, dB/dp, dC/dp, dD/dp of {} states: write them with --out or --json\n",
+               r.linear->model.states.size());
+  print_trim(r);
+  return 0;
+}
+
+}  // namespace
+
+Runner register_sensitivity(CLI::App& app) {
+  auto o = std::make_shared<SensitivityCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sensitivity", "derivatives of the trim, the linear model and its eigenvalues with respect to case parameters");
+  add_case_options(cmd, o->c);
+  add_flight_options(cmd, o->flight, true);
+  add_solver_options(cmd, o->solver);
+  cmd->add_option("--param", o->parameters,
+                  "a numeric case key as --set names it (rotor.blade.mass, tail.surfaces[0].area, ...), repeatable")
+      ->required();
+  cmd->add_option("--of", o->of, "trim, linear or eigenvalues (default; includes the trim)")
+      ->check(CLI::IsMember({"trim", "linear", "eigenvalues"}));
+  cmd->add_option("--frame", o->frame, "rotor coordinates of the linear model: nonrotating (default) or rotating")
+      ->check(CLI::IsMember({"nonrotating", "rotating"}));
+  cmd->add_option("--azimuth", o->azimuth_deg, "blade-1 azimuth of the linear model, deg (default: period average)")
+      ->check(finite_number());
+  cmd->add_option("--reduce", o->reduce, "none, quasi-static or body8")
+      ->check(CLI::IsMember({"none", "quasi-static", "body8"}));
+  cmd->add_option("--inputs", o->inputs, "controls, pilot or auto (pilot for body8)")
+      ->check(CLI::IsMember({"auto", "controls", "pilot"}));
+  cmd->add_option("--relative-step", o->relative_step,
+                  "step in each parameter relative to its value (absolute where it is 0), default 1e-3")
+      ->check(positive_number());
+  cmd->add_option("--top", o->top, "parameters listed per mode in the table (default 5)")->check(CLI::Range(1, 1000));
+  cmd->add_flag("--json", o->json, "write JSON");
+  cmd->add_option("--out", o->out, "also write the results to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
+  return [o] { return run(*o); };
+}
+
+}  // namespace rotorad::cli

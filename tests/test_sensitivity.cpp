@@ -1,0 +1,275 @@
+// Parameter sensitivities (analysis/sensitivity.h): the eigenvalue-derivative formula on matrices
+// with known eigenvalues, closed forms through the whole chain (hover flap damping against air
+// density, vacuum lag frequency against the lag spring, momentum inflow against weight), and the
+// total derivatives against central differences of whole re-trims and re-linearizations.
+#include "analysis/sensitivity.h"
+#include "io/case_parameter.h"
+#include "io/model_from_case.h"
+#include "tests/support.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <limits>
+
+using namespace rotorad;
+
+namespace {
+
+using cd = std::complex<double>;
+
+// A programmatic parameter: rebuild the case with `set` applied.
+template <class Set>
+analysis::CaseParameter parameter(const Case& c, const std::string& name, double value, Set set) {
+  analysis::CaseParameter p;
+  p.name = name;
+  p.value = value;
+  p.rebuild = [c, set](double v) {
+    analysis::RebuiltCase r;
+    r.c = c;
+    set(r.c.helicopter, v);
+    r.model = std::make_shared<const Model>(r.c.helicopter);
+    return r;
+  };
+  return p;
+}
+
+// An isolated rotor (fuselage clamped) of `blades` blades with only the rotor DOF `dof` in the
+// trim and the linear model.
+Case isolated_rotor(int blades, int dof) {
+  Case c;
+  c.source = "test";
+  c.helicopter = test::simple_helicopter(blades, HingeSequence::kFlpt);
+  c.trim.selection.rotor_dofs = {dof};
+  c.trim.harmonics = 2;
+  c.trim.azimuth_points = 12;
+  c.linearization.selection.rotor_dofs = {dof};
+  c.linearization.azimuth_points = 6;
+  return c;
+}
+
+cd nearest(const Eigen::VectorXcd& v, cd z) {
+  cd best = v(0);
+  for (Eigen::Index i = 1; i < v.size(); ++i)
+    if (std::abs(v(i) - z) < std::abs(best - z)) best = v(i);
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("eigenvalue derivatives of a damped oscillator match the closed form", "[sensitivity][linear]") {
+  // x'' + c x' + k x = 0: lambda = (-c +- sqrt(c^2 - 4k)) / 2, d lambda/dk = -+ 1/sqrt(c^2 - 4k)
+  const double k = 4.0, c = 0.6;
+  Eigen::MatrixXd A(2, 2), dA(2, 2);
+  A << 0.0, 1.0, -k, -c;
+  dA << 0.0, 0.0, -1.0, 0.0;
+  const auto e = linear::eigen_decomposition(A);
+  REQUIRE(e.simple[0]);
+  REQUIRE(e.simple[1]);
+  const Eigen::VectorXcd dl = linear::eigenvalue_derivatives(e, dA);
+  const cd s = std::sqrt(cd(c * c - 4.0 * k));
+  for (int i = 0; i < 2; ++i) {
+    const cd l = e.eigenvalues(i);
+    const cd expected = std::abs(l - (-c + s) / 2.0) < 1e-12 ? -1.0 / s : 1.0 / s;
+    CHECK(std::abs(dl(i) - expected) < 1e-13);
+    // frequency^2 = k: d|lambda|/dk = 1/(2 sqrt k); damping ratio c/(2 sqrt k): d zeta/dk = -c/(4 k^1.5)
+    CHECK(linear::frequency_derivative(l, dl(i)) == Approx(0.5 / std::sqrt(k)).epsilon(1e-12));
+    CHECK(linear::damping_derivative(l, dl(i)) == Approx(-c / (4.0 * std::pow(k, 1.5))).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("repeated and defective eigenvalues are refused, not differentiated", "[sensitivity][linear]") {
+  Eigen::MatrixXd jordan(2, 2), repeated = Eigen::MatrixXd::Identity(3, 3), dA = Eigen::MatrixXd::Ones(3, 3);
+  jordan << -1.0, 1.0, 0.0, -1.0;
+  repeated(2, 2) = 2.0;
+  const auto ej = linear::eigen_decomposition(jordan);
+  CHECK_FALSE(ej.simple[0]);
+  CHECK_FALSE(ej.simple[1]);
+  CHECK(std::isnan(linear::eigenvalue_derivatives(ej, dA.topLeftCorner(2, 2))(0).real()));
+  const auto er = linear::eigen_decomposition(repeated);
+  CHECK_FALSE(er.simple[0]);  // 1, 1
+  CHECK_FALSE(er.simple[1]);
+  REQUIRE(er.simple[2]);      // 2 is simple: its derivative is w^H dA v = 1
+  CHECK(linear::eigenvalue_derivatives(er, dA)(2).real() == Approx(1.0).epsilon(1e-14));
+  CHECK(er.reason[0].find("repeated") != std::string::npos);
+}
+
+TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)", "[sensitivity][physics]") {
+  // flap only, e = 0, no spring, zero pitch and inflow: every flap eigenvalue of the three-blade
+  // rotor in nonrotating coordinates has the real part -gamma Omega/16, linear in rho
+  Case c = isolated_rotor(3, kFlap);
+  auto& r = c.helicopter.rotor;
+  r.omega = 27.0;
+  r.aero.drag = {0.0, 0.0, 0.0};
+  r.aero.semichord = 0.02;
+  c.helicopter.environment.air_density = 3.0;
+  const Model model(c.helicopter);
+  const double rho = c.helicopter.environment.air_density;
+  const auto p = parameter(c, "environment.air_density", rho, [](HelicopterParameters& h, double v) {
+    h.environment.air_density = v;
+  });
+  analysis::SensitivityOptions o;
+  const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
+  REQUIRE(s.eigenvalue_sensitivity);
+  const auto& es = *s.eigenvalue_sensitivity;
+  REQUIRE(es.decomposition.eigenvalues.size() == 6);
+  const double I_beta = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  const double gamma = rho * r.aero.lift_slope * 2.0 * r.aero.semichord * std::pow(r.radius, 4) / I_beta;
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    INFO("eigenvalue " << es.decomposition.eigenvalues(i));
+    REQUIRE(es.decomposition.simple[static_cast<size_t>(i)]);
+    CHECK(es.decomposition.eigenvalues(i).real() / r.omega == Approx(-gamma / 16.0).epsilon(1e-9));
+    CHECK(es.d_dp(i, 0).real() / r.omega == Approx(-gamma / (16.0 * rho)).epsilon(1e-8));
+  }
+  // the trim does not move: the flap stays zero at any density
+  CHECK(s.trim_sensitivity.d_dp.cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("vacuum lag frequency: d(nu^2)/dK = 1/(I Omega^2)", "[sensitivity][physics]") {
+  // one blade (rotating coordinates, no repeated roots), lag only, no air: lambda = +- i nu Omega
+  Case c = isolated_rotor(1, kLag);
+  auto& r = c.helicopter.rotor;
+  r.omega = 20.0;
+  r.first_offset = 0.05;
+  r.springs.stiffness = Vec3d(0.0, 0.0, 30.0);
+  const Model model(c.helicopter);
+  const auto p = parameter(c, "rotor.springs.stiffness[2]", r.springs.stiffness(2),
+                           [](HelicopterParameters& h, double v) { h.rotor.springs.stiffness(2) = v; });
+  analysis::SensitivityOptions o;
+  o.linearize.frame = linear::Frame::kRotating;
+  const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
+  const auto& es = *s.eigenvalue_sensitivity;
+  REQUIRE(es.decomposition.eigenvalues.size() == 2);
+  const double I_lag = r.blade_inertia(2, 2) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const cd l = es.decomposition.eigenvalues(i);
+    CHECK(std::abs(l.real()) < 1e-10);
+    // nu^2 Omega^2 = |lambda|^2: d(nu^2)/dK = 2 |lambda| d|lambda|/dK / Omega^2
+    const double dnu2 = 2.0 * std::abs(l) * es.frequency_d_dp(i, 0) / (r.omega * r.omega);
+    CHECK(dnu2 == Approx(1.0 / (I_lag * r.omega * r.omega)).epsilon(1e-8));
+  }
+}
+
+TEST_CASE("hover inflow follows momentum theory: d lambda_0 = d C_T / (4 lambda_0)", "[sensitivity][physics]") {
+  const std::string name = "uh60a";
+  const Case c = load_case(name);
+  const Model model = build_model(c, ModelBuildOptions{DownwashCache::kReadOnly});
+  analysis::SensitivityOptions o;
+  o.of = analysis::SensitivityOf::kTrim;
+  o.linearize.trim.tolerance = 1e-11;
+  const auto s = analysis::sensitivity(c, model, {case_parameter(name, {}, "fuselage.mass")}, o);
+  const auto& ts = s.trim_sensitivity;
+  const auto at = [&](const std::string& n) {
+    for (size_t i = 0; i < ts.outputs.size(); ++i)
+      if (ts.outputs[i] == n) return static_cast<Eigen::Index>(i);
+    FAIL("no output " << n);
+    return Eigen::Index{-1};
+  };
+  const double l0 = ts.output_values(at("lambda_0")), ct = ts.output_values(at("thrust_coefficient"));
+  // steady Pitt/Peters in hover is momentum theory, lambda_0 = sqrt(C_T/2)
+  REQUIRE(l0 == Approx(std::sqrt(ct / 2.0)).epsilon(1e-6));
+  const double dl0 = ts.outputs_d_dp(at("lambda_0"), 0), dct = ts.outputs_d_dp(at("thrust_coefficient"), 0);
+  CHECK(dct > 0.0);
+  CHECK(dl0 == Approx(dct / (4.0 * l0)).epsilon(1e-6));
+}
+
+TEST_CASE("total derivatives agree with central differences of re-trims and re-linearizations", "[sensitivity]") {
+  const std::string name = "uh60a";
+  const Case c = load_case(name);
+  const Model model = build_model(c, ModelBuildOptions{DownwashCache::kReadOnly});
+  analysis::SensitivityOptions o;
+  o.linearize.trim.flight.speed_kt = 100.0;
+  o.linearize.trim.tolerance = 1e-12;
+  o.linearize.reduce = analysis::Reduction::kBody8;
+  const std::vector<std::string> keys{"fuselage.cg.station", "rotor.blade.mass", "tail.surfaces[0].area"};
+  std::vector<analysis::CaseParameter> params;
+  for (const auto& k : keys) params.push_back(case_parameter(name, {}, k));
+  const auto s = analysis::sensitivity(c, model, params, o);
+  const auto& es = *s.eigenvalue_sensitivity;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const double h = 1e-4 * std::abs(params[k].value);
+    std::array<analysis::LinearModel, 2> lm;
+    for (int side = 0; side < 2; ++side) {
+      const auto rc = params[k].rebuild(params[k].value + (side == 0 ? h : -h));
+      lm[side] = analysis::linearize(rc.c, *rc.model, o.linearize);
+    }
+    INFO(keys[k]);
+    // the trim's unknowns
+    const Eigen::VectorXd fd_V = (lm[0].trim.result.V - lm[1].trim.result.V) / (2.0 * h);
+    const double scale_V = std::max(fd_V.cwiseAbs().maxCoeff(), 1e-12);
+    CHECK((fd_V - s.trim_sensitivity.d_dp.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff() / scale_V < 1e-5);
+    // dA/dp of the body model
+    const Eigen::MatrixXd fd_A = (lm[0].model.A - lm[1].model.A) / (2.0 * h);
+    const Eigen::MatrixXd& dA = s.linear_sensitivity->A[k];
+    CHECK((fd_A - dA).cwiseAbs().maxCoeff() / fd_A.cwiseAbs().maxCoeff() < 1e-5);
+    // every simple eigenvalue
+    Eigen::VectorXcd plus(lm[0].modes.size()), minus(lm[1].modes.size());
+    for (size_t i = 0; i < lm[0].modes.size(); ++i) plus(static_cast<Eigen::Index>(i)) = lm[0].modes[i].eigenvalue;
+    for (size_t i = 0; i < lm[1].modes.size(); ++i) minus(static_cast<Eigen::Index>(i)) = lm[1].modes[i].eigenvalue;
+    for (Eigen::Index i = 0; i < es.decomposition.eigenvalues.size(); ++i) {
+      const cd l = es.decomposition.eigenvalues(i);
+      const cd fd = (nearest(plus, l) - nearest(minus, l)) / (2.0 * h);
+      INFO("eigenvalue " << l << ": fd " << fd << ", sensitivity " << es.d_dp(i, static_cast<Eigen::Index>(k)));
+      CHECK(std::abs(fd - es.d_dp(i, static_cast<Eigen::Index>(k))) <= 1e-5 * std::max(std::abs(fd), 1e-3));
+    }
+  }
+}
+
+TEST_CASE("case keys as parameters: numeric keys by name, clear errors for the rest", "[sensitivity][io]") {
+  CHECK(case_number("uh60a", {}, "fuselage.cg.station") == Approx(29.583));
+  CHECK(case_number("uh60a", {"fuselage.cg.station=30.5"}, "fuselage.cg.station") == 30.5);
+  CHECK(case_number("uh60a", {}, "tail.surfaces[0].area") > 0.0);
+  const auto reason = [](const std::string& key) {
+    try {
+      case_number("uh60a", {}, key);
+    } catch (const CaseError& e) {
+      CHECK(e.key() == key);
+      return e.reason();
+    }
+    return std::string("(no error)");
+  };
+  CHECK(reason("rotor.blade.nonsense").find("not in the case") != std::string::npos);
+  CHECK(reason("case.name").find("a string") != std::string::npos);
+  CHECK(reason("rotor.aero.drag").find("an array") != std::string::npos);
+  CHECK(reason("tail.surfaces[9].area").find("out of range") != std::string::npos);
+  CHECK(reason("rotor..mass").find("invalid key path") != std::string::npos);
+  // a count is not a continuous parameter: the case refuses the perturbed value, naming the key
+  const auto blades = case_parameter("uh60a", {}, "rotor.blades");
+  try {
+    blades.rebuild(blades.value * 1.001);
+    FAIL("a fractional blade count was accepted");
+  } catch (const CaseError& e) {
+    CHECK(e.key() == "rotor.blades");
+  }
+}
+
+TEST_CASE("rotorad sensitivity: ranked table, JSON, files and exit codes", "[sensitivity][cli]") {
+  const auto ok = test::run_cli("sensitivity uh60a --speed 100 --reduce body8 --param environment.air_density "
+                                "--param fuselage.cg.station --json");
+  REQUIRE(ok.exit_code == 0);
+  const auto j = nlohmann::json::parse(ok.output);
+  CHECK(j["of"] == "eigenvalues");
+  CHECK(j["parameters"].size() == 2);
+  CHECK(j["eigenvalues"].size() == 8);
+  CHECK(j["linear"]["derivatives"].size() == 2);
+  const auto table = test::run_cli("sensitivity uh60a --speed 100 --reduce body8 --param fuselage.cg.station");
+  CHECK(table.exit_code == 0);
+  CHECK(table.output.find("p dlambda/dp") != std::string::npos);
+  const std::string dir = test::write_temp_file("sens.keep", "");
+  for (const char* ext : {".mat", ".csv", ".json"}) {
+    const std::string out = dir + ext;
+    CHECK(test::run_cli("sensitivity uh60a --speed 60 --of trim --param fuselage.mass --out " + out).exit_code == 0);
+    CHECK(std::filesystem::exists(out));
+    CHECK(std::filesystem::file_size(out) > 100);
+  }
+  const auto bad = test::run_cli("sensitivity uh60a --param rotor.nonsense");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("rotor.nonsense") != std::string::npos);
+  CHECK(test::run_cli("sensitivity uh60a --param name").exit_code == 2);
+  CHECK(test::run_cli("sensitivity uh60a --param fuselage.mass --objective power").exit_code == 2);
+  // a trim that does not converge gives no sensitivities
+  CHECK(test::run_cli("sensitivity uh60a --speed 400 --max-iterations 20 --param fuselage.mass").exit_code == 1);
+}
