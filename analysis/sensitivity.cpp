@@ -75,7 +75,43 @@ bool same_signals(const std::vector<linear::Signal>& a, const std::vector<linear
   return true;
 }
 
+// The step in p (relative, absolute where p = 0); OptionError for a bad step or parameter.
+double parameter_step(const CaseParameter& p, double relative_step) {
+  if (!(std::isfinite(relative_step) && relative_step > 0.0 && relative_step <= 0.1))
+    throw OptionError("relative-step", "must be a finite number in (0, 0.1]");
+  if (!std::isfinite(p.value) || !p.rebuild)
+    throw OptionError("param", p.name + ": no finite value to differentiate about");
+  return p.value != 0.0 ? relative_step * std::abs(p.value) : relative_step;
+}
+
 }  // namespace
+
+ModelSensitivity model_sensitivity(const std::vector<CaseParameter>& parameters, const Eigen::VectorXd& X,
+                                   const Representation& representation, double relative_step) {
+  ModelSensitivity m;
+  for (size_t k = 0; k < parameters.size(); ++k) {
+    const CaseParameter& p = parameters[k];
+    const double h = parameter_step(p, relative_step);
+    m.parameters.push_back({p.name, p.value, h});
+    std::array<Eigen::VectorXd, 4> E, Y;
+    for (size_t s = 0; s < kOffsets.size(); ++s) {
+      const RebuiltCase rc = p.rebuild(p.value + kOffsets[s] * h);
+      const Layout& L = rc.model->layout();
+      if (X.size() != L.size_x())
+        throw OptionError("param", p.name + " changes the model's inputs X; it is not a continuous parameter");
+      E[s].resize(L.size_e());
+      Y[s].resize(L.size_y());
+      evaluate<double>(*rc.model, representation, X, E[s], Y[s]);
+    }
+    if (k == 0) {
+      m.dE_dp.resize(E[0].size(), static_cast<Eigen::Index>(parameters.size()));
+      m.dY_dp.resize(Y[0].size(), static_cast<Eigen::Index>(parameters.size()));
+    }
+    m.dE_dp.col(static_cast<Eigen::Index>(k)) = richardson(E, h);
+    m.dY_dp.col(static_cast<Eigen::Index>(k)) = richardson(Y, h);
+  }
+  return m;
+}
 
 SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
                               const SensitivityOptions& o) {
@@ -89,8 +125,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
                       "would need its optimality conditions: trim without --objective");
   if (o.linearize.closed_loop) throw OptionError("closed-loop", "sensitivities are of the open-loop model");
   for (size_t k = 0; k < parameters.size(); ++k) {
-    if (!std::isfinite(parameters[k].value) || !parameters[k].rebuild)
-      throw OptionError("param", parameters[k].name + ": no finite value to differentiate about");
+    parameter_step(parameters[k], o.relative_step);
     for (size_t j = 0; j < k; ++j)
       if (parameters[j].name == parameters[k].name) throw OptionError("param", parameters[k].name + " given twice");
   }
@@ -155,7 +190,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   for (size_t k = 0; k < np; ++k) {
     const CaseParameter& p = parameters[k];
     const Eigen::Index col = static_cast<Eigen::Index>(k);
-    const double h = p.value != 0.0 ? o.relative_step * std::abs(p.value) : o.relative_step;
+    const double h = parameter_step(p, o.relative_step);
     r.parameters.push_back({p.name, p.value, h});
 
     // the model, the harmonic balance and the residual at the held trim, at each offset

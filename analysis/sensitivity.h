@@ -100,6 +100,15 @@ struct SensitivityResult {
 SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
                               const SensitivityOptions& options);
 
+// dE/dp and dY/dp of the model at a state X (in `representation`), one column per parameter,
+// by the same Richardson-extrapolated differences of the rebuilt model (X held).
+struct ModelSensitivity {
+  std::vector<ParameterStep> parameters;
+  Eigen::MatrixXd dE_dp, dY_dp;
+};
+ModelSensitivity model_sensitivity(const std::vector<CaseParameter>& parameters, const Eigen::VectorXd& X,
+                                   const Representation& representation, double relative_step = 1e-3);
+
 // The reported outputs of a trim, by name (TrimSensitivity::outputs).
 std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary& s);
 

@@ -87,9 +87,10 @@ void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
 
 int run(const SensitivityCliOptions& o) {
   const Case c = load_case(o.c.name_or_path, o.c.overrides);
-  const Model model = build_model(c);
+  const auto model = std::make_shared<const Model>(build_model(c));
   std::vector<analysis::CaseParameter> parameters;
-  for (const auto& name : o.parameters) parameters.push_back(case_parameter(o.c.name_or_path, o.c.overrides, name));
+  for (const auto& name : o.parameters)
+    parameters.push_back(case_parameter(o.c.name_or_path, o.c.overrides, name, model));
   analysis::SensitivityOptions so;
   so.of = analysis::sensitivity_of_from_name(o.of);
   so.relative_step = o.relative_step;
@@ -100,7 +101,7 @@ int run(const SensitivityCliOptions& o) {
   so.linearize.inputs = o.inputs == "pilot" ? analysis::LinearInputs::kPilot
                         : o.inputs == "controls" ? analysis::LinearInputs::kControls
                                                  : analysis::LinearInputs::kAuto;
-  const analysis::SensitivityResult r = analysis::sensitivity(c, model, parameters, so);
+  const analysis::SensitivityResult r = analysis::sensitivity(c, *model, parameters, so);
   if (!o.out.empty()) write_sensitivity_output(o.out, r);
   if (o.json) {
     std::cout << sensitivity_json(r).dump(2) << "\n";

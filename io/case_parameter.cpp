@@ -9,11 +9,11 @@
 namespace rotorad {
 
 analysis::CaseParameter case_parameter(const std::string& name_or_path, const std::vector<std::string>& overrides,
-                                       const std::string& key) {
+                                       const std::string& key, std::shared_ptr<const Model> base) {
   analysis::CaseParameter p;
   p.name = key;
   p.value = case_number(name_or_path, overrides, key);
-  p.rebuild = [name_or_path, overrides, key](double value) {
+  p.rebuild = [name_or_path, overrides, key, base](double value) {
     std::vector<std::string> with = overrides;
     // a TOML float in every case (an exponent), so that a float key never reads an integer
     with.push_back(fmt::format("{}={:.17e}", key, value));
@@ -26,7 +26,7 @@ analysis::CaseParameter case_parameter(const std::string& name_or_path, const st
                                   value, e.key(), e.reason()));
     }
     std::vector<std::string> warnings;
-    r.model = std::make_shared<const Model>(build_model(r.c, ModelBuildOptions{DownwashCache::kReadOnly}, &warnings));
+    r.model = std::make_shared<const Model>(build_model(r.c, ModelBuildOptions{DownwashCache::kReadOnly, base.get()}, &warnings));
     return r;
   };
   return p;

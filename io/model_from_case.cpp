@@ -34,6 +34,13 @@ void check_rest_evaluation(const Case& c, const Model& model) {
 
 Model build_model(const Case& c, const ModelBuildOptions& options, std::vector<std::string>* warnings) {
   Model model(c.helicopter);
+  const Model* base = options.reuse_downwash_from;
+  if (c.helicopter.tail_wake.enabled && base && base->has_downwash() &&
+      downwash_inputs_hash(*base) == downwash_inputs_hash(model)) {
+    model.set_downwash_tables(base->surface_downwash(), base->tail_rotor_downwash());
+    check_rest_evaluation(c, model);
+    return model;
+  }
   DownwashAttach d = attach_downwash(c, model, options.downwash_cache);
   if (warnings) warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
   check_rest_evaluation(c, model);

@@ -13,6 +13,9 @@ namespace rotorad {
 
 struct ModelBuildOptions {
   DownwashCache downwash_cache = DownwashCache::kReadWrite;  // io/downwash_tables.h
+  // A model whose downwash tables are reused, with no file read, when the tables' inputs are the
+  // same (downwash_inputs_hash): models rebuilt at perturbed parameters (io/case_parameter.h).
+  const Model* reuse_downwash_from = nullptr;
 };
 
 // Throws CaseError (file, no key) when the model evaluated at rest_state() is not finite: the last

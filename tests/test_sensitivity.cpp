@@ -273,3 +273,28 @@ TEST_CASE("rotorad sensitivity: ranked table, JSON, files and exit codes", "[sen
   // a trim that does not converge gives no sensitivities
   CHECK(test::run_cli("sensitivity uh60a --speed 400 --max-iterations 20 --param fuselage.mass").exit_code == 1);
 }
+
+TEST_CASE("model partials dE/dp: the flap damping moment is linear in the air density", "[sensitivity][model]") {
+  // at a state with a flap rate and no other motion, the flap equation's aerodynamic part is
+  // proportional to rho: dE/drho = E_aero / rho, and E at rho = 0 carries no aerodynamic part
+  Case c = isolated_rotor(3, kFlap);
+  c.helicopter.environment.air_density = 2.0;
+  c.helicopter.rotor.aero.drag = {0.0, 0.0, 0.0};
+  const Model model(c.helicopter);
+  const Layout& L = model.layout();
+  Eigen::VectorXd X = test::spinning_state(model);
+  X(L.rd() + L.blade_index(kFlap, 0)) = 0.3;
+  const auto p = parameter(c, "environment.air_density", 2.0, [](HelicopterParameters& h, double v) {
+    h.environment.air_density = v;
+  });
+  const auto m = analysis::model_sensitivity({p}, X, Representation{});
+  Eigen::VectorXd E(L.size_e()), Y(L.size_y()), E0(L.size_e()), Y0(L.size_y());
+  evaluate<double>(model, Representation{}, X, E, Y);
+  HelicopterParameters vacuum = c.helicopter;
+  vacuum.environment.air_density = 0.0;
+  evaluate<double>(Model(vacuum), Representation{}, X, E0, Y0);
+  const int i = L.blade_index(kFlap, 0);
+  REQUIRE(std::abs(E(i) - E0(i)) > 1e-3);
+  CHECK(m.dE_dp(i, 0) == Approx((E(i) - E0(i)) / 2.0).epsilon(1e-10));
+  CHECK_THROWS_AS(analysis::model_sensitivity({p}, X, Representation{}, 0.5), OptionError);
+}

@@ -1,0 +1,157 @@
+// Sensitivity benchmark (issue 17): every derivative of the UH-60A 100 kt body8 eigenvalues with
+// respect to 20 case parameters, by analysis::sensitivity (implicit function theorem, total
+// derivatives along the trim tangent) and by central differences of whole re-trims and
+// re-linearizations (the way engineers do it today, each re-trim warm-started from the nominal
+// trim), in one run. Accuracy of both against a reference: Richardson-extrapolated differences of
+// re-trims at steps h and h/2 with the trims converged to 1e-13. JSON to stdout;
+// benchmarks/make_sensitivity_results.py writes SENSITIVITY_RESULTS.md.
+#include "analysis/sensitivity.h"
+#include "io/case_parameter.h"
+#include "io/model_from_case.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+using namespace rotorad;
+
+namespace {
+
+using cd = std::complex<double>;
+
+const std::vector<std::string> kParameters{
+    "environment.air_density",        "rotor.omega",
+    "rotor.first_offset",             "rotor.blade.mass",
+    "rotor.blade.cg[0]",              "rotor.aero.twist_root",
+    "rotor.aero.lift_slope",          "rotor.aero.semichord",
+    "rotor.aero.drag[0]",             "rotor.aero.twist_slope",
+    "rotor.springs.lag_damper.damping", "rotor.springs.lag_damper.stiffness",
+    "fuselage.mass",                  "fuselage.inertia.iyy",
+    "fuselage.inertia.ixx",           "fuselage.cg.station",
+    "fuselage.cg.waterline",          "fuselage.shaft_tilt.pitch",
+    "tail.surfaces[0].area",          "tail.surfaces[2].area"};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Eigen::VectorXcd eigenvalues(const analysis::LinearModel& m) {
+  Eigen::VectorXcd v(static_cast<Eigen::Index>(m.modes.size()));
+  for (size_t i = 0; i < m.modes.size(); ++i) v(static_cast<Eigen::Index>(i)) = m.modes[i].eigenvalue;
+  return v;
+}
+
+cd nearest(const Eigen::VectorXcd& v, cd z) {
+  cd best = v(0);
+  for (Eigen::Index i = 1; i < v.size(); ++i)
+    if (std::abs(v(i) - z) < std::abs(best - z)) best = v(i);
+  return best;
+}
+
+// d lambda/dp of every nominal eigenvalue by central differences of re-trims and re-linearizations
+Eigen::VectorXcd differenced(const analysis::CaseParameter& p, double h, const analysis::LinearizeOptions& lo,
+                             const Eigen::VectorXcd& nominal, const Eigen::VectorXd& start) {
+  std::array<Eigen::VectorXcd, 2> l;
+  for (int side = 0; side < 2; ++side) {
+    const auto rc = p.rebuild(p.value + (side == 0 ? h : -h));
+    analysis::LinearizeOptions o = lo;
+    o.trim.initial_unknowns = start;
+    const analysis::LinearModel m = analysis::linearize(rc.c, *rc.model, o);
+    l[side] = eigenvalues(m);
+  }
+  Eigen::VectorXcd d(nominal.size());
+  for (Eigen::Index i = 0; i < nominal.size(); ++i)
+    d(i) = (nearest(l[0], nominal(i)) - nearest(l[1], nominal(i))) / (2.0 * h);
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 3;
+  size_t count = kParameters.size();
+  bool reference = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(a.c_str() + 10));
+    if (a.rfind("--parameters=", 0) == 0) count = std::clamp<size_t>(std::atoi(a.c_str() + 13), 1, kParameters.size());
+    if (a == "--no-reference") reference = false;
+  }
+  const std::string name = "uh60a";
+  const Case c = load_case(name);
+  const auto shared = std::make_shared<const Model>(build_model(c));
+  const Model& model = *shared;
+  std::vector<analysis::CaseParameter> params;
+  for (size_t k = 0; k < count; ++k) params.push_back(case_parameter(name, {}, kParameters[k], shared));
+  analysis::SensitivityOptions so;
+  so.linearize.trim.flight.speed_kt = 100.0;
+  so.linearize.reduce = analysis::Reduction::kBody8;
+  so.linearize.trim.tolerance = 1e-10;
+
+  nlohmann::json out;
+  out["case"] = name;
+  out["speed_kt"] = 100.0;
+  out["reduce"] = "body8";
+  out["parameters"] = std::vector<std::string>(kParameters.begin(), kParameters.begin() + static_cast<long>(count));
+  out["repeats"] = repeats;
+
+  // ours (median of the repeats)
+  analysis::SensitivityResult s;
+  std::vector<double> t_ours;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s = analysis::sensitivity(c, model, params, so);
+    t_ours.push_back(seconds_since(t0));
+  }
+  std::sort(t_ours.begin(), t_ours.end());
+  const auto& es = *s.eigenvalue_sensitivity;
+  const Eigen::VectorXcd& nominal = es.decomposition.eigenvalues;
+  const Eigen::VectorXd& V = s.trim.result.V;
+
+  // central differences of re-trims and re-linearizations, relative step 1e-4 (median of repeats)
+  std::vector<Eigen::VectorXcd> fd(count);
+  std::vector<double> t_fd;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    analysis::TrimSolution nominal_trim = analysis::trim(c, model, so.linearize.trim);  // the nominal trim, as FD needs it too
+    for (size_t k = 0; k < count; ++k)
+      fd[k] = differenced(params[k], 1e-4 * std::max(std::abs(params[k].value), 1e-300), so.linearize, nominal,
+                          nominal_trim.result.V);
+    t_fd.push_back(seconds_since(t0));
+  }
+  std::sort(t_fd.begin(), t_fd.end());
+  out["sensitivity_seconds"] = t_ours[t_ours.size() / 2];
+  out["differences_seconds"] = t_fd[t_fd.size() / 2];
+  out["time_ratio"] = t_ours[t_ours.size() / 2] / t_fd[t_fd.size() / 2];
+  out["model_rebuilds"] = s.model_rebuilds;
+
+  if (reference) {
+    analysis::LinearizeOptions tight = so.linearize;
+    tight.trim.tolerance = 1e-13;
+    nlohmann::json acc = nlohmann::json::array();
+    for (size_t k = 0; k < count; ++k) {
+      const double h = 1e-3 * std::abs(params[k].value);
+      const Eigen::VectorXcd d1 = differenced(params[k], h, tight, nominal, V);
+      const Eigen::VectorXcd d2 = differenced(params[k], h / 2.0, tight, nominal, V);
+      const Eigen::VectorXcd ref = (4.0 * d2 - d1) / 3.0;
+      double err_ours = 0.0, err_fd = 0.0, scale = 0.0;
+      for (Eigen::Index i = 0; i < nominal.size(); ++i) {
+        if (!es.decomposition.simple[static_cast<size_t>(i)]) continue;
+        scale = std::max(scale, std::abs(ref(i)));
+      }
+      for (Eigen::Index i = 0; i < nominal.size(); ++i) {
+        if (!es.decomposition.simple[static_cast<size_t>(i)]) continue;
+        err_ours = std::max(err_ours, std::abs(es.d_dp(i, static_cast<Eigen::Index>(k)) - ref(i)) / scale);
+        err_fd = std::max(err_fd, std::abs(fd[k](i) - ref(i)) / scale);
+      }
+      acc.push_back({{"parameter", params[k].name}, {"scale", scale}, {"error_sensitivity", err_ours}, {"error_differences", err_fd}});
+    }
+    out["accuracy"] = acc;
+  }
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
