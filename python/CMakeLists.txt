@@ -18,6 +18,7 @@ pybind11_add_module(rotorad_python MODULE NO_EXTRAS
   module.cpp
   options.cpp
   results.cpp
+  sensitivity.cpp
 )
 set_target_properties(rotorad_python PROPERTIES OUTPUT_NAME rotorad
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

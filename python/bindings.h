@@ -25,6 +25,9 @@ namespace py = pybind11;
 struct PyCase {
   std::shared_ptr<const Case> c;
   std::shared_ptr<const Model> model;
+  // how it was loaded, so that a parameter can rebuild it (rotorad.sensitivity)
+  std::string name_or_path;
+  std::vector<std::string> overrides;
 };
 
 struct PyTrim {
@@ -81,6 +84,10 @@ std::vector<std::string> override_texts(const py::object& overrides);
 // ---- results.cpp: the Python classes of the results ----
 
 void bind_results(py::module_& m);
+// ---- sensitivity.cpp: rotorad.sensitivity and its result class ----
+void bind_sensitivity(py::module_& m);
+// The case argument of an operation (TypeError otherwise).
+const PyCase& the_case(const py::object& o);
 // JSON (nlohmann) as Python objects (dict, list, float, ...), through json.loads of its text so
 // that every double is the one the CLI writes.
 py::object to_python(const std::string& json_text);

@@ -85,12 +85,6 @@ void translate(std::exception_ptr p) {
   }
 }
 
-const PyCase& the_case(const py::object& o) {
-  if (!py::isinstance<PyCase>(o))
-    throw py::type_error("expected a rotorad.Case (rotorad.load_case(name_or_path))");
-  return o.cast<const PyCase&>();
-}
-
 // Runs an operation without the GIL; a trim that did not converge is raised with its Trim.
 template <typename F>
 auto run(const PyCase& c, F&& f) {
@@ -113,7 +107,7 @@ PyCase load(const std::string& name_or_path, const py::object& overrides, const 
     c->blocks_source = blocks_file;
   }
   auto model = std::make_shared<const Model>(build_model(*c));
-  return PyCase{c, model};
+  return PyCase{c, model, name_or_path, texts};
 }
 
 PyTrim trim_case(const py::object& case_, const py::kwargs& kwargs) {
@@ -183,6 +177,12 @@ initial (a Trim or the unknowns), rotor_speed_dof (bool).)";
 
 }  // namespace
 
+const PyCase& the_case(const py::object& o) {
+  if (!py::isinstance<PyCase>(o))
+    throw py::type_error("expected a rotorad.Case (rotorad.load_case(name_or_path))");
+  return o.cast<const PyCase&>();
+}
+
 void raise_trim_not_converged(const analysis::TrimNotConverged& e, std::shared_ptr<const Model> model) {
   py::object t = e.trim ? py::cast(PyTrim{*e.trim, std::move(model)}) : py::none();
   raise(*trim_not_converged, (*trim_not_converged)(e.what(), t));
@@ -217,6 +217,7 @@ void define_module(py::module_& m) {
                      "started from the previous converged one. Returns a list of Trim. Options as trim's:\n") +
          kTrimOptions)
             .c_str());
+  bind_sensitivity(m);
   m.def("linearize", &linearize, py::arg("case"),
         (std::string("The exact linear model about the trim: frame (\"nonrotating\", \"rotating\"), azimuth (deg; "
                      "default averaged over the period), reduce (\"none\", \"quasi-static\", \"body8\"), derivatives "
