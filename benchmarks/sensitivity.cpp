@@ -74,12 +74,13 @@ Eigen::VectorXcd differenced(const analysis::CaseParameter& p, double h, const a
 int main(int argc, char** argv) {
   int repeats = 3;
   size_t count = kParameters.size();
-  bool reference = true;
+  bool reference = true, differences = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(a.c_str() + 10));
     if (a.rfind("--parameters=", 0) == 0) count = std::clamp<size_t>(std::atoi(a.c_str() + 13), 1, kParameters.size());
     if (a == "--no-reference") reference = false;
+    if (a == "--only-sensitivity") reference = differences = false;  // for a profile of the sensitivity part
   }
   const std::string name = "uh60a";
   const Case c = load_case(name);
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
   // central differences of re-trims and re-linearizations, relative step 1e-4 (median of repeats)
   std::vector<Eigen::VectorXcd> fd(count);
   std::vector<double> t_fd;
-  for (int r = 0; r < repeats; ++r) {
+  for (int r = 0; r < (differences ? repeats : 0); ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     analysis::TrimSolution nominal_trim = analysis::trim(c, model, so.linearize.trim);  // the nominal trim, as FD needs it too
     for (size_t k = 0; k < count; ++k)
@@ -125,8 +126,10 @@ int main(int argc, char** argv) {
   }
   std::sort(t_fd.begin(), t_fd.end());
   out["sensitivity_seconds"] = t_ours[t_ours.size() / 2];
-  out["differences_seconds"] = t_fd[t_fd.size() / 2];
-  out["time_ratio"] = t_ours[t_ours.size() / 2] / t_fd[t_fd.size() / 2];
+  if (differences) {
+    out["differences_seconds"] = t_fd[t_fd.size() / 2];
+    out["time_ratio"] = t_ours[t_ours.size() / 2] / t_fd[t_fd.size() / 2];
+  }
   out["model_rebuilds"] = s.model_rebuilds;
 
   if (reference) {

@@ -7,6 +7,7 @@
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
 #   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation (flap-lag and flap-lag-torsion,
 #                               each integrator) and its cost split
+#   benchmarks/SENSITIVITY_RESULTS.md parameter sensitivities against re-trim differences: time and accuracy
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
@@ -55,3 +56,12 @@ echo "wrote benchmarks/LINEAR_RESULTS.md"
 build/bench_simulation 2 1e-2,1e-3,1e-5 11 > "$TMP/sim.json"
 /usr/bin/python3 benchmarks/make_sim_results.py "$TMP/sim.json" benchmarks/SIM_RESULTS.md
 echo "wrote benchmarks/SIM_RESULTS.md"
+
+# all sensitivities of the UH-60A 100 kt body8 eigenvalues to 20 parameters against re-trim differences,
+# with the accuracy of both (about 20 s), and the profile of the sensitivity part alone
+build/bench_sensitivity --repeats=3 > "$TMP/sens.json"
+if command -v perf > /dev/null && perf record -o "$TMP/sens.perf" -g build/bench_sensitivity --repeats=1 --no-reference --only-sensitivity > /dev/null 2>&1; then
+  perf report -i "$TMP/sens.perf" --no-children --sort symbol 2>/dev/null | grep -E '^ +[0-9.]+%' | head -8 | cut -c1-140 > "$TMP/sens.profile" || true
+fi
+/usr/bin/python3 benchmarks/make_sensitivity_results.py "$TMP/sens.json" benchmarks/SENSITIVITY_RESULTS.md "$TMP/sens.profile"
+echo "wrote benchmarks/SENSITIVITY_RESULTS.md"

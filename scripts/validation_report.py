@@ -33,6 +33,7 @@ import figure_floquet_vs_averaged as ffl  # noqa: E402
 import figure_ad_vs_fd as ffd  # noqa: E402
 import figure_closed_loop as fcl  # noqa: E402
 import figure_flight_test as fft  # noqa: E402
+import figure_sensitivity as fse  # noqa: E402
 
 COMMAND = "/usr/bin/python3 scripts/validation_report.py"
 # Measured with this generator on the 2-core development VM (x86_64, Release build): the full
@@ -54,6 +55,7 @@ def items(args, fig_dir):
         ("AD against FD", lambda: (ffd.compute(b, jobs=j), ffd)),
         ("closed loop", lambda: (fcl.compute(b, jobs=j), fcl)),
         ("UH-60A against flight test", lambda: (fft.compute(b, jobs=j), fft)),
+        ("parameter sensitivities", lambda: (fse.compute(b, jobs=j), fse)),
     ]
     smoke = [
         ("figure 32", lambda: (f32.compute(args.flat_wake_profile, fig_dir, jobs=j), f32)),
@@ -161,6 +163,8 @@ def main():
             data, module = fn()
             module.plot(data, fig_dir)
             sections.append(module.markdown(data, "figures"))
+            if hasattr(module, "write_pages"):  # an item that also fills a block of another page
+                module.write_pages(data, args.out)
         except Exception as e:  # a failed item is reported on the page and fails the command
             failures.append(f"{name}: {e}")
             sections.append(f"## {name}\n\nThis item FAILED when the page was generated: `{type(e).__name__}`.\n")
