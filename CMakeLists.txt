@@ -92,6 +92,7 @@ add_library(rotorad_core STATIC
   core/quadrature.cpp
   core/layout.cpp
   core/input_units.cpp
+  core/number_text.cpp
   core/mixer.cpp
   core/model.cpp
   core/helicopter.cpp

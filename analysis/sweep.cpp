@@ -1,6 +1,7 @@
 #include "analysis/sweep.h"
 
 #include "core/case_error.h"
+#include "core/number_text.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,18 +13,6 @@
 namespace rotorad::analysis {
 
 namespace {
-
-std::optional<double> parse_double(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size()) return std::nullopt;
-    return v;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
 
 OptionError speed_error(const std::string& why, const std::string& text) {
   return OptionError("speed", why + " (expected START:STEP:END in knots, e.g. 0:10:150; got \"" + text + "\")");
@@ -62,7 +51,7 @@ SpeedRange parse_speed_range(const std::string& text) {
   if (parts.size() != 3) throw speed_error("three numbers separated by ':' are needed", text);
   double v[3];
   for (int i = 0; i < 3; ++i) {
-    const auto d = parse_double(parts[i]);
+    const auto d = parse_number_text(parts[i]);
     if (!d || !std::isfinite(*d)) throw speed_error("\"" + parts[i] + "\" is not a number", text);
     v[i] = *d;
   }

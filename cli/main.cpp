@@ -2,6 +2,7 @@
 // file, the key and the reason, and exit status 2; internal failures with status 1.
 #include "cli/commands.h"
 #include "analysis/trim.h"
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/case_file.h"
 
@@ -28,15 +29,8 @@ namespace {
 // The number an option's text holds, or the reason it holds none.
 std::string number_error(const std::string& text, bool positive) {
   const std::string want = positive ? "a finite number > 0" : "a finite number";
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v) || (positive && !(v > 0.0)))
-    return "must be " + want + ", got \"" + text + "\"";
+  const auto v = parse_number_text(text);
+  if (!v || !std::isfinite(*v) || (positive && !(*v > 0.0))) return "must be " + want + ", got \"" + text + "\"";
   return {};
 }
 

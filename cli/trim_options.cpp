@@ -1,5 +1,7 @@
 #include "cli/trim_options.h"
 
+#include "core/number_text.h"
+
 #include "core/case_error.h"
 
 #include <cmath>
@@ -21,14 +23,9 @@ std::pair<std::string, std::string> split_at(const std::string& text, char sep, 
 }  // namespace
 
 double parse_number(const std::string& s, const std::string& option) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw CaseError(kCommandLine, option, "expected a number, got \"" + s + "\"");
-  }
+  const auto v = parse_number_text(s);
+  if (!v || !std::isfinite(*v)) throw CaseError(kCommandLine, option, "expected a number, got \"" + s + "\"");
+  return *v;
 }
 
 analysis::NamedValue parse_named_value(const std::string& text, const std::string& option) {

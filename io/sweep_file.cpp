@@ -1,6 +1,7 @@
 #include "io/sweep_file.h"
 
 #include "core/case_error.h"
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/trim_json.h"
 #include "trim/ipopt_trim.h"
@@ -31,18 +32,6 @@ using nlohmann::json;
 using analysis::same_speed;
 
 std::string full_precision(double v) { return fmt::format("{:.17g}", v); }
-
-std::optional<double> parse_double(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size()) return std::nullopt;
-    return v;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
 
 const json* member(const json& j, const char* key) {
   if (!j.is_object()) return nullptr;
@@ -385,7 +374,7 @@ SweepFile::Resumed SweepFile::resume_csv(const std::string& text) {
     if (rec.fields.size() != header.size())
       throw CaseError(path, where, fmt::format("{} fields, the header has {}", rec.fields.size(), header.size()));
     Row row;
-    const auto speed = parse_double(rec.fields[0]);
+    const auto speed = parse_number_text(rec.fields[0]);
     if (!speed || !std::isfinite(*speed)) throw CaseError(path, where, "speed_kt \"" + rec.fields[0] + "\" is not a number");
     row.speed_kt = *speed;
     if (rec.fields[1] != "true" && rec.fields[1] != "false")
@@ -405,7 +394,7 @@ SweepFile::Resumed SweepFile::resume_csv(const std::string& text) {
       Eigen::VectorXd V(n_unknowns);
       bool ok = true;
       for (size_t u = 0; u < n_unknowns && ok; ++u) {
-        const auto v = parse_double(rec.fields[columns_.size() - n_unknowns + u]);
+        const auto v = parse_number_text(rec.fields[columns_.size() - n_unknowns + u]);
         ok = v && std::isfinite(*v);
         if (ok) V(u) = *v;
       }

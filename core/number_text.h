@@ -1,0 +1,16 @@
+// The one rule for reading a number from text that a user or a file gave (an option value, a
+// sweep range, a field of a sweep file): the text must be a number as strtod reads it (leading
+// white space allowed) with nothing after it. Callers decide what else is required (finite, positive) and word their
+// own message, naming the option or the file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace rotorad {
+
+// The value, or nullopt for empty text, text that is not a number, or a number followed by more
+// text ("1.5x", "1.5 "). "inf" and "nan" are numbers here: check std::isfinite where it matters.
+std::optional<double> parse_number_text(const std::string& text);
+
+}  // namespace rotorad
