@@ -46,26 +46,23 @@ int run(const TrimOptions& o) {
              o.flight.climb_ft_min, o.solver.solver, t.converged() ? "CONVERGED" : "NOT CONVERGED");
   fmt::print("  max |residual| {:.3e}, {} iterations, {} model evaluations, {:.3f} s\n", t.result.residual_norm,
              t.result.iterations, t.result.model_evaluations, t.wall_seconds);
-  for (const auto& ctl : j["controls"]) {
-    if (ctl.contains("deg"))
-      fmt::print("  {:<12} {:>12.6f} deg\n", ctl["name"].get<std::string>(), ctl["deg"].get<double>());
-    else
-      fmt::print("  {:<12} {:>12.6g}\n", ctl["name"].get<std::string>(), ctl["value"].get<double>());
+  // the text is the typed summary's (the JSON above is written from the same summary)
+  const trim::TrimSummary& sm = t.summary;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  for (const auto& ctl : sm.controls) {
+    if (ctl.angle) fmt::print("  {:<12} {:>12.6f} deg\n", ctl.name, ctl.value * kDeg);
+    else fmt::print("  {:<12} {:>12.6g}\n", ctl.name, ctl.value);
   }
-  if (j.contains("pilot_controls"))
-    for (const auto& p : j["pilot_controls"])
-      fmt::print("  {:<12} {:>8.2f} % of travel ({:.3f} in){}\n", p["name"].get<std::string>(),
-                 p["percent"].get<double>(), p["inches"].get<double>(),
-                 p["within_travel"].get<bool>() ? "" : "  OUTSIDE THE TRAVEL");
-  fmt::print("  attitude: roll {:.3f} deg, pitch {:.3f} deg\n", j["attitude"]["roll_deg"].get<double>(),
-             j["attitude"]["pitch_deg"].get<double>());
-  fmt::print("  C_T {:.6f}, main-rotor power {:.6g}, tail-rotor power {:.6g}\n",
-             j["power"]["thrust_coefficient"].get<double>(), j["power"]["main_rotor"].get<double>(),
-             j["power"]["tail_rotor"].get<double>());
+  for (const auto& p : sm.pilot_controls)
+    fmt::print("  {:<12} {:>8.2f} % of travel ({:.3f} in){}\n", p.name, p.percent, p.inches,
+               p.within_travel ? "" : "  OUTSIDE THE TRAVEL");
+  fmt::print("  attitude: roll {:.3f} deg, pitch {:.3f} deg\n", sm.attitude.roll_deg, sm.attitude.pitch_deg);
+  fmt::print("  C_T {:.6f}, main-rotor power {:.6g}, tail-rotor power {:.6g}\n", sm.power.thrust_coefficient,
+             sm.power.main_rotor, sm.power.tail_rotor);
   if (t.budget) fmt::print("{}", budget_table(*t.budget));
   if (!t.converged()) {
-    fmt::print("  {} ({})\n", j["message"].get<std::string>(), analysis::to_string(t.status));
-    fmt::print("  unsatisfied equations: {}\n", fmt::join(j["unsatisfied_equations"].get<std::vector<std::string>>(), " "));
+    fmt::print("  {} ({})\n", sm.message, analysis::to_string(t.status));
+    fmt::print("  unsatisfied equations: {}\n", fmt::join(sm.unsatisfied_equations, " "));
   }
   return t.converged() ? 0 : 1;
 }
