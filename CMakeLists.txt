@@ -97,6 +97,15 @@ add_library(rotorad_core STATIC
   core/model.cpp
   core/helicopter.cpp
 )
+# The model's evaluation (one very large function per scalar type) outgrows GCC's default inline
+# growth limits, and GCC then leaves Eigen's fixed-size assignment loops out of line: every
+# AutoDiffScalar operation became a call, and an 8-wide AD pass cost 2.5x what it does inlined
+# (perf: call_dense_assignment_loop<Matrix<double,8,1>> at 36 % self time; benchmarks/RESULTS.md).
+# Raised for this one file; clang (the fuzz build) inlines it by default.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(core/helicopter.cpp PROPERTIES COMPILE_OPTIONS
+    "--param=inline-unit-growth=1000;--param=large-function-growth=1000;--param=max-inline-insns-single=2000")
+endif()
 # Installed headers live under include/rotorad/ (consumers write <rotorad/analysis/trim.h>); they
 # include each other as "core/x.h", so include/rotorad is on the interface path too.
 target_include_directories(rotorad_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>

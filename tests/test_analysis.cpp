@@ -106,17 +106,27 @@ TEST_CASE("options that do not fit name the option", "[analysis][errors]") {
 TEST_CASE("Ipopt runs to the iteration limit asked, not to a cap of 200", "[analysis][trim][ipopt][defect]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
-  // 500 kt: no trim exists; Ipopt needs 332 iterations to call it infeasible (measured), so a
-  // limit of 250 must be reached (before the fix Ipopt stopped at 200 whatever was asked)
-  analysis::TrimOptions o = level(500.0);
-  o.solver = analysis::TrimSolver::kIpopt;
-  o.stick_travel_bounds = false;
-  o.max_iterations = 250;
-  const analysis::TrimSolution t = analysis::trim(c, model, o);
-  CHECK_FALSE(t.converged());
-  INFO(t.summary.message);
-  CHECK(t.status == analysis::TrimStatus::kIterationLimit);
-  CHECK(t.result.iterations == 250);
+  // No trim exists at these speeds. How many iterations Ipopt needs to call a point infeasible
+  // depends on rounding (measured 332 at 500 kt with one build, 88 with another, 847 at 600 kt), so
+  // several points are tried: every one stops at or before 250, one that stops at the limit stops
+  // exactly there, and at least one reaches it (before the fix Ipopt stopped at 200 whatever was
+  // asked).
+  int at_limit = 0;
+  for (const double kt : {500.0, 600.0, 900.0, 350.0}) {
+    analysis::TrimOptions o = level(kt);
+    o.solver = analysis::TrimSolver::kIpopt;
+    o.stick_travel_bounds = false;
+    o.max_iterations = 250;
+    const analysis::TrimSolution t = analysis::trim(c, model, o);
+    INFO(kt << " kt: " << t.summary.message);
+    CHECK_FALSE(t.converged());
+    CHECK(t.result.iterations <= 250);
+    if (t.status == analysis::TrimStatus::kIterationLimit) {
+      CHECK(t.result.iterations == 250);
+      ++at_limit;
+    }
+  }
+  CHECK(at_limit >= 1);
 }
 
 TEST_CASE("operations that start from a trim refuse one that did not converge", "[analysis][errors]") {
