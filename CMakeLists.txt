@@ -179,6 +179,7 @@ add_library(rotorad_io STATIC
   io/downwash_tables.cpp
   io/matrix_export.cpp
   io/model_from_case.cpp
+  io/plugin_loader.cpp
   io/trim_json.cpp
   io/linear_json.cpp
   io/periodic_json.cpp
@@ -187,7 +188,26 @@ add_library(rotorad_io STATIC
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-target_link_libraries(rotorad_io PRIVATE PkgConfig::MATIO)
+target_link_libraries(rotorad_io PRIVATE ${CMAKE_DL_LIBS})
+
+# Plugins: small shared objects opened by dlopen on first use (io/plugin_loader.h), so that only a
+# process that needs a heavy dependency loads it: librotorad_matio.so (libmatio and HDF5) for .mat
+# files, librotorad_mpi.so (OpenMPI) for `rotorad sweep` under mpirun. In the build tree they sit
+# beside `rotorad`; installed, in <libdir>/rotorad/. The loader looks beside the object that holds
+# it, then in the install and build directories compiled in here.
+set(ROTORAD_PLUGIN_INSTALL_LIBDIR ${CMAKE_INSTALL_LIBDIR}/rotorad)
+file(RELATIVE_PATH ROTORAD_PLUGIN_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/rotorad)
+set_source_files_properties(io/plugin_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROTORAD_PLUGIN_RELDIR=\"${ROTORAD_PLUGIN_RELDIR}\";ROTORAD_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/rotorad\";ROTORAD_PLUGIN_BUILD_DIR=\"${CMAKE_BINARY_DIR}\"")
+function(rotorad_plugin target)
+  add_library(${target} MODULE ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR})
+  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+rotorad_plugin(rotorad_matio io/matio_plugin.cpp)
+target_link_libraries(rotorad_matio PRIVATE PkgConfig::MATIO)
+add_dependencies(rotorad_io rotorad_matio)
 
 add_executable(rotorad
   cli/main.cpp
@@ -203,12 +223,16 @@ add_executable(rotorad
   cli/command_periodic.cpp
   cli/trim_options.cpp
 )
-target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt)
-# `rotorad sweep` under mpirun (OpenMPI from Debian); without MPI it runs forked --jobs only.
-find_package(MPI COMPONENTS CXX QUIET)
+target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS})
+add_dependencies(rotorad rotorad_matio)
+# `rotorad sweep` under mpirun (OpenMPI from Debian) through the plugin librotorad_mpi.so, which
+# only such a sweep opens; without MPI it runs forked --jobs only.
+find_package(MPI COMPONENTS CXX QUIET)  # the C API only (the project enables no C compiler)
 if(MPI_CXX_FOUND)
-  target_compile_definitions(rotorad PRIVATE ROTORAD_HAVE_MPI)
-  target_link_libraries(rotorad PRIVATE MPI::MPI_CXX)
+  rotorad_plugin(rotorad_mpi cli/mpi_plugin.cpp)
+  target_link_libraries(rotorad_mpi PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(cli/sweep_runner.cpp PROPERTIES COMPILE_DEFINITIONS ROTORAD_HAVE_MPI)
+  add_dependencies(rotorad rotorad_mpi)
 endif()
 
 # The libraries as one target (rotorad::rotorad: io and analysis, and through them every layer).
@@ -292,3 +316,10 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/rotoradConfig.cmake ${CMAKE_BINARY_D
               cmake/rotorad_dependencies.cmake
         DESTINATION ${ROTORAD_CMAKE_DIR} COMPONENT rotorad_Development)
 install(TARGETS rotorad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT rotorad_Runtime)
+# The plugins in <libdir>/rotorad/: both with the command; the .mat one with the libraries too
+# (their users read and write .mat files through it; the package's targets carry a RUNPATH to it).
+install(TARGETS rotorad_matio LIBRARY DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Runtime)
+install(FILES $<TARGET_FILE:rotorad_matio> DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Development)
+if(TARGET rotorad_mpi)
+  install(TARGETS rotorad_mpi LIBRARY DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Runtime)
+endif()

@@ -21,9 +21,10 @@
 #endif
 
 #ifdef ROTORAD_HAVE_MPI
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include "cli/mpi_plugin.h"
+#include "io/plugin_loader.h"
+
+#include <dlfcn.h>
 #endif
 
 namespace rotorad::cli {
@@ -269,32 +270,32 @@ MpiLaunch mpi_launch_from_environment() {
 #ifdef ROTORAD_HAVE_MPI
 namespace {
 
-// The session goes through the profiling names PMPI_*: Debian's sequential MUMPS (linked in by
-// Ipopt) exports dummy MPI_Init, MPI_Comm_rank, MPI_Finalize and MPI_Wtime, which can shadow
-// OpenMPI's depending on the link order; the PMPI_ names are OpenMPI's alone. (MUMPS itself only
-// calls its Fortran dummies mpi_*_, which libmpi does not define, so it is not disturbed.)
+// MPI lives in the plugin librotorad_mpi.so (cli/mpi_plugin.h), opened here, so that only a sweep
+// under an MPI launcher loads libmpi. RTLD_GLOBAL: OpenMPI opens its own components (dlopen),
+// which expect libmpi's and libopen-pal's symbols in the global scope.
+const rotorad_mpi_api& mpi_api() {
+  static const rotorad_mpi_api* api = [] {
+    const Plugin p = open_plugin("librotorad_mpi.so", "MPI for rotorad sweep under mpirun", RTLD_NOW | RTLD_GLOBAL);
+    return reinterpret_cast<rotorad_mpi_plugin_t>(plugin_symbol(p, "rotorad_mpi_plugin"))();
+  }();
+  return *api;
+}
+
 class MpiSession final : public MpiWorld {
  public:
-  MpiSession() {
-    int initialized = 0;
-    PMPI_Initialized(&initialized);
-    if (!initialized) PMPI_Init(nullptr, nullptr);
-    PMPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    PMPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MpiSession() : mpi_(mpi_api()) {
+    if (const int rc = mpi_.init(&rank_, &size_); rc != 0)
+      throw std::runtime_error("MPI_Init failed (MPI error " + std::to_string(rc) + ")");
   }
-  ~MpiSession() override {
-    int finalized = 0;
-    PMPI_Finalized(&finalized);
-    if (!finalized) PMPI_Finalize();
-  }
+  ~MpiSession() override { mpi_.finalize(); }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
 
   std::string broadcast(std::string text) const override {
     long long n = static_cast<long long>(text.size());
-    MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    mpi_.bcast_long_long(&n);
     text.resize(static_cast<size_t>(n));
-    if (n > 0) MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+    if (n > 0) mpi_.bcast_bytes(text.data(), static_cast<int>(n));
     return text;
   }
 
@@ -306,11 +307,11 @@ class MpiSession final : public MpiWorld {
     if (rank_ != 0) {
       compute(mine, [&](int index, const std::string& row) {
         const std::string line = std::to_string(index) + " " + row;
-        MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kTagRow, MPI_COMM_WORLD);
+        mpi_.send(line.data(), static_cast<int>(line.size()), 0, kTagRow);
       });
-      MPI_Send(nullptr, 0, MPI_CHAR, 0, kTagDone, MPI_COMM_WORLD);
+      mpi_.send(nullptr, 0, 0, kTagDone);
       int status = 0;
-      MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      mpi_.bcast_int(&status);
       return status;
     }
     std::exception_ptr error;
@@ -330,20 +331,12 @@ class MpiSession final : public MpiWorld {
     int done_ranks = 0;
     auto drain = [&](bool block) {
       while (done_ranks < size_ - 1) {
-        MPI_Status st;
-        int flag = 0;
-        if (block) {
-          MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
-          flag = 1;
-        } else {
-          MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-        }
+        int flag = 0, source = 0, tag = 0, count = 0;
+        mpi_.probe(block ? 1 : 0, &flag, &source, &tag, &count);
         if (!flag) return;
-        int count = 0;
-        MPI_Get_count(&st, MPI_CHAR, &count);
         std::string buf(static_cast<size_t>(count), '\0');
-        MPI_Recv(buf.data(), count, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (st.MPI_TAG == kTagDone) {
+        mpi_.recv(buf.data(), count, source, tag);
+        if (tag == kTagDone) {
           ++done_ranks;
           continue;
         }
@@ -370,12 +363,13 @@ class MpiSession final : public MpiWorld {
       }
     }
     if (error) status = 2;
-    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    mpi_.bcast_int(&status);
     if (error) std::rethrow_exception(error);
     return status;
   }
 
  private:
+  const rotorad_mpi_api& mpi_;
   int rank_ = 0, size_ = 1;
 };
 

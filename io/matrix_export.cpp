@@ -1,8 +1,10 @@
 #include "io/matrix_export.h"
 
 #include "io/atomic_file.h"
+#include "io/matio_plugin.h"
+#include "io/plugin_loader.h"
 
-#include <matio.h>
+#include <dlfcn.h>
 
 #include <fmt/format.h>
 
@@ -97,83 +99,34 @@ std::optional<size_t> utf8_length(const std::string& text) {
   return count;
 }
 
-void append_utf8(std::string& out, uint32_t cp) {
-  if (cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) cp = 0xFFFD;
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
-
 // ---------------------------------------------------------------------------------------------
-// libmatio plumbing.
+// The plugin that holds libmatio (io/matio_plugin.h), opened on the first .mat read or write so that
+// no other use of rotorad loads libmatio and HDF5.
 
-// libmatio reports through a process-wide log function; messages of the calls made here are
-// collected per thread for the exception text (and otherwise go to stderr as by default).
-struct MatioLog {
-  std::string text;
-  bool error = false;  // an error or critical message (libmatio's levels 1 and 2)
+struct MatioPlugin {
+  rotorad_matio_write_t write = nullptr;
+  rotorad_matio_read_t read = nullptr;
+  rotorad_matio_version_t version = nullptr;
 };
-thread_local MatioLog* t_matio_log = nullptr;
 
-void matio_log(int level, char* message) {
-  if (t_matio_log) {
-    if (!t_matio_log->text.empty()) t_matio_log->text += "; ";
-    t_matio_log->text += message ? message : "";
-    if (level <= 2) t_matio_log->error = true;
-  } else {
-    std::fprintf(stderr, "libmatio: %s\n", message ? message : "");
+// Opened once per process; a failure is not remembered, so a later call tries again.
+const MatioPlugin& matio_plugin() {
+  static std::mutex m;
+  static std::optional<MatioPlugin> plugin;
+  std::lock_guard<std::mutex> lock(m);
+  if (!plugin) {
+    const Plugin p = open_plugin("librotorad_matio.so", "the .mat file reader and writer, with libmatio",
+                                 RTLD_NOW | RTLD_LOCAL);
+    MatioPlugin f;
+    f.write = reinterpret_cast<rotorad_matio_write_t>(plugin_symbol(p, "rotorad_matio_write"));
+    f.read = reinterpret_cast<rotorad_matio_read_t>(plugin_symbol(p, "rotorad_matio_read"));
+    f.version = reinterpret_cast<rotorad_matio_version_t>(plugin_symbol(p, "rotorad_matio_version"));
+    plugin = f;
   }
+  return *plugin;
 }
 
-// Collects libmatio's messages while alive.
-class MatioMessages {
- public:
-  MatioMessages() {
-    static std::once_flag once;
-    std::call_once(once, [] { Mat_LogInitFunc("rotorad", matio_log); });
-    previous_ = t_matio_log;
-    t_matio_log = &log_;
-  }
-  ~MatioMessages() { t_matio_log = previous_; }
-  MatioMessages(const MatioMessages&) = delete;
-  MatioMessages& operator=(const MatioMessages&) = delete;
-  // " (libmatio: ...)" or "".
-  std::string suffix() const { return log_.text.empty() ? "" : " (libmatio: " + log_.text + ")"; }
-  bool any_error() const { return log_.error; }
-
- private:
-  MatioLog log_;
-  MatioLog* previous_ = nullptr;
-};
-
-struct VarDeleter {
-  void operator()(matvar_t* v) const { Mat_VarFree(v); }
-};
-using VarPtr = std::unique_ptr<matvar_t, VarDeleter>;
-
-struct MatDeleter {
-  void operator()(mat_t* m) const { Mat_Close(m); }
-};
-using MatPtr = std::unique_ptr<mat_t, MatDeleter>;
-
-// A char row vector (name may be null for a cell element); text already checked as UTF-8.
-VarPtr char_row(const char* name, const std::string& text) {
-  size_t dims[2] = {1, *utf8_length(text)};
-  return VarPtr(Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
-                              text.empty() ? nullptr : const_cast<char*>(text.data()), 0));
-}
+constexpr size_t kErrorSize = 2048;
 
 // The descriptive text of a level-5 header has 116 bytes; libmatio keeps at most 115 of them
 // and a terminating NUL.
@@ -182,11 +135,11 @@ constexpr const char* kLayoutTag = "rotorad layout";
 
 // Descriptive header text: "MATLAB 5.0 MAT-file" first, as MATLAB writes it, then the counts
 // of each kind of variable, padded with blanks.
-std::string header_text(const ExportSet& set) {
+std::string header_text(const ExportSet& set, const char* matio_version) {
   const std::string layout = fmt::format("{} m={} l={} s={} x={}", kLayoutTag, set.matrices.size(),
                                          set.name_lists.size(), set.strings.size(), set.scalars.size());
   std::string text = fmt::format("MATLAB 5.0 MAT-file, Created by: rotorad with libmatio {}, {}",
-                                 MATIO_VERSION_STR, layout);
+                                 matio_version, layout);
   if (text.size() > kHeaderLength) text = "MATLAB 5.0 MAT-file, " + layout;
   if (text.size() > kHeaderLength) throw std::invalid_argument("write_mat: too many variables");
   text.resize(kHeaderLength, ' ');
@@ -235,86 +188,6 @@ class TemporaryFile {
   throw std::runtime_error("read_mat: " + path + ": " + reason);
 }
 
-const char* class_name(matio_classes c) {
-  switch (c) {
-    case MAT_C_EMPTY: return "empty";
-    case MAT_C_CELL: return "cell";
-    case MAT_C_STRUCT: return "struct";
-    case MAT_C_OBJECT: return "object";
-    case MAT_C_CHAR: return "char";
-    case MAT_C_SPARSE: return "sparse";
-    case MAT_C_DOUBLE: return "double";
-    case MAT_C_SINGLE: return "single";
-    case MAT_C_INT8: return "int8";
-    case MAT_C_UINT8: return "uint8";
-    case MAT_C_INT16: return "int16";
-    case MAT_C_UINT16: return "uint16";
-    case MAT_C_INT32: return "int32";
-    case MAT_C_UINT32: return "uint32";
-    case MAT_C_INT64: return "int64";
-    case MAT_C_UINT64: return "uint64";
-    case MAT_C_FUNCTION: return "function";
-    case MAT_C_OPAQUE: return "opaque";
-  }
-  return "unknown";
-}
-
-size_t element_count(const matvar_t* v) {
-  size_t n = 1;
-  for (int k = 0; k < v->rank; ++k) n *= v->dims[k];
-  return n;
-}
-
-// Text of a char row vector (1xN, or 0x0 as MATLAB writes ''), as UTF-8.
-std::optional<std::string> read_char_row(const matvar_t* v) {
-  if (v->class_type != MAT_C_CHAR || v->rank != 2) return std::nullopt;
-  const size_t n = element_count(v);
-  if (n > 0 && v->dims[0] != 1) return std::nullopt;
-  if (n == 0 || v->nbytes == 0 || !v->data) return std::string();
-  const auto* bytes = static_cast<const unsigned char*>(v->data);
-  std::string out;
-  switch (v->data_type) {
-    case MAT_T_UTF8:
-      out.assign(reinterpret_cast<const char*>(bytes), v->nbytes);
-      return out;
-    case MAT_T_UINT8:
-    case MAT_T_INT8:  // character codes 0-255
-      for (size_t i = 0; i < v->nbytes; ++i) append_utf8(out, bytes[i]);
-      return out;
-    case MAT_T_UINT16:
-    case MAT_T_INT16:
-    case MAT_T_UTF16: {  // UTF-16 code units, as MATLAB keeps char
-      const size_t units = v->nbytes / 2;
-      for (size_t i = 0; i < units; ++i) {
-        uint16_t u = 0;
-        std::memcpy(&u, bytes + 2 * i, 2);
-        uint32_t cp = u;
-        if (u >= 0xD800 && u <= 0xDBFF && i + 1 < units) {
-          uint16_t lo = 0;
-          std::memcpy(&lo, bytes + 2 * (i + 1), 2);
-          if (lo >= 0xDC00 && lo <= 0xDFFF) {
-            cp = 0x10000 + ((uint32_t(u) - 0xD800) << 10) + (lo - 0xDC00);
-            ++i;
-          }
-        }
-        append_utf8(out, cp);
-      }
-      return out;
-    }
-    case MAT_T_UINT32:
-    case MAT_T_INT32:
-    case MAT_T_UTF32:
-      for (size_t i = 0; i + 4 <= v->nbytes; i += 4) {
-        uint32_t cp = 0;
-        std::memcpy(&cp, bytes + i, 4);
-        append_utf8(out, cp);
-      }
-      return out;
-    default:
-      return std::nullopt;
-  }
-}
-
 // ---------------------------------------------------------------------------------------------
 // CSV.
 
@@ -350,11 +223,17 @@ void write_mat(const std::string& path, const ExportSet& set) {
   for (const auto& [name, text] : set.strings)
     if (!utf8_length(text))
       throw std::invalid_argument(fmt::format("write_mat: string '{}' is not valid UTF-8", name));
-  const std::string header = header_text(set);
 
   auto fail = [&](const std::string& reason) -> std::runtime_error {
     return std::runtime_error("write_mat: cannot write " + path + ": " + reason);
   };
+  const MatioPlugin* plugin = nullptr;
+  try {
+    plugin = &matio_plugin();
+  } catch (const std::exception& e) {
+    throw fail(e.what());
+  }
+  const std::string header = header_text(set, plugin->version());
 
   const fs::path target(path);
   if (target.has_parent_path()) {  // a missing directory is the user's to create, not ours
@@ -364,48 +243,56 @@ void write_mat(const std::string& path, const ExportSet& set) {
   }
   TemporaryFile tmp(target.string() + ".tmp" + std::to_string(getpid()));
 
-  MatioMessages messages;
-  {
-    errno = 0;
-    MatPtr mat(Mat_CreateVer(tmp.path().c_str(), header.c_str(), MAT_FT_MAT5));
-    if (!mat) {
-      const int err = errno;
-      throw fail(fmt::format("cannot create {}{}{}", tmp.path().string(),
-                             err ? ": " + std::string(std::strerror(err)) : "", messages.suffix()));
+  // The variables in the plugin's plain form, in the order matrices, name lists, strings, scalars;
+  // they point into `set` and into the texts' tables below.
+  struct Texts {
+    std::vector<const char*> texts;
+    std::vector<size_t> bytes, chars;
+    void add(const std::string& t) {
+      texts.push_back(t.c_str());
+      bytes.push_back(t.size());
+      chars.push_back(*utf8_length(t));
     }
-    auto write = [&](VarPtr var, const std::string& name) {
-      if (!var) throw fail(fmt::format("cannot create variable '{}'{}", name, messages.suffix()));
-      if (Mat_VarWrite(mat.get(), var.get(), MAT_COMPRESSION_NONE) != 0)
-        throw fail(fmt::format("cannot write variable '{}'{}", name, messages.suffix()));
-    };
-
-    for (const auto& [name, m] : set.matrices) {
-      size_t dims[2] = {static_cast<size_t>(m.rows()), static_cast<size_t>(m.cols())};
-      // Eigen's MatrixXd is column-major like MATLAB; the data is written, not kept or changed.
-      write(VarPtr(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
-                                 m.size() ? const_cast<double*>(m.data()) : nullptr, MAT_F_DONT_COPY_DATA)),
-            name);
-    }
-    for (const auto& [name, list] : set.name_lists) {
-      size_t dims[2] = {1, list.size()};
-      VarPtr cell(Mat_VarCreate(name.c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
-      if (!cell) throw fail(fmt::format("cannot create variable '{}'{}", name, messages.suffix()));
-      for (size_t i = 0; i < list.size(); ++i) {
-        VarPtr element = char_row(nullptr, list[i]);
-        if (!element) throw fail(fmt::format("cannot create entry {} of '{}'{}", i + 1, name, messages.suffix()));
-        // The cell owns the element from here; the return value is the previous element (none).
-        Mat_VarSetCell(cell.get(), static_cast<int>(i), element.release());
-      }
-      write(std::move(cell), name);
-    }
-    for (const auto& [name, text] : set.strings) write(char_row(name.c_str(), text), name);
-    for (const auto& [name, value] : set.scalars) {
-      size_t dims[2] = {1, 1};
-      double x = value;
-      write(VarPtr(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &x, 0)), name);
-    }
-    if (Mat_Close(mat.release()) != 0) throw fail("error on closing " + tmp.path().string() + messages.suffix());
+  };
+  std::vector<Texts> texts;  // one per name list or string
+  texts.reserve(set.name_lists.size() + set.strings.size());
+  std::vector<rotorad_mat_var> vars;
+  auto matrix = [&](const std::string& name, Eigen::Index rows, Eigen::Index cols, const double* data) {
+    rotorad_mat_var v{};
+    v.name = name.c_str();
+    v.kind = ROTORAD_MAT_DOUBLE;
+    v.rows = static_cast<size_t>(rows);
+    v.cols = static_cast<size_t>(cols);
+    v.data = data;  // Eigen's MatrixXd is column-major like MATLAB
+    vars.push_back(v);
+  };
+  auto text_var = [&](const std::string& name, int kind, Texts t) {
+    texts.push_back(std::move(t));
+    rotorad_mat_var v{};
+    v.name = name.c_str();
+    v.kind = kind;
+    v.count = texts.back().texts.size();
+    v.texts = texts.back().texts.data();
+    v.text_bytes = texts.back().bytes.data();
+    v.text_chars = texts.back().chars.data();
+    vars.push_back(v);
+  };
+  for (const auto& [name, m] : set.matrices) matrix(name, m.rows(), m.cols(), m.data());
+  for (const auto& [name, list] : set.name_lists) {
+    Texts t;
+    for (const auto& entry : list) t.add(entry);
+    text_var(name, ROTORAD_MAT_CELL, std::move(t));
   }
+  for (const auto& [name, text] : set.strings) {
+    Texts t;
+    t.add(text);
+    text_var(name, ROTORAD_MAT_CHAR, std::move(t));
+  }
+  for (const auto& [name, value] : set.scalars) matrix(name, 1, 1, &value);
+
+  char error[kErrorSize] = {};
+  if (plugin->write(tmp.path().c_str(), header.c_str(), vars.data(), vars.size(), error, sizeof error) != 0)
+    throw fail(error);
 
   std::error_code ec;
   fs::rename(tmp.path(), target, ec);
@@ -413,62 +300,68 @@ void write_mat(const std::string& path, const ExportSet& set) {
   tmp.release();
 }
 
-ExportSet read_mat(const std::string& path) {
-  MatioMessages messages;
-  if (!std::filesystem::exists(path)) read_error(path, "no such file");
-  MatPtr mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
-  if (!mat) read_error(path, "cannot open as a MAT file" + messages.suffix());
-  const std::optional<Layout> layout = parse_layout(Mat_GetHeader(mat.get()));
+namespace {
 
+// What read_mat collects from the plugin's callbacks.
+struct ReadState {
+  std::optional<Layout> layout;
   ExportSet set;
   size_t doubles = 0;
-  while (true) {
-    VarPtr v(Mat_VarReadNext(mat.get()));
-    if (!v) break;
+  std::string error;  // a variable that does not fit, from the callback
+};
+
+extern "C" void on_mat_header(void* ctx, const char* header) {
+  static_cast<ReadState*>(ctx)->layout = parse_layout(header);
+}
+
+extern "C" int on_mat_var(void* ctx, const rotorad_mat_var* v) {
+  auto& st = *static_cast<ReadState*>(ctx);
+  try {
     const std::string name = v->name ? v->name : "";
-    auto unsupported = [&](const std::string& what) {
-      read_error(path, fmt::format("variable '{}' ({} array of rank {}) is {}", name,
-                                   class_name(v->class_type), v->rank, what));
-    };
-    if (v->class_type == MAT_C_DOUBLE) {
-      if (v->isComplex) unsupported("complex");
-      if (v->rank != 2) unsupported("not two-dimensional");
-      const auto rows = static_cast<Eigen::Index>(v->dims[0]);
-      const auto cols = static_cast<Eigen::Index>(v->dims[1]);
-      Eigen::MatrixXd m(rows, cols);
-      if (m.size() > 0) {
-        if (!v->data || v->nbytes < sizeof(double) * static_cast<size_t>(m.size()))
-          unsupported("without its data");
-        std::memcpy(m.data(), v->data, sizeof(double) * static_cast<size_t>(m.size()));
-      }
-      ++doubles;
-      const bool is_matrix = layout ? doubles <= layout->matrices : !(rows == 1 && cols == 1);
+    if (v->kind == ROTORAD_MAT_DOUBLE) {
+      Eigen::MatrixXd m(static_cast<Eigen::Index>(v->rows), static_cast<Eigen::Index>(v->cols));
+      if (m.size() > 0) std::memcpy(m.data(), v->data, sizeof(double) * static_cast<size_t>(m.size()));
+      ++st.doubles;
+      const bool is_matrix = st.layout ? st.doubles <= st.layout->matrices : !(m.rows() == 1 && m.cols() == 1);
       if (is_matrix) {
-        set.matrices.emplace_back(name, std::move(m));
+        st.set.matrices.emplace_back(name, std::move(m));
       } else {
-        if (m.size() != 1) unsupported("listed as a scalar but not 1x1");
-        set.scalars.emplace_back(name, m(0, 0));
+        if (m.size() != 1) {
+          st.error = fmt::format("variable '{}' (double array of rank 2) is listed as a scalar but not 1x1", name);
+          return 1;
+        }
+        st.set.scalars.emplace_back(name, m(0, 0));
       }
-    } else if (v->class_type == MAT_C_CHAR) {
-      auto text = read_char_row(v.get());
-      if (!text) unsupported("not a char row vector");
-      set.strings.emplace_back(name, std::move(*text));
-    } else if (v->class_type == MAT_C_CELL) {
-      const size_t n = element_count(v.get());
-      if (v->rank != 2 || (n > 0 && v->dims[0] != 1 && v->dims[1] != 1)) unsupported("not a cell vector");
-      std::vector<std::string> list;
-      for (size_t i = 0; i < n; ++i) {
-        const matvar_t* e = Mat_VarGetCell(v.get(), static_cast<int>(i));
-        auto text = e ? read_char_row(e) : std::nullopt;
-        if (!text) unsupported(fmt::format("a cell whose entry {} is not a char row vector", i + 1));
-        list.push_back(std::move(*text));
-      }
-      set.name_lists.emplace_back(name, std::move(list));
+    } else if (v->kind == ROTORAD_MAT_CHAR) {
+      st.set.strings.emplace_back(name, std::string(v->texts[0], v->text_bytes[0]));
     } else {
-      unsupported("not supported (only double, char and cell arrays of char)");
+      std::vector<std::string> list;
+      for (size_t i = 0; i < v->count; ++i) list.emplace_back(v->texts[i], v->text_bytes[i]);
+      st.set.name_lists.emplace_back(name, std::move(list));
     }
+    return 0;
+  } catch (const std::exception& e) {
+    st.error = e.what();
+    return 1;
   }
-  if (messages.any_error()) read_error(path, "cannot read" + messages.suffix());
+}
+
+}  // namespace
+
+ExportSet read_mat(const std::string& path) {
+  if (!std::filesystem::exists(path)) read_error(path, "no such file");
+  const MatioPlugin* plugin = nullptr;
+  try {
+    plugin = &matio_plugin();
+  } catch (const std::exception& e) {
+    read_error(path, e.what());
+  }
+  ReadState st;
+  char error[kErrorSize] = {};
+  if (plugin->read(path.c_str(), &st, on_mat_header, on_mat_var, error, sizeof error) != 0) read_error(path, error);
+  if (!st.error.empty()) read_error(path, st.error);
+  const ExportSet& set = st.set;
+  const std::optional<Layout>& layout = st.layout;
   if (layout && (set.matrices.size() != layout->matrices || set.name_lists.size() != layout->name_lists ||
                  set.strings.size() != layout->strings || set.scalars.size() != layout->scalars))
     read_error(path, fmt::format("the variables (m={} l={} s={} x={}) do not match the header's {} "
@@ -476,7 +369,7 @@ ExportSet read_mat(const std::string& path) {
                                  set.matrices.size(), set.name_lists.size(), set.strings.size(),
                                  set.scalars.size(), kLayoutTag, layout->matrices, layout->name_lists,
                                  layout->strings, layout->scalars));
-  return set;
+  return st.set;
 }
 
 void write_csv(const std::string& path, const ExportSet& set,
