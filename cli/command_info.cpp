@@ -41,7 +41,12 @@ nlohmann::json selection_json(const Selection& s, int tail_surfaces) {
 
 int run_info(const InfoOptions& o) {
   const Case c = load_case(o.c.name_or_path, o.c.overrides);
-  const Model model = build_model(c);
+  // The model without its downwash tables: nothing info prints depends on them, and reading the
+  // cache (a quarter of a megabyte of JSON numbers) or building it was two thirds of the
+  // command's run time. The case is still checked as every command checks it (the loader's
+  // validation and the finite evaluation at rest).
+  const Model model(c.helicopter);
+  check_rest_evaluation(c, model);
   const Layout& L = model.layout();
   const auto& p = c.helicopter;
   const auto names = layout_names(L, o.nonrotating, o.nonrotating, o.nonrotating);
