@@ -41,11 +41,27 @@ if(GENERATOR)
 endif()
 run("configuring the consumer" ${CMAKE_COMMAND} ${args})
 run("building the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run("running the consumer" ${WORK_DIR}/build/rotorad_consumer)
-set(consumer "${run_output}")
+# with a .mat file to write: the library opens the installed plugin librotorad_matio.so (found by
+# the RUNPATH that the package gives its consumers, io/plugin_loader.h), not the build tree's; the
+# dynamic loader's report (LD_DEBUG=libs, on stderr) says which file it initialised
+set(mat ${WORK_DIR}/consumer.mat)
+file(REMOVE ${mat})
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=libs ${WORK_DIR}/build/rotorad_consumer ${mat}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE consumer ERROR_VARIABLE loader)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "running the consumer failed (${rc}):\n${consumer}")
+endif()
 message("${consumer}")
 if(NOT consumer MATCHES "trim converged")
   message(FATAL_ERROR "the consumer's trim did not converge")
+endif()
+if(NOT EXISTS ${mat})
+  message(FATAL_ERROR "the consumer wrote no ${mat}")
+endif()
+file(GLOB_RECURSE installed_plugin ${prefix}/*/librotorad_matio.so)
+string(REGEX MATCH "calling init: [^\n]*librotorad_matio.so" mapped "${loader}")
+if(NOT installed_plugin OR NOT mapped STREQUAL "calling init: ${installed_plugin}")
+  message(FATAL_ERROR "the consumer's .mat plugin is \"${mapped}\", not the one installed under ${prefix} (${installed_plugin})")
 endif()
 
 # every eigenvalue (real, imag to 6 digits) as the CLI prints it, in the same order
