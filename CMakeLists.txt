@@ -289,6 +289,9 @@ if(BUILD_TESTING)
   add_test(NAME bench_smoke_linearization COMMAND bench_linearization --repeats=1)
   add_test(NAME bench_smoke_simulation COMMAND bench_simulation 0.05 1e-2 1)
   add_test(NAME bench_smoke_flat_wake_profile COMMAND flat_wake_profile)
+  add_test(NAME bench_smoke_startup
+           COMMAND bash ${CMAKE_SOURCE_DIR}/benchmarks/bench_startup.sh --runs 3 --bin $<TARGET_FILE:rotorad>
+                   --out ${CMAKE_BINARY_DIR}/bench_smoke_startup.md)
   if(benchmark_FOUND)
     add_test(NAME bench_smoke_derivatives
              COMMAND bench_derivatives --benchmark_min_time=0.001 --accuracy_out=${CMAKE_BINARY_DIR}/bench_smoke_accuracy.json)

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Runs the benchmarks (needs a build: scripts/setup.sh) and writes, with the machine, the date and
 # the ratios measured in this one run:
-#   benchmarks/RESULTS.md       derivatives (Google Benchmark): AD, ADOL-C, colouring, differences
+#   benchmarks/RESULTS.md       derivatives (Google Benchmark): AD, ADOL-C, colouring, differences;
+#                               its section "Start-up" by benchmarks/bench_startup.sh (best of many
+#                               process runs of `rotorad --help` and `info`, shared libraries loaded;
+#                               ROTORAD_STARTUP_BEFORE=BIN also measures another rotorad, interleaved)
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
 #                               differences) and sweep throughput with 1 and 2 worker processes
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
@@ -17,6 +20,7 @@ trap 'rm -rf "$TMP"' EXIT
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$TMP/timing.json"
 /usr/bin/python3 benchmarks/make_results.py "$TMP/timing.json" "$TMP/accuracy.json" benchmarks/RESULTS.md
 echo "wrote benchmarks/RESULTS.md"
+bash benchmarks/bench_startup.sh ${ROTORAD_STARTUP_BEFORE:+--before "$ROTORAD_STARTUP_BEFORE"}
 
 build/bench_trim_solvers --repeats=9 > "$TMP/trim.json"
 # sweep throughput: the same sweep with 1 and 2 workers (the downwash cache is warmed first)
