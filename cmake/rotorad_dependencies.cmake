@@ -6,9 +6,15 @@
 # reports rotorad as not found).
 set(ROTORAD_MISSING_DEPENDENCIES)
 
-# Ipopt (trim), matio (.mat files in io), ADOL-C (a scalar type of core): pkg-config modules.
+# Ipopt (trim), ADOL-C (a scalar type of core), matio (the .mat plugin librotorad_matio.so, so the
+# build only: the installed package's libraries open the installed plugin and link no libmatio;
+# rotoradConfig.cmake sets ROTORAD_FOR_PACKAGE): pkg-config modules.
 find_package(PkgConfig QUIET)
-foreach(pair IPOPT:ipopt MATIO:matio ADOLC:adolc)
+set(_rotorad_modules IPOPT:ipopt ADOLC:adolc)
+if(NOT ROTORAD_FOR_PACKAGE)
+  list(APPEND _rotorad_modules MATIO:matio)
+endif()
+foreach(pair ${_rotorad_modules})
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 prefix)
   list(GET pair 1 module)
