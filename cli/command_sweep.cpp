@@ -19,6 +19,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,7 +82,15 @@ int run(const SweepCommandOptions& o) {
   const SweepFormat format = sweep_format(o.out);
 
   std::unique_ptr<MpiWorld> mpi;
-  if (mpi_asked) mpi = MpiWorld::join();
+  if (mpi_asked) {
+    try {
+      mpi = MpiWorld::join();
+    } catch (const std::runtime_error& e) {  // the MPI plugin cannot be loaded (cli/mpi_plugin.h), MPI_Init failed
+      throw CaseError("command line", "mpirun",
+                      "started by an MPI launcher (" + launch.variable + " is set) but " + e.what() +
+                          "; without MPI, use --jobs N");
+    }
+  }
   const bool writer = !mpi || mpi->rank() == 0;
   if (mpi && mpi->size() == 1) mpi.reset();  // a world of one: an ordinary run
 

@@ -160,6 +160,6 @@ TEST_CASE("a sweep under mpirun opens the MPI plugin; without it, an error namin
                              " sweep uh60a --speed 60:20:100 --out " + dir + "/bad.csv");
   INFO(bad.output);
   CHECK(bad.exit_code != 0);
-  CHECK_THAT(bad.output, Contains("librotorad_mpi.so") && Contains(empty));
+  CHECK_THAT(bad.output, Contains("command line: mpirun") && Contains("librotorad_mpi.so") && Contains(empty));
   CHECK_FALSE(std::filesystem::exists(dir + "/bad.csv"));
 }
