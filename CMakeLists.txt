@@ -227,7 +227,7 @@ target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 f
 add_dependencies(rotorad rotorad_matio)
 # `rotorad sweep` under mpirun (OpenMPI from Debian) through the plugin librotorad_mpi.so, which
 # only such a sweep opens; without MPI it runs forked --jobs only.
-find_package(MPI COMPONENTS CXX QUIET)  # the C API only (the project enables no C compiler)
+find_package(MPI COMPONENTS CXX QUIET)  # CXX: no C compiler is enabled; the plugin calls the C API only
 if(MPI_CXX_FOUND)
   rotorad_plugin(rotorad_mpi cli/mpi_plugin.cpp)
   target_link_libraries(rotorad_mpi PRIVATE MPI::MPI_CXX)

@@ -271,8 +271,9 @@ MpiLaunch mpi_launch_from_environment() {
 namespace {
 
 // MPI lives in the plugin librotorad_mpi.so (cli/mpi_plugin.h), opened here, so that only a sweep
-// under an MPI launcher loads libmpi. RTLD_GLOBAL: OpenMPI opens its own components (dlopen),
-// which expect libmpi's and libopen-pal's symbols in the global scope.
+// under an MPI launcher loads libmpi. RTLD_GLOBAL: OpenMPI opens its own components by dlopen,
+// and builds of it whose components are not linked against libmpi and libopen-pal expect those
+// symbols in the global scope (Debian's 4.1 works with RTLD_LOCAL too; GLOBAL is the safe side).
 const rotorad_mpi_api& mpi_api() {
   static const rotorad_mpi_api* api = [] {
     const Plugin p = open_plugin("librotorad_mpi.so", "MPI for rotorad sweep under mpirun", RTLD_NOW | RTLD_GLOBAL);
