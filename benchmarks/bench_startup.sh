@@ -31,10 +31,28 @@ done
 # the downwash cache warm, so that no run builds tables (info does not read them, others would)
 "$BIN" trim uh60a --speed 100 > /dev/null
 
-/usr/bin/python3 - "$RUNS" "$OUT" "$BIN" "$BEFORE" <<'EOF'
+# Empty programs that load what the command loads: the floor the libraries alone set, with and
+# without Ipopt (whose MUMPS, gfortran, BLAS/LAPACK and Scotch are half of them).
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+EMPTY=""
+if command -v c++ > /dev/null; then
+  needed=$(readelf -d "$BIN" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+  link() {  # output, libraries
+    local out=$1; shift
+    echo 'int main() { return 0; }' | c++ -x c++ - -o "$out" -Wl,--no-as-needed $(printf -- '-l:%s ' "$@") 2> /dev/null
+  }
+  if link "$TMP/empty_same_libraries" $needed &&
+     link "$TMP/empty_without_ipopt" $(echo "$needed" | grep -v '^libipopt'); then
+    EMPTY="$TMP/empty_same_libraries $TMP/empty_without_ipopt"
+  fi
+fi
+
+/usr/bin/python3 - "$RUNS" "$OUT" "$BIN" "$BEFORE" $EMPTY <<'EOF'
 import datetime, os, platform, re, subprocess, sys, time
 
 runs, out_path, binary, before = int(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4]
+empty = sys.argv[5:]  # empty programs: same libraries as the command, and without Ipopt
 commands = [["--help"], ["trim", "--help"], ["info", "uh60a"]]
 binaries = [("this build", binary)] + ([("before (--before)", before)] if before else [])
 devnull = os.open(os.devnull, os.O_WRONLY)
@@ -53,12 +71,15 @@ def spawn(argv):
 # machine hit all of them alike
 times = {(b, tuple(c)): [] for _, b in binaries for c in commands}
 floor = []
+empty_times = {e: [] for e in empty}
 for _ in range(5):  # warm the page cache
     for _, b in binaries:
         for c in commands:
             spawn([b] + c)
 for _ in range(runs):
     floor.append(spawn(["/bin/true"]))
+    for e in empty:
+        empty_times[e].append(spawn([e]))
     for _, b in binaries:
         for c in commands:
             times[(b, tuple(c))].append(spawn([b] + c))
@@ -122,6 +143,13 @@ lines.append("| dynamic loader at start, `--help` (LD_DEBUG=statistics) | " +
              " | ".join(f"{s[0] / 1e6:.2f} M cycles" if s[0] else "?" for s in stats) + " |")
 lines.append("| symbol relocations at start | " + " | ".join(str(s[1]) for s in stats) + " |")
 lines.append("")
+if empty:
+    same, no_ipopt = empty
+    lines.append(f"The floor the libraries set (empty programs linked against the command's libraries, measured "
+                 f"in the same rounds): all {libraries(same)} `ldd` lines best {ms(min(empty_times[same]))}; "
+                 f"without Ipopt and what it brings ({libraries(no_ipopt)} lines) best "
+                 f"{ms(min(empty_times[no_ipopt]))}; `/bin/true` {ms(min(floor))}.")
+    lines.append("")
 lines.append("Before the plugins (main at 331e1b1, the same machine, best of 100 runs): `rotorad --help` "
              "12.3 ms (best of 40: 11.0 ms), `rotorad info uh60a` 17.8 ms, 66 shared libraries: OpenMPI, linked "
              "for `rotorad sweep` under mpirun, brought hwloc, libevent, and through PMIx curl, Kerberos, LDAP "
@@ -131,10 +159,10 @@ lines.append("Before the plugins (main at 331e1b1, the same machine, best of 100
              "`rotorad info` no longer reads the downwash cache (nothing it prints depends on the tables).")
 lines.append("")
 lines.append("What is left: the dynamic loader's symbol lookups and relocations for the libraries every "
-             "command links (Ipopt with MUMPS, gfortran, BLAS/LAPACK and Scotch are about half of them; an "
-             "empty program linked against the same 26 libraries starts in about 3.3 ms here), then "
-             "CLI11's set-up of every subcommand's options; `info` adds the TOML case parse and the model's "
-             "construction and rest check.")
+             "command links (the floor above; Ipopt with MUMPS, gfortran, BLAS/LAPACK and Scotch are half of "
+             "the libraries: a plugin for Ipopt, opened by the trim, is the next step), then CLI11's set-up of "
+             "every subcommand's options; `info` adds the TOML case parse and the model's construction and "
+             "rest check.")
 section = "\n".join(lines) + "\n"
 
 text = open(out_path).read() if os.path.exists(out_path) else "# Benchmarks\n"
