@@ -53,6 +53,7 @@ void print_trim(const analysis::SensitivityResult& r) {
     }
   };
   rows(ts.outputs, ts.output_values, ts.outputs_d_dp);
+  fmt::print("  trim unknowns (angles in rad, as the harmonic balance solves them):\n");
   rows(ts.unknowns, ts.values, ts.d_dp);
 }
 
