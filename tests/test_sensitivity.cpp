@@ -4,6 +4,7 @@
 // total derivatives against central differences of whole re-trims and re-linearizations.
 #include "analysis/sensitivity.h"
 #include "io/case_parameter.h"
+#include "io/matrix_export.h"
 #include "io/model_from_case.h"
 #include "tests/support.h"
 
@@ -265,6 +266,18 @@ TEST_CASE("rotorad sensitivity: ranked table, JSON, files and exit codes", "[sen
     CHECK(std::filesystem::exists(out));
     CHECK(std::filesystem::file_size(out) > 100);
   }
+  // the .mat file holds the named matrices with the shapes the page documents
+  const ExportSet mat = read_mat(dir + ".mat");
+  const auto find = [&](const std::string& n) -> const Eigen::MatrixXd* {
+    for (const auto& [name, m] : mat.matrices)
+      if (name == n) return &m;
+    return nullptr;
+  };
+  REQUIRE(find("dV_dp"));
+  CHECK(find("dV_dp")->cols() == 1);
+  REQUIRE(find("parameter_values"));
+  CHECK((*find("parameter_values"))(0, 0) == Approx(492.13));
+  CHECK(test::run_cli("sensitivity uh60a --param fuselage.mass --relative-step 0.5").exit_code == 2);
   const auto bad = test::run_cli("sensitivity uh60a --param rotor.nonsense");
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("rotor.nonsense") != std::string::npos);
