@@ -51,15 +51,59 @@ std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary
 
 namespace {
 
-// The four points of the fourth-order Richardson scheme, as multiples of the step h.
-constexpr std::array<double, 4> kOffsets{1.0, -1.0, 0.5, -0.5};
+// A difference stencil in units of the step h: f'(0) ~ sum_i weight_i f(offset_i h) / h.
+struct Stencil {
+  const char* name;
+  std::vector<double> offsets, weights;
+};
+// Central differences at h and h/2 combined by Richardson extrapolation, (4 D(h/2) - D(h)) / 3:
+// error O(h^4). The lower side comes first, so that a parameter at a lower bound (a stiffness or
+// a damping of 0, the common case) fails before anything is rebuilt in vain.
+const Stencil kCentral{"central", {-1.0, 1.0, -0.5, 0.5}, {1.0 / 6.0, -1.0 / 6.0, -4.0 / 3.0, 4.0 / 3.0}};
+// One-sided, for a parameter at a bound of its range (a damping of 0, ...): the cubic through
+// f(0), f(h/2), f(h), f(3h/2), error O(h^3); the offset 0 is the nominal point itself.
+const Stencil kForward{"forward", {0.0, 0.5, 1.0, 1.5}, {-11.0 / 3.0, 6.0, -3.0, 2.0 / 3.0}};
+const Stencil kBackward{"backward", {0.0, -0.5, -1.0, -1.5}, {11.0 / 3.0, -6.0, 3.0, -2.0 / 3.0}};
 
-// (4 D(h/2) - D(h)) / 3 with D the central differences; f in kOffsets order.
 template <class M>
-M richardson(const std::array<M, 4>& f, double h) {
-  const M d1 = (f[0] - f[1]) / (2.0 * h);
-  const M d2 = (f[2] - f[3]) / h;
-  return (4.0 * d2 - d1) / 3.0;
+M apply(const Stencil& st, const std::vector<M>& f, double h) {
+  M d = st.weights[0] * f[0];
+  for (size_t i = 1; i < f.size(); ++i) d += st.weights[i] * f[i];
+  return d / h;
+}
+
+// The case at p + offset h for every offset of the central stencil, or, where the case refuses a
+// value on one side (CaseError: the parameter is at a bound), of the one-sided stencil of the
+// other side. The nominal point (offset 0) is not rebuilt: its entry stays empty.
+struct Rebuilt {
+  const Stencil* stencil = &kCentral;
+  std::vector<RebuiltCase> cases;
+};
+Rebuilt rebuild_around(const CaseParameter& p, double h, int& rebuilds) {
+  Rebuilt r;
+  const auto build = [&](const Stencil& st) {
+    r.stencil = &st;
+    r.cases.assign(st.offsets.size(), RebuiltCase{});
+    for (size_t i = 0; i < st.offsets.size(); ++i) {
+      if (st.offsets[i] == 0.0) continue;
+      r.cases[i] = p.rebuild(p.value + st.offsets[i] * h);
+      ++rebuilds;
+    }
+  };
+  try {
+    build(kCentral);
+    return r;
+  } catch (const CaseError&) {
+    // which side is refused: try each one-sided stencil; if both are refused, the first error stands
+    for (const Stencil* st : {&kForward, &kBackward}) {
+      try {
+        build(*st);
+        return r;
+      } catch (const CaseError&) {
+      }
+    }
+    throw;
+  }
 }
 
 Eigen::VectorXd values_of(const std::vector<std::pair<std::string, double>>& named) {
@@ -86,29 +130,33 @@ double parameter_step(const CaseParameter& p, double relative_step) {
 
 }  // namespace
 
-ModelSensitivity model_sensitivity(const std::vector<CaseParameter>& parameters, const Eigen::VectorXd& X,
-                                   const Representation& representation, double relative_step) {
+ModelSensitivity model_sensitivity(const Model& base, const std::vector<CaseParameter>& parameters,
+                                   const Eigen::VectorXd& X, const Representation& representation,
+                                   double relative_step) {
   ModelSensitivity m;
   for (size_t k = 0; k < parameters.size(); ++k) {
     const CaseParameter& p = parameters[k];
     const double h = parameter_step(p, relative_step);
-    m.parameters.push_back({p.name, p.value, h});
-    std::array<Eigen::VectorXd, 4> E, Y;
-    for (size_t s = 0; s < kOffsets.size(); ++s) {
-      const RebuiltCase rc = p.rebuild(p.value + kOffsets[s] * h);
-      const Layout& L = rc.model->layout();
+    int rebuilds = 0;
+    const Rebuilt rb = rebuild_around(p, h, rebuilds);
+    m.parameters.push_back({p.name, p.value, h, rb.stencil->name});
+    const size_t n = rb.cases.size();
+    std::vector<Eigen::VectorXd> E(n), Y(n);
+    for (size_t s = 0; s < n; ++s) {
+      const Model& model = rb.stencil->offsets[s] == 0.0 ? base : *rb.cases[s].model;
+      const Layout& L = model.layout();
       if (X.size() != L.size_x())
         throw OptionError("param", p.name + " changes the model's inputs X; it is not a continuous parameter");
       E[s].resize(L.size_e());
       Y[s].resize(L.size_y());
-      evaluate<double>(*rc.model, representation, X, E[s], Y[s]);
+      evaluate<double>(model, representation, X, E[s], Y[s]);
     }
     if (k == 0) {
       m.dE_dp.resize(E[0].size(), static_cast<Eigen::Index>(parameters.size()));
       m.dY_dp.resize(Y[0].size(), static_cast<Eigen::Index>(parameters.size()));
     }
-    m.dE_dp.col(static_cast<Eigen::Index>(k)) = richardson(E, h);
-    m.dY_dp.col(static_cast<Eigen::Index>(k)) = richardson(Y, h);
+    m.dE_dp.col(static_cast<Eigen::Index>(k)) = apply(*rb.stencil, E, h);
+    m.dY_dp.col(static_cast<Eigen::Index>(k)) = apply(*rb.stencil, Y, h);
   }
   return m;
 }
@@ -191,33 +239,43 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     const CaseParameter& p = parameters[k];
     const Eigen::Index col = static_cast<Eigen::Index>(k);
     const double h = parameter_step(p, o.relative_step);
-    r.parameters.push_back({p.name, p.value, h});
+    const Rebuilt rb = rebuild_around(p, h, r.model_rebuilds);
+    const Stencil& st = *rb.stencil;
+    r.parameters.push_back({p.name, p.value, h, st.name});
+    const size_t n = st.offsets.size();
 
-    // the model, the harmonic balance and the residual at the held trim, at each offset
-    std::array<RebuiltCase, 4> cases;
-    std::array<std::shared_ptr<trim::HarmonicBalance>, 4> balances;
-    std::array<Eigen::VectorXd, 4> F;
-    for (size_t s = 0; s < kOffsets.size(); ++s) {
-      cases[s] = p.rebuild(p.value + kOffsets[s] * h);
-      ++r.model_rebuilds;
-      balances[s] = harmonic_balance(cases[s].c, *cases[s].model, o.linearize.trim);
-      if (balances[s]->unknown_names() != hb.unknown_names() || balances[s]->equation_names() != hb.equation_names())
-        throw OptionError("param", p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
+    // the harmonic balance and the residual at the held trim, at each offset (0: the nominal one)
+    std::vector<std::shared_ptr<const trim::HarmonicBalance>> balances(n);
+    std::vector<Eigen::VectorXd> F(n);
+    for (size_t s = 0; s < n; ++s) {
+      if (st.offsets[s] == 0.0) {
+        balances[s] = r.trim.balance;
+      } else {
+        auto b = harmonic_balance(rb.cases[s].c, *rb.cases[s].model, o.linearize.trim);
+        if (b->unknown_names() != hb.unknown_names() || b->equation_names() != hb.equation_names())
+          throw OptionError("param", p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
+        balances[s] = std::move(b);
+      }
       balances[s]->residual<double>(V, F[s]);
       if (!F[s].allFinite())
-        throw OperationFailed(p.name + " = " + std::to_string(p.value + kOffsets[s] * h) +
+        throw OperationFailed(p.name + " = " + std::to_string(p.value + st.offsets[s] * h) +
                               ": the trim residual is not finite there; no sensitivities");
     }
-    const Eigen::VectorXd dF = richardson(F, h);
+    const Eigen::VectorXd dF = apply(st, F, h);
     const Eigen::VectorXd dV = -lu.solve(dF);
     ts.d_dp.col(col) = dV;
 
     // everything computed from the trim, along its tangent (V* + s dV, p + s)
-    std::array<Eigen::VectorXd, 4> outputs;
-    std::array<linear::StateSpace, 4> models;
-    for (size_t s = 0; s < kOffsets.size(); ++s) {
+    std::vector<Eigen::VectorXd> outputs(n);
+    std::vector<linear::StateSpace> models(n);
+    for (size_t s = 0; s < n; ++s) {
+      if (st.offsets[s] == 0.0) {
+        outputs[s] = ts.output_values;
+        if (want_linear) models[s] = r.linear->model;
+        continue;
+      }
       trim::TrimResult moved = r.trim.result;
-      moved.V = V + kOffsets[s] * h * dV;
+      moved.V = V + st.offsets[s] * h * dV;
       const auto named = trim_outputs(trim::summarize(*balances[s], moved, r.trim.tolerance));
       if (named.size() != base_outputs.size())
         throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
@@ -227,19 +285,19 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
         at.balance = balances[s];
         at.result = moved;
         at.status = TrimStatus::kConverged;  // the trim's first-order continuation, not a solve
-        models[s] = linearize_at(cases[s].c, *cases[s].model, at, lo).model;
+        models[s] = linearize_at(rb.cases[s].c, *rb.cases[s].model, at, lo).model;
         const linear::StateSpace& m0 = r.linear->model;
         if (!same_signals(models[s].states, m0.states) || !same_signals(models[s].inputs, m0.inputs) ||
             !same_signals(models[s].outputs, m0.outputs))
           throw OptionError("param", p.name + " changes the linear model's states, inputs or outputs");
       }
     }
-    ts.outputs_d_dp.col(col) = richardson(outputs, h);
+    ts.outputs_d_dp.col(col) = apply(st, outputs, h);
     if (!want_linear) continue;
     const auto matrices = [&](Eigen::MatrixXd linear::StateSpace::*member) {
-      std::array<Eigen::MatrixXd, 4> m;
-      for (size_t s = 0; s < 4; ++s) m[s] = models[s].*member;
-      return richardson(m, h);
+      std::vector<Eigen::MatrixXd> m(n);
+      for (size_t s = 0; s < n; ++s) m[s] = models[s].*member;
+      return apply(st, m, h);
     };
     LinearSensitivity& ls = *r.linear_sensitivity;
     ls.A.push_back(matrices(&linear::StateSpace::A));

@@ -9,7 +9,8 @@
 //   dq/dp = d/ds q(V* + s dV*/dp, p + s) at s = 0,
 // the derivative along the trim's tangent: no re-trim is needed. Everything in the state is exact
 // (AD); the partial derivatives in p are taken on the model rebuilt at p +- h and p +- h/2 and
-// combined by Richardson extrapolation (error O(h^4), no solver tolerance in it, since V is held);
+// combined by Richardson extrapolation (error O(h^4), no solver tolerance in it, since V is held),
+// or one-sided where the parameter sits at a bound of its range (ParameterStep::scheme);
 // docs/sensitivity.md gives the accuracy measured against closed forms. Eigenvalue derivatives
 // follow from dA/dp (linear/eigenvalue_derivatives.h), for simple eigenvalues only.
 #pragma once
@@ -55,6 +56,10 @@ struct ParameterStep {
   std::string name;
   double value = 0.0;
   double step = 0.0;
+  // The difference scheme of the partial derivatives in p: "central" (Richardson-extrapolated,
+  // error O(h^4)), or at a bound of the parameter's range, where the case refuses values on one
+  // side, "forward" or "backward" (one-sided cubic, error O(h^3)).
+  std::string scheme = "central";
 };
 
 // Columns are parameters, in the order given.
@@ -101,13 +106,15 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
                               const SensitivityOptions& options);
 
 // dE/dp and dY/dp of the model at a state X (in `representation`), one column per parameter,
-// by the same Richardson-extrapolated differences of the rebuilt model (X held).
+// by the same differences of the rebuilt model (X held); `base` is the model at the parameters'
+// values (the one-sided schemes use it).
 struct ModelSensitivity {
   std::vector<ParameterStep> parameters;
   Eigen::MatrixXd dE_dp, dY_dp;
 };
-ModelSensitivity model_sensitivity(const std::vector<CaseParameter>& parameters, const Eigen::VectorXd& X,
-                                   const Representation& representation, double relative_step = 1e-3);
+ModelSensitivity model_sensitivity(const Model& base, const std::vector<CaseParameter>& parameters,
+                                   const Eigen::VectorXd& X, const Representation& representation,
+                                   double relative_step = 1e-3);
 
 // The reported outputs of a trim, by name (TrimSensitivity::outputs).
 std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary& s);

@@ -80,8 +80,13 @@ void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
       const size_t k = order[n];
       const double p = r.parameters[k].value;
       const std::complex<double> dl = es.d_dp(i, static_cast<Eigen::Index>(k));
-      fmt::print("      {:<36} p dlambda/dp {:>11.4g} {:+.4g}j   p dzeta/dp {:>10.4g}\n", r.parameters[k].name,
-                 p * dl.real(), p * dl.imag(), p * es.damping_d_dp(i, static_cast<Eigen::Index>(k)));
+      const double dz = es.damping_d_dp(i, static_cast<Eigen::Index>(k));
+      if (p != 0.0)
+        fmt::print("      {:<36} p dlambda/dp {:>11.4g} {:+.4g}j   p dzeta/dp {:>10.4g}\n", r.parameters[k].name,
+                   p * dl.real(), p * dl.imag(), p * dz);
+      else  // nothing to normalise by: the derivative itself, per unit of the parameter
+        fmt::print("      {:<36}   dlambda/dp {:>11.4g} {:+.4g}j     dzeta/dp {:>10.4g}  (p = 0)\n",
+                   r.parameters[k].name, dl.real(), dl.imag(), dz);
     }
   }
 }
@@ -110,7 +115,9 @@ int run(const SensitivityCliOptions& o) {
   }
   fmt::print("sensitivities of {} at {} kt ({}): {} parameters, {} model rebuilds, {:.3f} s\n", c.helicopter.name,
              option_speed_kt(o.flight), o.of, r.parameters.size(), r.model_rebuilds, r.wall_seconds);
-  for (const auto& p : r.parameters) fmt::print("  {} = {:.10g} (step {:.3g})\n", p.name, p.value, p.step);
+  for (const auto& p : r.parameters)
+    fmt::print("  {} = {:.10g} (step {:.3g}{})\n", p.name, p.value, p.step,
+               p.scheme == "central" ? "" : ", " + p.scheme + " differences: the case refuses values on the other side");
   if (r.eigenvalue_sensitivity) print_eigenvalues(r, o.top);
   else if (r.linear_sensitivity)
     fmt::print("linear-model derivatives dA/dp, dB/dp, dC/dp, dD/dp of {} states: write them with --out or --json\n",

@@ -67,6 +67,11 @@ void bind_sensitivity(py::module_& m) {
         for (size_t k = 0; k < s.r.parameters.size(); ++k) v(static_cast<Eigen::Index>(k)) = s.r.parameters[k].step;
         return v;
       })
+      .def_property_readonly("schemes", [](const PySensitivity& s) {
+        std::vector<std::string> n;
+        for (const auto& p : s.r.parameters) n.push_back(p.scheme);
+        return n;
+      }, "central, or forward/backward for a parameter at a bound of its range")
       .def_property_readonly("trim", [](const PySensitivity& s) { return PyTrim{s.r.trim, s.model}; })
       .def_property_readonly("linear", [](const PySensitivity& s) -> py::object {
         if (!s.r.linear) return py::none();

@@ -154,6 +154,37 @@ TEST_CASE("vacuum lag frequency: d(nu^2)/dK = 1/(I Omega^2)", "[sensitivity][phy
   }
 }
 
+TEST_CASE("a parameter at the bound of its range is differenced on its one open side", "[sensitivity][physics]") {
+  // the lag spring at K = 0, whose case refuses K < 0 (as the loader does for a negative
+  // stiffness): the forward scheme still gives d(nu^2)/dK = 1/(I Omega^2)
+  Case c = isolated_rotor(1, kLag);
+  auto& r = c.helicopter.rotor;
+  r.omega = 20.0;
+  r.first_offset = 0.05;
+  const Model model(c.helicopter);
+  auto p = parameter(c, "rotor.springs.stiffness[2]", 0.0,
+                     [](HelicopterParameters& h, double v) { h.rotor.springs.stiffness(2) = v; });
+  const auto unbounded = p.rebuild;
+  p.rebuild = [unbounded](double v) {
+    if (v < 0.0) throw CaseError("test", "rotor.springs.stiffness[2]", "must be >= 0");
+    return unbounded(v);
+  };
+  analysis::SensitivityOptions o;
+  o.linearize.frame = linear::Frame::kRotating;
+  const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
+  REQUIRE(s.parameters[0].scheme == "forward");
+  CHECK(s.model_rebuilds == 3);  // the nominal point is not rebuilt
+  const auto& es = *s.eigenvalue_sensitivity;
+  const double I_lag = r.blade_inertia(2, 2) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const double dnu2 = 2.0 * std::abs(es.decomposition.eigenvalues(i)) * es.frequency_d_dp(i, 0) / (r.omega * r.omega);
+    CHECK(dnu2 == Approx(1.0 / (I_lag * r.omega * r.omega)).epsilon(1e-7));
+  }
+  // refused on both sides: the case's error, naming the key
+  p.rebuild = [](double) -> analysis::RebuiltCase { throw CaseError("test", "rotor.springs.stiffness[2]", "frozen"); };
+  CHECK_THROWS_AS(analysis::sensitivity(c, model, {p}, o), CaseError);
+}
+
 TEST_CASE("hover inflow follows momentum theory: d lambda_0 = d C_T / (4 lambda_0)", "[sensitivity][physics]") {
   const std::string name = "uh60a";
   const Case c = load_case(name);
@@ -300,7 +331,7 @@ TEST_CASE("model partials dE/dp: the flap damping moment is linear in the air de
   const auto p = parameter(c, "environment.air_density", 2.0, [](HelicopterParameters& h, double v) {
     h.environment.air_density = v;
   });
-  const auto m = analysis::model_sensitivity({p}, X, Representation{});
+  const auto m = analysis::model_sensitivity(model, {p}, X, Representation{});
   Eigen::VectorXd E(L.size_e()), Y(L.size_y()), E0(L.size_e()), Y0(L.size_y());
   evaluate<double>(model, Representation{}, X, E, Y);
   HelicopterParameters vacuum = c.helicopter;
@@ -309,5 +340,5 @@ TEST_CASE("model partials dE/dp: the flap damping moment is linear in the air de
   const int i = L.blade_index(kFlap, 0);
   REQUIRE(std::abs(E(i) - E0(i)) > 1e-3);
   CHECK(m.dE_dp(i, 0) == Approx((E(i) - E0(i)) / 2.0).epsilon(1e-10));
-  CHECK_THROWS_AS(analysis::model_sensitivity({p}, X, Representation{}, 0.5), OptionError);
+  CHECK_THROWS_AS(analysis::model_sensitivity(model, {p}, X, Representation{}, 0.5), OptionError);
 }
