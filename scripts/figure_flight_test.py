@@ -52,6 +52,11 @@ SUSPECTS = [
     ("the seed's uh60a (Table 10 condition, notional mixer, stabilator 0 deg)", "uh60a", []),
 ]
 BUDGET_SPEEDS = [0, 50, 100, 140]
+# The tail-rotor data that could move the pedal: their exact trim sensitivities at the low-speed
+# flight-test point (docs/sensitivity.md), and the relative change each would need alone
+PEDAL_PARAMETERS = ["tail.rotor.twist", "tail.rotor.tan_delta3", "tail.rotor.tip_loss", "tail.rotor.thrust_loss",
+                    "tail.rotor.lift_slope", "tail.rotor.semichord", "tail.rotor.flap_spring", "tail.rotor.cant",
+                    "tail.rotor.station"]
 PSI = ["--set", 'fuselage.aero.table.lateral_angle="psi"']
 
 
@@ -111,6 +116,18 @@ def compute(rotorad, fig_dir=None, jobs=2):
         pts = pmap(lambda v, c=case, e=extra: trim_point(rotorad, c, v, e), ft_speeds, jobs)
         out["suspects"].append({"label": label, "case": case, "extra": extra, "points": pts,
                                 "rms": rms_errors(pts, test)})
+    kt = test[1]["kt"]
+    args = [rotorad, "sensitivity", "uh60a-ballin", "--speed", str(kt), "--of", "trim", "--json"]
+    for p in PEDAL_PARAMETERS:
+        args += ["--param", p]
+    j = run_json(args)
+    outs = {o["name"]: o for o in j["trim_sensitivity"]["outputs"]}
+    unks = {u["name"]: u for u in j["trim_sensitivity"]["unknowns"]}
+    out["pedal_sensitivity"] = {"kt": kt, "test_pedal": test[1]["pedal"], "pedal": outs["pedal_percent"]["value"],
+                                "params": [(p["name"], p["value"]) for p in j["parameters"]],
+                                "d_pedal": outs["pedal_percent"]["d_dlnp"],
+                                "d_theta": [math.degrees(x) for x in unks["theta_0TR"]["d_dlnp"]],
+                                "d_thrust": outs["tail_rotor_thrust"]["d_dlnp"]}
     out["budgets"] = {v: trim_point(rotorad, "uh60a-ballin", v)["budget"] for v in BUDGET_SPEEDS}
     out["roots"] = {"uh60a": roots(rotorad, "uh60a"),
                     "uh60a, lateral tables against psi": roots(rotorad, "uh60a", PSI),
@@ -200,6 +217,7 @@ def markdown(data, fig_rel="figures"):
               "",
               table(["change"] + hdr[1:] + ["all trimmed"], rows), ""]
     lines += findings(data)
+    lines += pedal_section(data["pedal_sensitivity"])
     # budgets
     lines += ["### Load budget of `uh60a-ballin`", "",
               "Forces and moments about the c.g. (point c) in body axes (x forward, y right, z down; L roll right, "
@@ -235,6 +253,31 @@ def markdown(data, fig_rel="figures"):
               "moment derivatives, which rest on the lost stabilator curves of the seed's figures 14-15 (docs/model.md "
               "3.18) and on the notional fuselage tables. Not resolved in this session.", ""]
     return "\n".join(lines) + "\n"
+
+
+def pedal_section(ps):
+    """Which tail-rotor datum could account for the pedal offset, from the exact trim sensitivities."""
+    offset = ps["test_pedal"] - ps["pedal"]
+    rows = []
+    for (name, value), dp, dth, dtr in zip(ps["params"], ps["d_pedal"], ps["d_theta"], ps["d_thrust"]):
+        need = offset / dp if dp else float("nan")
+        rows.append([f"`{name}`", f"{value:.6g}", f"{dp:+.2f}", f"{dth:+.2f}", f"{dtr:+.0f}",
+                     f"{100 * need:+.0f} % ({need * value:+.4g})" if math.isfinite(need) else "-"])
+    best = min((abs(ps["d_pedal"][i] and offset / ps["d_pedal"][i]), ps["params"][i][0])
+               for i in range(len(ps["params"])) if ps["d_pedal"][i])
+    return ["### The pedal offset against the tail-rotor data", "",
+            f"`rotorad sensitivity uh60a-ballin --speed {ps['kt']} --of trim --param ...` (docs/sensitivity.md) at the "
+            f"{ps['kt']} kt flight-test point, where rotorad's pedal is {ps['pedal']:.1f} % and the aircraft's "
+            f"{ps['test_pedal']:.1f} % ({offset:+.1f} %). Each row: the change of the trimmed pedal, tail-rotor "
+            "collective and tail-rotor thrust per unit relative change of the datum (p dq/dp, the trim moving with it), "
+            "and the relative change of that datum alone that would remove the offset to first order:", "",
+            table(["datum p", "value", "p d(pedal %)/dp", "p d(theta_0TR, deg)/dp", "p d(thrust, lb)/dp",
+                   "change to remove the offset (in the case's units)"], rows), "",
+            f"The smallest relative change that would do it is {100 * best[0]:.0f} % of `{best[1]}` (for a position, "
+            "read the change in feet: the tail rotor would have to move that far forward, halving its arm); none of "
+            "these data is that uncertain, so the offset is not a tail-rotor datum taken alone. With the thrust set by the main-rotor "
+            "torque (which the power column says is close), the remaining candidate is the reference of GenHel's "
+            "THETTR against rotorad's theta_0TR (bullet above), which the data at hand do not settle.", ""]
 
 
 def findings(data):
