@@ -62,16 +62,25 @@ void jacobian(const Model& model, const Representation& rep, const Eigen::Vector
   jacobian_chunked<AutoDiffN<kChunk>, kChunk>(model, rep, X, columns, dE, dY, E, Y);
 }
 
-void jacobian_with_chunk(int chunk, const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
-  switch (chunk) {
-    case 8: return jacobian_chunked<AutoDiffN<8>, 8>(model, rep, X, columns, dE, dY);
+int widest_chunk() {
 #ifndef ROTORAD_FEW_SCALARS
-    case 16: return jacobian_chunked<AutoDiffN<16>, 16>(model, rep, X, columns, dE, dY);
+  return 16;
+#else
+  return 8;
+#endif
+}
+
+void jacobian_with_chunk(int chunk, const Model& model, const Representation& rep, const Eigen::VectorXd& X,
+                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY,
+                         Eigen::VectorXd* E, Eigen::VectorXd* Y) {
+  switch (chunk) {
+    case 8: return jacobian_chunked<AutoDiffN<8>, 8>(model, rep, X, columns, dE, dY, E, Y);
+#ifndef ROTORAD_FEW_SCALARS
+    case 16: return jacobian_chunked<AutoDiffN<16>, 16>(model, rep, X, columns, dE, dY, E, Y);
 #else
     case 16: throw std::invalid_argument("jacobian_with_chunk: this build (ROTORAD_FEW_SCALARS) has no 16-wide chunks");
 #endif
-    case 0: return jacobian_chunked<AutoDiffDynamic, 0>(model, rep, X, columns, dE, dY);
+    case 0: return jacobian_chunked<AutoDiffDynamic, 0>(model, rep, X, columns, dE, dY, E, Y);
     default: throw std::invalid_argument("jacobian_with_chunk: chunk must be 8, 16 or 0 (dynamic)");
   }
 }

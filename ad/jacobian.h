@@ -20,9 +20,13 @@ void jacobian(const Model& model, const Representation& rep, const Eigen::Vector
               Eigen::VectorXd* E = nullptr, Eigen::VectorXd* Y = nullptr);
 
 // The same with a chosen chunk width (8 or 16; 0 selects the heap-allocating dynamic-size
-// AutoDiffScalar<VectorXd>, which carries all columns at once), for benchmarks.
+// AutoDiffScalar<VectorXd>, which carries all columns at once), for benchmarks and for callers
+// whose column count suits 16 (the simulator's mass matrix).
 void jacobian_with_chunk(int chunk, const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY);
+                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY,
+                         Eigen::VectorXd* E = nullptr, Eigen::VectorXd* Y = nullptr);
+// The widest chunk this build has (16; 8 in a ROTORAD_FEW_SCALARS build).
+int widest_chunk();
 
 // Two-point central differences with one step per column (eq. 225).
 void central_difference(const Model& model, const Representation& rep, const Eigen::VectorXd& X,

@@ -415,6 +415,29 @@ Eigen::VectorXd Simulator::model_input_zero_acceleration(double t, const Eigen::
   return X;
 }
 
+MassMatrixPlan mass_matrix_plan(int columns) {
+  // costs in double model evaluations, measured (benchmarks/SIM_RESULTS.md, UH-60A flap-lag): an AD
+  // pass of 8 about 2.5, one of 16 about 3.4
+  constexpr int kMaxLeftoverEvaluations = 2;
+  const auto plan_for = [&](int width) {
+    // q passes cover (width + 1) q - 1 columns: the first gives `width`, every further one width + 1
+    const auto covers = [&](int q) { return q <= 0 ? 0 : (width + 1) * q - 1; };
+    MassMatrixPlan p;
+    p.width = width;
+    p.passes = std::max(1, (columns + 1 + width) / (width + 1));  // ceil((n + 1) / (width + 1))
+    if (p.passes > 1 && columns - covers(p.passes - 1) <= kMaxLeftoverEvaluations) --p.passes;
+    p.double_evaluations = std::max(0, columns - covers(p.passes));
+    p.cost = p.passes * (width == 16 ? 3.4 : 2.5) + p.double_evaluations;
+    return p;
+  };
+  MassMatrixPlan best = plan_for(8);
+  if (ad::widest_chunk() >= 16) {
+    const MassMatrixPlan wide = plan_for(16);
+    if (wide.cost < best.cost) best = wide;
+  }
+  return best;
+}
+
 void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::VectorXd& du, Eigen::VectorXd& dz,
                            Eigen::VectorXd* X_solved, Eigen::VectorXd* Y_solved) const {
   auto t0 = Clock::now();
@@ -422,30 +445,29 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
   timings_.assembly += seconds_since(t0);
   t0 = Clock::now();
   Buffers& b = buffers_;
-  // The mass matrix dE/da by AD passes of ad::kChunk columns. E is affine in the accelerations
+  // The mass matrix dE/da by AD passes of `width` columns. E is affine in the accelerations
   // (d'Alembert inertia and apparent mass; tests/test_simulation.cpp checks it to 1e-11), so its
   // derivatives with respect to them are the same wherever the accelerations are, and E at
-  // a = e_k is E(0) plus column k. The first pass (at a = 0) gives E(0), Y(0) and kChunk columns;
+  // a = e_k is E(0) plus column k. The first pass (at a = 0) gives E(0), Y(0) and `width` columns;
   // every further pass is evaluated at a = e_k of the column after its own and gives that column
-  // too, from its value minus E(0): q passes cover 9q - 1 columns (17 in two passes). Up to two
-  // columns beyond that come from one double evaluation each (about 0.4 of an AD pass) instead
-  // of another pass.
-  constexpr int kMaxLeftoverEvaluations = 2;
+  // too, from its value minus E(0): q passes cover (width + 1) q - 1 columns. Up to two columns
+  // beyond that come from one double evaluation each instead of another pass. The width (8 or 16)
+  // is the cheaper plan for this column count by the costs measured in benchmarks/SIM_RESULTS.md.
   const Layout& L = model_->layout();
   const int n_cols = static_cast<int>(columns_.size());
-  int passes = std::max(1, (n_cols + ad::kChunk + 1) / (ad::kChunk + 1));  // ceil((n + 1) / 9)
-  if (passes > 1 && n_cols - ((ad::kChunk + 1) * (passes - 1) - 1) <= kMaxLeftoverEvaluations) --passes;
+  const MassMatrixPlan plan = mass_matrix_plan(n_cols);
+  const int passes = plan.passes, chunk = plan.width;
   b.dE.resize(L.size_e(), n_cols);
   b.dY.resize(L.size_y(), n_cols);
   int next = 0;
   for (int p = 0; p < passes; ++p) {
-    const int width = std::min(ad::kChunk, n_cols - next);
+    const int width = std::min(chunk, n_cols - next);
     const int shifted = p > 0 && next + width < n_cols ? next + width : -1;  // column from the value
     b.ad_columns.assign(columns_.begin() + next, columns_.begin() + next + width);
     if (shifted >= 0) X(columns_[shifted]) = 1.0;
     Eigen::VectorXd* E = p == 0 ? &b.E : shifted >= 0 ? &b.E_unit : nullptr;
     Eigen::VectorXd* Y = p == 0 ? &b.Y : shifted >= 0 ? &b.Y_unit : nullptr;
-    ad::jacobian(*model_, representation(), X, b.ad_columns, b.dE_ad, b.dY_ad, E, Y);
+    ad::jacobian_with_chunk(chunk, *model_, representation(), X, b.ad_columns, b.dE_ad, b.dY_ad, E, Y);
     b.dE.middleCols(next, width) = b.dE_ad;
     b.dY.middleCols(next, width) = b.dY_ad;
     next += width;

@@ -125,6 +125,15 @@ struct SimulationResult {
   double wall_seconds = 0.0;
 };
 
+// How Simulator::derivative takes the mass matrix of `columns` accelerations: `passes` AD passes of
+// `width` (8 or 16) directions and `double_evaluations` double evaluations for the last columns,
+// the cheaper of the two widths by the measured costs (in double evaluations).
+struct MassMatrixPlan {
+  int width = 8, passes = 1, double_evaluations = 0;
+  double cost = 0.0;
+};
+MassMatrixPlan mass_matrix_plan(int columns);
+
 class Simulator {
  public:
   // Input deltas about X0's selected controls as a function of time (empty: zero input).
