@@ -376,3 +376,19 @@ TEST_CASE("simulation selections that are not state-space models are refused", "
   CHECK(ok.inputs() == 4);
   CHECK(ok.state_names().front() == "flap_1");
 }
+
+TEST_CASE("the mass matrix plan covers every column at the least measured cost", "[simulation][performance]") {
+  for (int n = 0; n <= 40; ++n) {
+    const sim::MassMatrixPlan p = sim::mass_matrix_plan(n);
+    INFO(n << " columns: " << p.passes << " passes of " << p.width << ", " << p.double_evaluations << " doubles");
+    CHECK(p.passes >= 1);
+    CHECK(p.double_evaluations <= 2);
+    // q passes cover (width + 1) q - 1 columns, the doubles the rest
+    CHECK(std::max(0, n - ((p.width + 1) * p.passes - 1)) == p.double_evaluations);
+  }
+  if (ad::widest_chunk() >= 16) {
+    CHECK(sim::mass_matrix_plan(17).width == 16);  // one pass of 16 and one double, not two of 8
+    CHECK(sim::mass_matrix_plan(17).passes == 1);
+    CHECK(sim::mass_matrix_plan(8).width == 8);    // one pass of 8 is cheaper than one of 16
+  }
+}
