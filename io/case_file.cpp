@@ -1294,8 +1294,10 @@ void check_lock_number(const Checker& c, const std::string& key, double gamma) {
                             derived(gamma), kMinLockNumber, kMaxLockNumber));
 }
 
-// Gravity, weight and air against the main rotor (dimensionless, any unit system).
-void check_rotor_groups(const Checker& c, const HelicopterParameters& h) {
+// Gravity, weight and air against the main rotor (dimensionless, any unit system). The weight
+// coefficient is checked only when the rotor carries the weight (weight_on_rotor): a ground rig
+// (Bousman's gimbal, whose translation is clamped) reacts it at its stand.
+void check_rotor_groups(const Checker& c, const HelicopterParameters& h, bool weight_on_rotor) {
   const RotorParameters& r = h.rotor;
   const double g = h.environment.gravity, rho = h.environment.air_density;
   const double tip_acceleration = r.omega * r.omega * r.radius;
@@ -1310,7 +1312,7 @@ void check_rotor_groups(const Checker& c, const HelicopterParameters& h) {
     const bool light = gamma > kMaxLockNumber;  // blades too light for the air, or air too dense
     if (!(gamma >= kMinLockNumber && gamma <= kMaxLockNumber))
       check_lock_number(c, light ? "environment.air_density" : "rotor.blade", gamma);
-    const double mass = h.fuselage.mass + r.blade_count * r.blade_mass + r.hub_mass;
+    const double mass = weight_on_rotor ? h.fuselage.mass + r.blade_count * r.blade_mass + r.hub_mass : 0.0;
     const double tip_speed = r.omega * r.radius;
     const double cw = mass * g / (rho * kPi * r.radius * r.radius * tip_speed * tip_speed);
     if (!(cw <= kMaxWeightCoefficient))
@@ -1321,7 +1323,7 @@ void check_rotor_groups(const Checker& c, const HelicopterParameters& h) {
   }
 }
 
-void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
+void check_physical_ranges(const Checker& c, const HelicopterParameters& h, bool weight_on_rotor) {
   const RotorParameters& r = h.rotor;
   const double bound = kMaxLengthInRadii * r.radius;
   const FuselageParameters& f = h.fuselage;
@@ -1358,7 +1360,7 @@ void check_physical_ranges(const Checker& c, const HelicopterParameters& h) {
            fmt::format("twists the blade by {} rad from the root to x2 = {}: must be at most pi/2 (got {})",
                        derived(std::abs(a.twist_slope) * a.x2), a.x2, a.twist_slope));
 
-  check_rotor_groups(c, h);
+  check_rotor_groups(c, h, weight_on_rotor);
   if (r.springs.lag_damper_arm > r.radius)
     c.fail("rotor.springs.lag_damper.arm",
            fmt::format("must be <= rotor.radius = {} (got {})", r.radius, r.springs.lag_damper_arm));
@@ -1455,7 +1457,10 @@ Case build_case(const toml::table& doc, const std::string& source) {
     s.selection = read_selection(*t, ctx);
   }
   check_trim_selection(c, out.trim, root.has("trim"));
-  check_physical_ranges(c, h);
+  // the rotor carries the weight when the trim frees or balances the vertical translation
+  const auto has_rmz = [](const std::vector<int>& v) { return std::find(v.begin(), v.end(), kRmz) != v.end(); };
+  const Selection& ts = out.trim.selection;
+  check_physical_ranges(c, h, has_rmz(ts.fixed_equations) || has_rmz(ts.fixed_dofs) || has_rmz(ts.fixed_rate_dofs));
   if (auto t = operation_table(root, "linearization", "azimuth_points", "perturbation")) {
     LinearizationSettings& s = out.linearization;
     s.azimuth_points = check_int_range(c, t->key("azimuth_points"),

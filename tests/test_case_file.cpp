@@ -545,3 +545,17 @@ TEST_CASE("override errors name the source", "[case_file][override]") {
     CHECK(std::string(e.what()) == "builtin:uh60a: rotor.omega: must be > 0 (got -3)");
   }
 }
+
+TEST_CASE("the weight coefficient is checked only where the rotor carries the weight", "[case][ranges]") {
+  // Bousman's gimbal rig at 100 rpm: C_W would be 1.1, but the rig's translation is clamped (no R_mz
+  // in its trim), so the stand carries the weight and the case loads (the seed's figures 27-31)
+  CHECK_NOTHROW(load_case("bousman", {"rotor.omega=10.471975511965976"}));
+  // a free-flying helicopter that heavy is refused, naming the mass
+  try {
+    load_case("uh60a", {"fuselage.mass=1e6"});
+    FAIL("accepted");
+  } catch (const CaseError& e) {
+    CHECK(e.key() == "fuselage.mass");
+    CHECK(e.reason().find("weight coefficient") != std::string::npos);
+  }
+}
