@@ -1,6 +1,6 @@
 // Exact Jacobians of the model outputs (E, Y) with respect to chosen entries of X, by
-// forward-mode automatic differentiation in fixed-size chunks (AutoDiffN<8>): each evaluation
-// carries 8 directional derivatives, so n columns cost ceil(n / 8) evaluations. A central-
+// forward-mode automatic differentiation in fixed-size chunks (AutoDiffN<kChunk>): each evaluation
+// carries kChunk directional derivatives, so n columns cost ceil(n / kChunk) evaluations. A central-
 // difference reference (seed eq. 225) is here too, for tests and comparisons.
 #pragma once
 
@@ -11,7 +11,15 @@
 
 namespace rotorad::ad {
 
+// 16 directions per pass: with the evaluation inlined (CMakeLists.txt, core/helicopter.cpp) a pass
+// of 16 costs about 1.4 passes of 8, so the UH-60A's full Jacobian takes 0.10-0.13 of central
+// differences against 0.17 with 8 (benchmarks/RESULTS.md). A ROTORAD_FEW_SCALARS build (sanitizers)
+// has no 16-wide type and keeps 8.
+#ifdef ROTORAD_FEW_SCALARS
 inline constexpr int kChunk = 8;
+#else
+inline constexpr int kChunk = 16;
+#endif
 
 // d(E, Y)/dX(columns) at X. dE is size_e x columns.size(), dY size_y x columns.size().
 // E and Y (optional) receive the values at X.

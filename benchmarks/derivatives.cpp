@@ -86,6 +86,7 @@ void write_accuracy(const std::string& path) {
     ad::jacobian_with_chunk(0, m, rep, s.X, s.columns, e2, y2);
     Eigen::MatrixXd ddyn = stack(e2, y2);
     j[name] = {{"columns", s.columns.size()},
+               {"default_chunk", ad::kChunk},
                {"rows", ref.rows()},
                {"colours", s.sparse->colour_count()},
                {"nonzeros", s.sparse->nonzeros()},

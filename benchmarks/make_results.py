@@ -31,7 +31,7 @@ methods = [("residual", "one residual evaluation (double)"),
            ("jacobian_ad8", "AD, fixed 8-wide chunks (AutoDiffScalar<Matrix<double,8,1>>)"),
            ("jacobian_ad16", "AD, fixed 16-wide chunks"),
            ("jacobian_ad_dynamic", "AD, dynamic AutoDiffScalar<VectorXd> (all columns at once)"),
-           ("jacobian_ad_coloured", "AD, 8-wide chunks with ColPack column colouring"),
+           ("jacobian_ad_coloured", "AD, chunks of ad::kChunk with ColPack column colouring"),
            ("jacobian_adolc", "ADOL-C adouble (tape + jacobian driver)"),
            ("jacobian_central_fd", "central differences (eq. 225)"),
            ("jacobian_forward_fd", "forward differences")]
@@ -59,9 +59,13 @@ for case in ("uh60a", "bousman"):
     r = lambda a, b: t[a] / t[b]
     lines.append("| ratio (same run) | value |")
     lines.append("|---|---:|")
+    default = acc.get("default_chunk", 8)
     lines.append(f"| AD (8-wide) Jacobian / central-FD Jacobian | {r('jacobian_ad8', 'jacobian_central_fd'):.3f} |")
+    lines.append(f"| AD (16-wide) Jacobian / central-FD Jacobian | {r('jacobian_ad16', 'jacobian_central_fd'):.3f} |")
+    lines.append(f"| AD (16-wide) / AD (8-wide) | {r('jacobian_ad16', 'jacobian_ad8'):.2f} |")
     lines.append(f"| AD coloured Jacobian / central-FD Jacobian | {r('jacobian_ad_coloured', 'jacobian_central_fd'):.3f} |")
     lines.append(f"| AD (8-wide) / (columns x residual) | {t['jacobian_ad8'] / (acc['columns'] * t['residual']):.3f} |")
+    lines.append(f"| AD (16-wide) / (columns x residual) | {t['jacobian_ad16'] / (acc['columns'] * t['residual']):.3f} |")
     lines.append(f"| ADOL-C / AD (8-wide) | {r('jacobian_adolc', 'jacobian_ad8'):.2f} |")
     lines.append(f"| AD dynamic / AD (8-wide) | {r('jacobian_ad_dynamic', 'jacobian_ad8'):.2f} |")
     lines.append("")
@@ -73,8 +77,14 @@ lines.append("- An 8-wide AD evaluation costs several residual evaluations (Eige
 lines.append("- Colouring helps little on the full X: the fixed-DOF and inflow equations depend on every "
              "blade input, so those dense rows keep most columns apart; it pays on the per-blade blocks "
              "and on the harmonic-balance trim Jacobian, whose blade rows are sparse.")
-lines.append("- 16-wide chunks halve the number of evaluations but each one moves twice the derivative "
-             "data; on this machine 8 is faster, so 8 is the default chunk (`ad::kChunk`).")
+lines.append("- GCC left Eigen's fixed-size assignment loops out of line in the model's very large evaluation "
+             "function (its inline growth limits), which made every AutoDiffScalar operation a call; the limits "
+             "are raised for core/helicopter.cpp (CMakeLists.txt), which made an 8-wide pass about 2.5 times "
+             "faster (measured interleaved on 2026-12-16) and a 16-wide pass cheaper per direction than an 8-wide "
+             "one.")
+lines.append(f"- 16-wide chunks halve the number of evaluations; each moves twice the derivative data. The default "
+             f"chunk (`ad::kChunk`) is {accuracy['uh60a'].get('default_chunk', 8)}; the ratios above say which is "
+             "faster on this machine.")
 lines.append("- ADOL-C re-tapes at every point (the model branches on values), so tape recording dominates.")
 lines.append("")
 open(out_path, "w").write("\n".join(lines) + "\n")
