@@ -2,6 +2,7 @@
 
 #include "core/case_error.h"
 #include "core/number_text.h"
+#include "trim/trim_jacobian.h"
 
 #include <algorithm>
 #include <chrono>
@@ -100,6 +101,9 @@ const SweepStart* nearest_start(const std::vector<SweepStart>& starts, double sp
 
 Sweep::Sweep(const Case& c, const Model& model, SweepOptions options)
     : case_(&c), model_(&model), options_(std::move(options)), speeds_(speed_grid(options_.speeds)) {
+  // Every point trims the same model with the same selection: Ipopt probes the Jacobian's
+  // structure once for the sweep (per worker process), not at every point.
+  if (!options_.base.structure_cache) options_.base.structure_cache = std::make_shared<trim::TrimStructureCache>();
   // The first speed whose flight condition is possible fixes the unknowns and checks the solver
   // options against the case.
   std::optional<OptionError> first_error;

@@ -44,6 +44,7 @@ trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalan
   r.print_level = o.ipopt_print_level;
   r.tolerance = o.tolerance;
   r.max_iterations = o.max_iterations;
+  r.structure_cache = o.structure_cache;
   for (const NamedValue& ref : o.references) {
     require_unknown(hb, ref.name, "reference");
     if (!std::isfinite(ref.value)) throw OptionError("reference", ref.name + ": the value is not finite");

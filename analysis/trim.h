@@ -41,6 +41,9 @@ struct TrimOptions {
   // Adds the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a
   // control: the trim then balances the torque (simulate's --rotor-speed-dof).
   bool rotor_speed_dof = false;
+  // Ipopt: the Jacobian structure by selection (trim/trim_jacobian.h), shared by the trims of one
+  // model so that only the first probes it (a sweep sets one for its points); null: every trim probes.
+  std::shared_ptr<trim::TrimStructureCache> structure_cache;
 };
 
 enum class TrimStatus {

@@ -1,9 +1,17 @@
 // Trim solver benchmark: Ipopt with the exact sparse AD Jacobian against the seed's method
 // (Powell hybrid with central differences) and the hybrid method with the AD Jacobian, for hover
 // and 100 kt on uh60a and flt-rotor (advance ratio 0.25). Every solve starts from the same
-// initial guess; the wall time is the median of --repeats solves in this one run. Writes JSON
-// to stdout (benchmarks/make_trim_results.py turns it into TRIM_RESULTS.md).
+// initial guess; the wall time is the median of --repeats solves in this one run (Ipopt's solves
+// share a structure cache, so the median is a solve that does not probe the sparsity; the first,
+// probing solve is reported apart), the CPU time that of the thread. Writes JSON to stdout
+// (benchmarks/make_trim_results.py turns it into TRIM_RESULTS.md).
+//
+//   --repeats=N           solves per solver and point (default 9)
+//   --only=CASE/POINT/SOLVER   that one (e.g. "uh60a/100 kt/ipopt"), for perf record
+//   --sizes=MAX           the size study instead: flt-rotor at mu 0.25 with more harmonics (and
+//                         azimuth points), from 28 unknowns up to about MAX (default 300)
 #include "io/model_from_case.h"
+#include "trim/trim_jacobian.h"
 #include "trim/trim_run.h"
 
 #include <nlohmann/json.hpp>
@@ -11,46 +19,131 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 using namespace rotorad;
 
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// One solver on one harmonic balance, `repeats` times after a first solve (Ipopt: the one that
+// probes the structure into the shared cache).
+nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int repeats) {
+  trim::TrimRunOptions o;
+  o.solver = s;
+  o.ipopt.structure_cache = std::make_shared<trim::TrimStructureCache>();
+  auto timed = [&](double& wall, double& cpu) {
+    const double c0 = thread_cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    trim::TrimRun run = trim::run_trim(hb, o);
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu = thread_cpu_seconds() - c0;
+    return run;
+  };
+  double first_wall = 0.0, first_cpu = 0.0;
+  const trim::TrimRun first = timed(first_wall, first_cpu);
+  std::vector<double> walls, cpus;
+  trim::TrimRun run = first;
+  for (int r = 0; r < repeats; ++r) {
+    double w = 0.0, c = 0.0;
+    run = timed(w, c);
+    walls.push_back(w), cpus.push_back(c);
+  }
+  return {{"solver", trim::to_string(s)}, {"converged", run.converged && first.converged},
+          {"residual_norm", run.result.residual_norm}, {"iterations", run.result.iterations},
+          {"model_evaluations", run.result.model_evaluations},
+          {"first_model_evaluations", first.result.model_evaluations},
+          {"residual_evaluations", run.result.residual_evaluations},
+          {"jacobian_evaluations", run.result.jacobian_evaluations}, {"unknowns", hb.unknowns()},
+          {"azimuth_points", hb.azimuth_points()}, {"harmonics", hb.settings().harmonics},
+          {"median_seconds", median(walls)}, {"median_cpu_seconds", median(cpus)},
+          {"first_seconds", first_wall}, {"first_cpu_seconds", first_cpu}, {"repeats", repeats},
+          // the largest difference from the first solve's unknowns: repeated solves agree
+          {"max_unknown_change", (run.result.V - first.result.V).cwiseAbs().maxCoeff()}};
+}
+
+void add_structure(nlohmann::json& row, const trim::HarmonicBalance& hb) {
+  const trim::TrimSparseJacobian J(hb, hb.initial_guess());
+  row["jacobian_nonzeros"] = J.nonzeros();
+  row["colours"] = J.colour_count();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int repeats = 9;
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]).rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(argv[i] + 10));
+  int max_size = 0;  // the size study, up to this many unknowns
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(argv[i] + 10));
+    else if (a.rfind("--only=", 0) == 0) only = a.substr(7);
+    else if (a == "--sizes") max_size = 300;
+    else if (a.rfind("--sizes=", 0) == 0) max_size = std::max(1, std::atoi(argv[i] + 8));
+    else {
+      std::cerr << "bench_trim_solvers: unknown option " << a << "\n";
+      return 2;
+    }
+  }
+  const auto solvers = {trim::TrimSolver::kHybridFd, trim::TrimSolver::kHybridAd, trim::TrimSolver::kIpopt};
+  nlohmann::json out = nlohmann::json::array();
+  if (max_size > 0) {
+    // flt-rotor (flap-lag-torsion) at mu 0.25: unknowns 7 + 3 (2 nh + 1); the azimuth points
+    // grow with the harmonics (at least 2 nh + 2, the case's 30 below that)
+    for (const int nh : {3, 6, 12, 24, 36, 49}) {
+      const int M = std::max(30, 2 * nh + 2);
+      const Case c = load_case("flt-rotor", {"trim.harmonics=" + std::to_string(nh), "trim.azimuth_points=" + std::to_string(M)});
+      const Model model = build_model(c);
+      trim::FlightCondition f;
+      f.speed = 0.25;
+      const trim::HarmonicBalance hb(model, c.trim, f);
+      if (hb.unknowns() > max_size && !out.empty()) break;
+      // fewer repeats for the large systems (seconds each)
+      const int reps = hb.unknowns() > 100 ? std::min(repeats, 2) : repeats;
+      for (const trim::TrimSolver s : solvers) {
+        nlohmann::json row = measure(hb, s, reps);
+        row["case"] = "flt-rotor";
+        row["point"] = "mu 0.25";
+        add_structure(row, hb);
+        std::cerr << "size " << hb.unknowns() << " " << trim::to_string(s) << " " << row["median_seconds"] << " s\n";
+        out.push_back(row);
+      }
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
   struct Point { const char* name; const char* label; double speed; };  // speed in the case's unit
   const std::vector<Point> points = {{"uh60a", "hover", 0.0},
                                      {"uh60a", "100 kt", 100.0 * 1.6878098571},
                                      {"flt-rotor", "hover", 0.0},
                                      {"flt-rotor", "mu 0.25", 0.25}};
-  nlohmann::json out = nlohmann::json::array();
   for (const Point& p : points) {
     const Case c = load_case(p.name);
     const Model model = build_model(c);
     trim::FlightCondition f;
     f.speed = p.speed;
     const trim::HarmonicBalance hb(model, c.trim, f);
-    for (const trim::TrimSolver s : {trim::TrimSolver::kHybridFd, trim::TrimSolver::kHybridAd, trim::TrimSolver::kIpopt}) {
-      trim::TrimRunOptions o;
-      o.solver = s;
-      std::vector<double> times;
-      trim::TrimRun run;
-      for (int r = 0; r < repeats; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
-        run = trim::run_trim(hb, o);
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-      std::sort(times.begin(), times.end());
-      out.push_back({{"case", p.name}, {"point", p.label}, {"solver", trim::to_string(s)},
-                     {"converged", run.converged}, {"residual_norm", run.result.residual_norm},
-                     {"iterations", run.result.iterations}, {"model_evaluations", run.result.model_evaluations},
-                     {"residual_evaluations", run.result.residual_evaluations},
-                     {"jacobian_evaluations", run.result.jacobian_evaluations},
-                     {"unknowns", hb.unknowns()}, {"azimuth_points", hb.azimuth_points()},
-                     {"median_seconds", times[times.size() / 2]}, {"repeats", repeats}});
+    for (const trim::TrimSolver s : solvers) {
+      if (!only.empty() && only != std::string(p.name) + "/" + p.label + "/" + trim::to_string(s)) continue;
+      nlohmann::json row = measure(hb, s, repeats);
+      row["case"] = p.name;
+      row["point"] = p.label;
+      add_structure(row, hb);
+      out.push_back(row);
     }
   }
   std::cout << out.dump(2) << "\n";

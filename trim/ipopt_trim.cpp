@@ -98,10 +98,18 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
   return s;
 }
 
+// The constraint Jacobian, its structure from the options' cache when there is one.
+TrimSparseJacobian sparse_jacobian(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0) {
+  if (!o.structure_cache) return TrimSparseJacobian(hb, V0);
+  bool probed = false;
+  auto structure = o.structure_cache->get(hb, V0, &probed);
+  return TrimSparseJacobian(hb, std::move(structure), probed);
+}
+
 class TrimNlp : public Ipopt::TNLP {
  public:
   TrimNlp(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0)
-      : hb_(hb), o_(o), V0_(V0), jac_(hb, V0), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
+      : hb_(hb), o_(o), V0_(V0), jac_(sparse_jacobian(hb, o, V0)), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
     const int n = hb.unknowns();
     lower_ = Eigen::VectorXd::Constant(n, -1e19);
     upper_ = Eigen::VectorXd::Constant(n, 1e19);
@@ -236,6 +244,10 @@ class TrimNlp : public Ipopt::TNLP {
     return std::all_of(values, values + nele, [](double v) { return std::isfinite(v); });
   }
 
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*, Number*) override {
+    return true;  // nnz_h = 0 (asked only for the feasibility problem): no entries
+  }
+
   void finalize_solution(Ipopt::SolverReturn s, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -333,7 +345,12 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  // The square feasibility problem (no objective) has the Lagrangian Hessian sum_i y_i F_i'' with
+  // multipliers y that vanish at the solution: Ipopt's Newton step on F(V) = 0 needs none, and
+  // without it the L-BFGS update's extra solves of the low-rank augmented system go away (issue
+  // 15: same iterations, ~5 % less time). The objectives keep the quasi-Newton Hessian.
+  const bool feasibility = options.objective == TrimObjective::kNone;
+  app->Options()->SetStringValue("hessian_approximation", feasibility ? "exact" : "limited-memory");
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // HarmonicBalance scales F itself
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetNumericValue("tol", options.tolerance);

@@ -15,11 +15,14 @@
 
 #include "trim/harmonic_balance.h"
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace rotorad::trim {
+
+class TrimStructureCache;  // trim/trim_jacobian.h
 
 enum class TrimObjective { kNone, kMinimumPower, kMinimumControlDeviation };
 
@@ -38,6 +41,9 @@ struct IpoptTrimOptions {
   double tolerance = 1e-9;          // on max |F| (scaled) and on the optimality error
   int max_iterations = 200;
   int print_level = 0;              // Ipopt's own output (0: none)
+  // The Jacobian's sparsity structure by selection (trim/trim_jacobian.h): trims of one model that
+  // share a cache probe the structure once; null probes at every solve.
+  std::shared_ptr<TrimStructureCache> structure_cache;
 };
 
 // Solves from V0 (default: the harmonic balance's initial guess). Throws std::invalid_argument

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <sstream>
 
 namespace rotorad::trim {
 
-TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, const Eigen::VectorXd& V, int probes,
-                                       unsigned seed)
-    : hb_(&hb) {
+std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                              int probes, unsigned seed) {
+  constexpr int kChunk = TrimSparseJacobian::kChunk;
+  auto s = std::make_shared<TrimJacobianStructure>();
   const int m = hb.equations(), n = hb.unknowns();
   std::vector<std::set<int>> rows(m);
   std::mt19937 rng(seed);
@@ -17,35 +19,83 @@ TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, const Eigen::V
     Eigen::VectorXd Vp = V;
     for (int j = 0; j < n; ++j) Vp(j) += u(rng) * (0.05 * std::abs(V(j)) + 0.01);
     const Eigen::MatrixXd J = hb.jacobian(Vp);
-    setup_chunks_ += (n + kChunk - 1) / kChunk;
+    s->setup_chunks += (n + kChunk - 1) / kChunk;
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < n; ++j)
         if (J(i, j) != 0.0) rows[i].insert(j);
   }
-  pattern_.rows = m;
-  pattern_.cols = n;
-  pattern_.columns_of_row.resize(m);
-  for (int i = 0; i < m; ++i) pattern_.columns_of_row[i].assign(rows[i].begin(), rows[i].end());
-  colours_ = ad::colour_columns(pattern_);
-  colour_count_ = colours_.empty() ? 0 : *std::max_element(colours_.begin(), colours_.end()) + 1;
+  s->pattern.rows = m;
+  s->pattern.cols = n;
+  s->pattern.columns_of_row.resize(m);
+  for (int i = 0; i < m; ++i) s->pattern.columns_of_row[i].assign(rows[i].begin(), rows[i].end());
+  s->colours = ad::colour_columns(s->pattern);
+  s->colour_count = s->colours.empty() ? 0 : *std::max_element(s->colours.begin(), s->colours.end()) + 1;
   // column-major structure
   std::vector<std::vector<int>> rows_of_col(n);
   for (int i = 0; i < m; ++i)
-    for (int j : pattern_.columns_of_row[i]) rows_of_col[j].push_back(i);
+    for (int j : s->pattern.columns_of_row[i]) rows_of_col[j].push_back(i);
   for (int j = 0; j < n; ++j)
-    for (int i : rows_of_col[j]) row_.push_back(i), col_.push_back(j);
+    for (int i : rows_of_col[j]) s->row.push_back(i), s->col.push_back(j);
+  return s;
 }
+
+std::string TrimStructureCache::key(const HarmonicBalance& hb) {
+  std::ostringstream k;
+  k << static_cast<const void*>(&hb.model()) << '|' << hb.settings().harmonics << '|' << hb.azimuth_points() << '|';
+  for (const auto& name : hb.unknown_names()) k << name << ',';
+  k << '|';
+  for (const auto& name : hb.equation_names()) k << name << ',';
+  k << '|';
+  // a scheduled surface makes i_TS depend on the controls and the attitude
+  for (int x : hb.scheduled_inputs()) k << x << ',';
+  return k.str();
+}
+
+std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                                     bool* probed) {
+  const std::string k = key(hb);
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(k);
+    if (it != entries_.end()) {
+      if (probed) *probed = false;
+      return it->second;
+    }
+  }
+  // probe outside the lock (it evaluates the model); a concurrent probe of the same key keeps
+  // the first structure stored
+  auto s = probe_structure(hb, V);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto [it, inserted] = entries_.emplace(k, std::move(s));
+  if (probed) *probed = inserted;
+  return it->second;
+}
+
+size_t TrimStructureCache::size() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.size();
+}
+
+TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, const Eigen::VectorXd& V, int probes, unsigned seed)
+    : TrimSparseJacobian(hb, probe_structure(hb, V, probes, seed), true) {}
+
+TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, std::shared_ptr<const TrimJacobianStructure> structure,
+                                       bool count_setup)
+    : hb_(&hb), s_(std::move(structure)), setup_chunks_(count_setup ? s_->setup_chunks : 0) {}
 
 void TrimSparseJacobian::evaluate(const Eigen::VectorXd& V, std::vector<double>& values, Eigen::VectorXd* F) const {
   using Scalar = AutoDiffN<kChunk>;
   const int n = cols();
+  const std::vector<int>& colours = s_->colours;
+  const std::vector<int>& row = s_->row;
+  const std::vector<int>& col = s_->col;
   VectorX<Scalar> Va(n), Fa;
-  values.assign(row_.size(), 0.0);
-  for (int first = 0; first < colour_count_; first += kChunk) {
+  values.assign(row.size(), 0.0);
+  for (int first = 0; first < s_->colour_count; first += kChunk) {
     for (int j = 0; j < n; ++j) {
       Va(j).value() = V(j);
       Va(j).derivatives().setZero();
-      const int d = colours_[j] - first;
+      const int d = colours[j] - first;
       if (d >= 0 && d < kChunk) Va(j).derivatives()(d) = 1.0;
     }
     hb_->residual<Scalar>(Va, Fa);
@@ -53,9 +103,9 @@ void TrimSparseJacobian::evaluate(const Eigen::VectorXd& V, std::vector<double>&
       F->resize(Fa.size());
       for (int i = 0; i < Fa.size(); ++i) (*F)(i) = Fa(i).value();
     }
-    for (size_t k = 0; k < row_.size(); ++k) {
-      const int d = colours_[col_[k]] - first;
-      if (d >= 0 && d < kChunk) values[k] = Fa(row_[k]).derivatives()(d);
+    for (size_t k = 0; k < row.size(); ++k) {
+      const int d = colours[col[k]] - first;
+      if (d >= 0 && d < kChunk) values[k] = Fa(row[k]).derivatives()(d);
     }
   }
 }

@@ -8,29 +8,73 @@
 // still). The detection costs `probes` dense AD Jacobians, reported by setup_chunks(). Columns with no common row are
 // grouped by colouring (ColPack, as in ad/sparse_jacobian.h) and each AD chunk of 8 directions
 // carries 8 colour groups, so one Jacobian costs ceil(colours / 8) residual evaluations in AD.
+//
+// The structure depends on the model and the selection (unknowns, equations, harmonics, azimuth
+// points, scheduled surfaces), not on the flight condition or V: a TrimStructureCache keeps it
+// per selection so that repeated trims of one model (sweep points, continuation, re-trims for
+// sensitivities, repeated benchmark solves) probe once (issue 15).
 #pragma once
 
 #include "ad/sparse_jacobian.h"
 #include "trim/harmonic_balance.h"
 
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
 #include <vector>
 
 namespace rotorad::trim {
 
+// What the probe finds: the pattern, its column colouring and the column-major entry order.
+struct TrimJacobianStructure {
+  ad::SparsityPattern pattern;
+  std::vector<int> colours;
+  int colour_count = 0;
+  int setup_chunks = 0;      // AD residual evaluations the detection took
+  std::vector<int> row, col;  // column-major order
+};
+
+// Probes hb's Jacobian structure about V (see above).
+std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                              int probes = 1, unsigned seed = 7);
+
+// Structures by selection, for one model at a time or several (the key holds the model's address,
+// so the owner of the cache must keep the models it trims alive while the cache is in use, as a
+// sweep or a sensitivity study does). Thread-safe.
+class TrimStructureCache {
+ public:
+  // The structure for hb's selection, probed about V on the first request; *probed tells whether
+  // this call probed.
+  std::shared_ptr<const TrimJacobianStructure> get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                   bool* probed = nullptr);
+  size_t size() const;
+  // The key: the model's address and everything of the selection the structure depends on.
+  static std::string key(const HarmonicBalance& hb);
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const TrimJacobianStructure>> entries_;
+};
+
 class TrimSparseJacobian {
  public:
   TrimSparseJacobian(const HarmonicBalance& hb, const Eigen::VectorXd& V, int probes = 1, unsigned seed = 7);
+  // From a structure probed before (setup_chunks() is then 0 unless `count_setup`).
+  TrimSparseJacobian(const HarmonicBalance& hb, std::shared_ptr<const TrimJacobianStructure> structure,
+                     bool count_setup = false);
 
-  int rows() const { return pattern_.rows; }
-  int cols() const { return pattern_.cols; }
-  int nonzeros() const { return static_cast<int>(row_.size()); }
-  int colour_count() const { return colour_count_; }
+  int rows() const { return s_->pattern.rows; }
+  int cols() const { return s_->pattern.cols; }
+  int nonzeros() const { return static_cast<int>(s_->row.size()); }
+  int colour_count() const { return s_->colour_count; }
   // AD residual evaluations per Jacobian.
-  int chunks() const { return (colour_count_ + kChunk - 1) / kChunk; }
-  // AD residual evaluations the structure detection took.
+  int chunks() const { return (s_->colour_count + kChunk - 1) / kChunk; }
+  // AD residual evaluations the structure detection took for this Jacobian (0 from a cache).
   int setup_chunks() const { return setup_chunks_; }
-  const std::vector<int>& row_index() const { return row_; }  // column-major order
-  const std::vector<int>& col_index() const { return col_; }
+  const std::vector<int>& row_index() const { return s_->row; }  // column-major order
+  const std::vector<int>& col_index() const { return s_->col; }
+  const TrimJacobianStructure& structure() const { return *s_; }
 
   // Values in the fixed order; F (scaled residual) as a by-product when asked.
   void evaluate(const Eigen::VectorXd& V, std::vector<double>& values, Eigen::VectorXd* F = nullptr) const;
@@ -39,11 +83,8 @@ class TrimSparseJacobian {
 
  private:
   const HarmonicBalance* hb_;
-  ad::SparsityPattern pattern_;
-  std::vector<int> colours_;
-  int colour_count_ = 0;
+  std::shared_ptr<const TrimJacobianStructure> s_;
   int setup_chunks_ = 0;
-  std::vector<int> row_, col_;
 };
 
 }  // namespace rotorad::trim
