@@ -270,6 +270,7 @@ if(BUILD_TESTING)
   # seconds in all); a benchmark that throws fails the tests. Results are written by
   # scripts/run_benchmarks.sh, never by these.
   add_test(NAME bench_smoke_trim_solvers COMMAND bench_trim_solvers --repeats=1)
+  add_test(NAME bench_smoke_trim_sizes COMMAND bench_trim_solvers --sizes=25 --repeats=1)
   add_test(NAME bench_smoke_linearization COMMAND bench_linearization --repeats=1)
   add_test(NAME bench_smoke_sensitivity COMMAND bench_sensitivity --repeats=1 --parameters=2 --no-reference)
   add_test(NAME bench_smoke_simulation COMMAND bench_simulation 0.05 1e-2 1)

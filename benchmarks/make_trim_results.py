@@ -1,34 +1,59 @@
 #!/usr/bin/env python3
-"""Turns the JSON of bench_trim_solvers (and optional sweep timings) into TRIM_RESULTS.md."""
+"""Turns the JSON of bench_trim_solvers (and the sweep timings, Ipopt before issue 15, the size
+study, the profiles and the whole-process timings of scripts/run_benchmarks.sh) into TRIM_RESULTS.md.
+
+    make_trim_results.py SOLVERS.json SWEEP.json|- OUT.md [before=B.json] [sizes=S.json]
+                         [profile_before=P] [profile_after=P] [process=P.json]
+"""
 import json
+import math
 import platform
 import sys
 from datetime import date
 
 solvers_path, sweep_path, out_path = sys.argv[1:4]
+extra = dict(a.split("=", 1) for a in sys.argv[4:])
 rows = json.load(open(solvers_path))
 sweep = json.load(open(sweep_path)) if sweep_path != "-" else []
+before = json.load(open(extra["before"])) if "before" in extra else []
+sizes = json.load(open(extra["sizes"])) if "sizes" in extra else []
+process = json.load(open(extra["process"])) if "process" in extra else []
+
+
+def read_lines(key):
+    try:
+        return [l.rstrip() for l in open(extra[key]) if l.strip()]
+    except (KeyError, OSError):
+        return []
+
+
+def ms(s):
+    return f"{1000 * s:.1f}"
+
 
 lines = ["# Trim solver benchmarks", ""]
 lines.append(f"Measured by `scripts/run_benchmarks.sh` on {platform.node()} ({platform.machine()}), {date.today()}; "
              "Release build, `-O3 -march=native`. Each solve starts from the same initial guess "
              "(momentum-theory collective and inflow, everything else zero) and must reach max |F| <= 1e-9 "
-             "(scaled residuals, `docs/model.md` 3.21). Wall time is the median of "
-             f"{rows[0]['repeats']} solves in this one run. A model evaluation is one evaluation of the "
-             "model at one trim azimuth; an AD pass of 8 directions counts as one (it costs about three "
-             "double evaluations), and Ipopt's count includes the dense AD Jacobian that finds the sparsity "
-             "structure.")
+             "(scaled residuals, `docs/model.md` 3.21). Wall and CPU (the solving thread's) times are medians of "
+             f"{rows[0]['repeats']} solves in this one run, after a first solve; the machine is shared, so the CPU "
+             "time is the steadier figure and the ratios below use it. Ipopt's solves share a structure cache "
+             "(`trim::TrimStructureCache`), so the median solve does not probe the Jacobian's sparsity; the first "
+             "solve, which does, is the `first` column. A model evaluation is one evaluation of the "
+             "model at one trim azimuth; an AD pass of 8 directions counts as one (it costs three to five double "
+             "evaluations).")
 lines.append("")
-lines.append("| case | point | unknowns | solver | converged | iterations | model evaluations | wall time (ms) |")
-lines.append("|---|---|---|---|---|---|---|---|")
+lines.append("| case | point | unknowns | solver | converged | iterations | model evaluations | wall (ms) | CPU (ms) | first solve, wall (ms) |")
+lines.append("|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     lines.append(f"| {r['case']} | {r['point']} | {r['unknowns']} | {r['solver']} | {r['converged']} | "
-                 f"{r['iterations']} | {r['model_evaluations']} | {1000 * r['median_seconds']:.1f} |")
+                 f"{r['iterations']} | {r['model_evaluations']} | {ms(r['median_seconds'])} | "
+                 f"{ms(r['median_cpu_seconds'])} | {ms(r['first_seconds'])} |")
 lines.append("")
 lines.append("Ratios against the seed's method (Powell hybrid with central differences, `hybrid-fd`):")
 lines.append("")
-lines.append("| case | point | solver | model evaluations: baseline / solver | wall time: baseline / solver |")
-lines.append("|---|---|---|---|---|")
+lines.append("| case | point | solver | model evaluations: baseline / solver | CPU time: baseline / solver | solver / baseline |")
+lines.append("|---|---|---|---|---|---|")
 base = {(r["case"], r["point"]): r for r in rows if r["solver"] == "hybrid-fd"}
 for r in rows:
     if r["solver"] == "hybrid-fd":
@@ -36,13 +61,153 @@ for r in rows:
     b = base[(r["case"], r["point"])]
     lines.append(f"| {r['case']} | {r['point']} | {r['solver']} | "
                  f"{b['model_evaluations'] / r['model_evaluations']:.2f}x | "
-                 f"{b['median_seconds'] / r['median_seconds']:.2f}x |")
+                 f"{b['median_cpu_seconds'] / r['median_cpu_seconds']:.2f}x | "
+                 f"{r['median_cpu_seconds'] / b['median_cpu_seconds']:.2f} |")
 lines.append("")
+
+# --- Ipopt's overhead (issue 15) -----------------------------------------------------------------
+key = ("uh60a", "100 kt")
+ip = next((r for r in rows if (r["case"], r["point"]) == key and r["solver"] == "ipopt"), None)
+ib = next((r for r in before if (r["case"], r["point"]) == key and r["solver"] == "ipopt"), None)
+fb = next((r for r in before if (r["case"], r["point"]) == key and r["solver"] == "hybrid-fd"), None)
+if ip and ib and fb:
+    fd = base[key]
+    lines.append("## Where Ipopt's time goes (UH-60A, 100 kt, 23 unknowns)")
+    lines.append("")
+    lines.append("Before: every solve probes the Jacobian's sparsity with a dense AD Jacobian and uses the L-BFGS "
+                 "Hessian (`bench_trim_solvers --no-cache --lbfgs`). After: the structure comes from the cache after "
+                 "the first solve of a selection, and the feasibility problem (no objective) is solved without a "
+                 "Hessian (Newton's step on F = 0; the objectives keep L-BFGS). Same run, same machine:")
+    lines.append("")
+    lines.append("| Ipopt | iterations | Jacobians | model evaluations | CPU (ms) | Ipopt / hybrid-fd (CPU) |")
+    lines.append("|---|---|---|---|---|---|")
+    lines.append(f"| before | {ib['iterations']} | {ib['jacobian_evaluations']} + probe | {ib['model_evaluations']} | "
+                 f"{ms(ib['median_cpu_seconds'])} | {ib['median_cpu_seconds'] / fb['median_cpu_seconds']:.2f} |")
+    lines.append(f"| after, first solve (probes) | {ip['iterations']} | {ip['jacobian_evaluations']} + probe | "
+                 f"{ip['first_model_evaluations']} | {ms(ip['first_cpu_seconds'])} | "
+                 f"{ip['first_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")
+    lines.append(f"| after, cached structure | {ip['iterations']} | {ip['jacobian_evaluations']} | "
+                 f"{ip['model_evaluations']} | {ms(ip['median_cpu_seconds'])} | "
+                 f"{ip['median_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")
+    lines.append("")
+for label, k in (("before", "profile_before"), ("after", "profile_after")):
+    prof = read_lines(k)
+    if prof:
+        lines.append(f"Profile {label} (`perf record` of 40 solves, self time; first by library, then the top symbols):")
+        lines.append("")
+        lines.append("```")
+        lines.extend(prof)
+        lines.append("```")
+        lines.append("")
+if process:
+    lines.append("Whole `rotorad trim uh60a --speed 100` process (best of "
+                 f"{process[0]['runs']} runs, start-up and the downwash-table cache load included; one solve, so "
+                 "Ipopt probes the structure):")
+    lines.append("")
+    lines.append("| solver | wall (ms) | / hybrid-fd |")
+    lines.append("|---|---|---|")
+    pf = next(p for p in process if p["solver"] == "hybrid-fd")
+    for p in process:
+        lines.append(f"| {p['solver']} | {ms(p['seconds'])} | {p['seconds'] / pf['seconds']:.2f} |")
+    lines.append("")
+if ip and ib:
+    fd = base[key]
+    jac = ip["jacobian_evaluations"]
+    lines.append(
+        "What the profile shows: the interior-point machinery (Ipopt, MUMPS and its Fortran run time, BLAS) is "
+        "about a tenth of Ipopt's time; the rest is the model, and most of that the 8-wide AD passes of the "
+        f"Jacobians. The trim Jacobian is dense ({ip['jacobian_nonzeros']} of {ip['unknowns'] ** 2} entries, "
+        f"{ip['colours']} colours for {ip['unknowns']} unknowns), so colouring saves nothing, the probe costs one "
+        "more dense Jacobian, and Ipopt needs an exact Jacobian at every iterate: "
+        f"{jac} Jacobians of {(ip['unknowns'] + 7) // 8} AD passes for {ip['iterations']} iterations, where the "
+        "Powell hybrid forms one and updates it by Broyden's formula. Caching the structure and dropping the "
+        "Hessian remove what is not model work but leave that floor: at today's AD cost Ipopt stays above "
+        "the hybrid method with central differences at 23 unknowns, and reaching half of it needs the AD "
+        "Jacobian itself to become cheaper (the AD part of issue 15: 0.20 residuals per column would bring the "
+        f"{jac * ((ip['unknowns'] + 7) // 8)} passes to about the cost of {jac * ((ip['unknowns'] + 7) // 8) * 1.6:.0f} "
+        "double residuals against hybrid-fd's "
+        f"{fd['residual_evaluations']}).")
+    lines.append("")
+
+# --- size study -----------------------------------------------------------------------------------
+if sizes:
+    def fit(points):
+        xs = [math.log(n) for n, _ in points]
+        ys = [math.log(v) for _, v in points]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        sxx = sum((x - mx) ** 2 for x in xs)
+        return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else float("nan")
+
+    solvers = ["hybrid-fd", "hybrid-ad", "ipopt"]
+    by = {(r["unknowns"], r["solver"]): r for r in sizes}
+    ns = sorted({r["unknowns"] for r in sizes})
+    lines.append("## Size study")
+    lines.append("")
+    lines.append("flt-rotor (flap, lag and torsion on every blade) at advance ratio 0.25 with more harmonics "
+                 "(`load_case(\"flt-rotor\", {\"trim.harmonics=N\", \"trim.azimuth_points=M\"})`, M = max(30, 2N + 2); "
+                 "the case format stops at 20 harmonics, so above that the benchmark sets them on the loaded case): "
+                 "unknowns 7 + 3 (2N + 1). `bench_trim_solvers --sizes`; CPU time, median of "
+                 f"{sizes[-1]['repeats']}-{sizes[0]['repeats']} solves after a first; Ipopt with the cached structure.")
+    lines.append("")
+    head = "| unknowns | harmonics | azimuths | Jacobian nonzeros | colours |"
+    sep = "|---|---|---|---|---|"
+    for s in solvers:
+        head += f" {s} CPU (ms) | {s} evaluations |"
+        sep += "---|---|"
+    lines.append(head)
+    lines.append(sep)
+    for n in ns:
+        r0 = by[(n, "ipopt")]
+        line = f"| {n} | {r0['harmonics']} | {r0['azimuth_points']} | {r0['jacobian_nonzeros']} | {r0['colours']} |"
+        for s in solvers:
+            r = by[(n, s)]
+            mark = "" if r["converged"] else " (not converged)"
+            line += f" {ms(r['median_cpu_seconds'])}{mark} | {r['model_evaluations']} |"
+        lines.append(line)
+    lines.append("")
+    lines.append("Growth exponents p of a log-log least-squares fit (time or evaluations ~ unknowns^p; over all sizes, "
+                 "the azimuth points growing with the harmonics included):")
+    lines.append("")
+    lines.append("| solver | CPU time | model evaluations |")
+    lines.append("|---|---|---|")
+    for s in solvers:
+        t = fit([(n, by[(n, s)]["median_cpu_seconds"]) for n in ns])
+        e = fit([(n, by[(n, s)]["model_evaluations"]) for n in ns])
+        lines.append(f"| {s} | {t:.2f} | {e:.2f} |")
+    lines.append("")
+
+    def overtakes(other):
+        """Smallest size from which Ipopt is faster than `other` at every larger size, or None."""
+        for i, n in enumerate(ns):
+            if all(by[(m, "ipopt")]["median_cpu_seconds"] < by[(m, other)]["median_cpu_seconds"] for m in ns[i:]):
+                return n
+        return None
+
+    dense = all(by[(n, "ipopt")]["jacobian_nonzeros"] == n * n for n in ns)
+    parts = []
+    for other in ("hybrid-fd", "hybrid-ad"):
+        n0 = overtakes(other)
+        big = ns[-1]
+        ratio = by[(big, other)]["median_cpu_seconds"] / by[(big, "ipopt")]["median_cpu_seconds"]
+        if n0 is None:
+            parts.append(f"Ipopt does not overtake {other} up to {big} unknowns ({other} / Ipopt = {ratio:.2f} there)")
+        else:
+            parts.append(f"Ipopt overtakes {other} from {n0} unknowns on ({other} / Ipopt = {ratio:.2f} at {big})")
+    lines.append("Where sparse Ipopt overtakes the dense solvers: " + "; ".join(parts) + ". " +
+                 ("The Jacobian stays dense at every size (every harmonic of every blade DOF couples to every other "
+                  "through the aerodynamics and the inflow), so Ipopt's sparse linear algebra has nothing to gain; "
+                  "what it wins over hybrid-fd is the AD Jacobian against 2n residuals per Jacobian, and what it "
+                  "loses to hybrid-ad is an exact Jacobian at each of its iterations against the hybrid method's "
+                  "single Jacobian and Broyden updates."
+                  if dense else "The Jacobian is sparse at some sizes (nonzeros below unknowns squared)."))
+    lines.append("")
+
 if sweep:
     lines.append("Sweep throughput (`rotorad sweep uh60a`, continuation from the neighbouring point, "
                  "wall time of the whole command including start-up and the downwash-table cache load; "
-                 "Ipopt with `--no-stick-bounds`, since the built-in case needs more than full forward stick "
-                 "above about 115 kt and Ipopt would otherwise, correctly, report those points as not converged):")
+                 "Ipopt probes the structure once per worker; Ipopt with `--no-stick-bounds`, since the built-in "
+                 "case needs more than full forward stick above about 115 kt and Ipopt would otherwise, correctly, "
+                 "report those points as not converged):")
     lines.append("")
     lines.append("| speeds (kt) | solver | workers | points | converged | wall time (s) | points per second |")
     lines.append("|---|---|---|---|---|---|---|")
@@ -50,14 +215,14 @@ if sweep:
         lines.append(f"| {s['speeds']} | {s['solver']} | {s['jobs']} | {s['points']} | {s['converged']} | "
                      f"{s['seconds']:.2f} | {s['points'] / s['seconds']:.1f} |")
     lines.append("")
-ip = [(base[(r["case"], r["point"])], r) for r in rows if r["solver"] == "ipopt"]
-ev = [b["model_evaluations"] / r["model_evaluations"] for b, r in ip]
-tm = [b["median_seconds"] / r["median_seconds"] for b, r in ip]
-lines.append(f"What this shows: Ipopt with the exact sparse Jacobian needs {min(ev):.1f}-{max(ev):.1f}x fewer model "
+ipr = [(base[(r["case"], r["point"])], r) for r in rows if r["solver"] == "ipopt"]
+ev = [b["model_evaluations"] / r["model_evaluations"] for b, r in ipr]
+tm = [b["median_cpu_seconds"] / r["median_cpu_seconds"] for b, r in ipr]
+lines.append(f"What this shows: Ipopt with the exact Jacobian needs {min(ev):.1f}-{max(ev):.1f}x fewer model "
              f"evaluations than the seed's method, whose Jacobians cost 2n residuals each, and runs "
-             f"{min(tm):.2f}-{max(tm):.2f}x as fast in wall time. The time gain is smaller than the evaluation "
-             "gain because Ipopt forms a Jacobian at every iteration, an AD pass costs about three double "
-             "evaluations, and the interior-point machinery adds a few milliseconds for these 20-40 unknown "
-             "systems. The Powell hybrid with the exact AD Jacobian (`hybrid-ad`, the default of `rotorad trim`) "
-             "is the fastest square solver; Ipopt is the one that takes objectives, bounds and stick-travel limits.")
+             f"{min(tm):.2f}-{max(tm):.2f}x as fast in CPU time. The time gain is smaller than the evaluation "
+             "gain because Ipopt forms a Jacobian at every iteration and an AD pass costs several "
+             "double evaluations. The Powell hybrid with the exact AD Jacobian (`hybrid-ad`, the default of "
+             "`rotorad trim`) is the fastest square solver at every size measured; Ipopt is the one that takes "
+             "objectives, bounds and stick-travel limits.")
 open(out_path, "w").write("\n".join(lines) + "\n")

@@ -8,8 +8,9 @@
 //
 //   --repeats=N           solves per solver and point (default 9)
 //   --only=CASE/POINT/SOLVER   that one (e.g. "uh60a/100 kt/ipopt"), for perf record
+//   --no-cache, --lbfgs   Ipopt as before issue 15 (probe at every solve; L-BFGS Hessian)
 //   --sizes=MAX           the size study instead: flt-rotor at mu 0.25 with more harmonics (and
-//                         azimuth points), from 28 unknowns up to about MAX (default 300)
+//                         azimuth points), from 22 unknowns up to MAX (default 320: 304 unknowns)
 #include "io/model_from_case.h"
 #include "trim/trim_jacobian.h"
 #include "trim/trim_run.h"
@@ -42,10 +43,16 @@ double median(std::vector<double> v) {
 
 // One solver on one harmonic balance, `repeats` times after a first solve (Ipopt: the one that
 // probes the structure into the shared cache).
-nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int repeats) {
+struct Variant {
+  bool cache = true;   // false: every Ipopt solve probes the structure (before issue 15)
+  bool lbfgs = false;  // the feasibility problem with the L-BFGS Hessian (before issue 15)
+};
+
+nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int repeats, const Variant& v = {}) {
   trim::TrimRunOptions o;
   o.solver = s;
-  o.ipopt.structure_cache = std::make_shared<trim::TrimStructureCache>();
+  if (v.cache) o.ipopt.structure_cache = std::make_shared<trim::TrimStructureCache>();
+  o.ipopt.limited_memory_hessian = v.lbfgs;
   auto timed = [&](double& wall, double& cpu) {
     const double c0 = thread_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -88,11 +95,14 @@ int main(int argc, char** argv) {
   int repeats = 9;
   int max_size = 0;  // the size study, up to this many unknowns
   std::string only;
+  Variant variant;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(argv[i] + 10));
     else if (a.rfind("--only=", 0) == 0) only = a.substr(7);
-    else if (a == "--sizes") max_size = 300;
+    else if (a == "--no-cache") variant.cache = false;
+    else if (a == "--lbfgs") variant.lbfgs = true;
+    else if (a == "--sizes") max_size = 320;
     else if (a.rfind("--sizes=", 0) == 0) max_size = std::max(1, std::atoi(argv[i] + 8));
     else {
       std::cerr << "bench_trim_solvers: unknown option " << a << "\n";
@@ -103,10 +113,14 @@ int main(int argc, char** argv) {
   nlohmann::json out = nlohmann::json::array();
   if (max_size > 0) {
     // flt-rotor (flap-lag-torsion) at mu 0.25: unknowns 7 + 3 (2 nh + 1); the azimuth points
-    // grow with the harmonics (at least 2 nh + 2, the case's 30 below that)
-    for (const int nh : {3, 6, 12, 24, 36, 49}) {
+    // grow with the harmonics (at least 2 nh + 2, the case's 30 below that). The case format
+    // takes at most 20 harmonics (docs/case-format.md); above that the settings are set here on
+    // the loaded case (the harmonic balance itself needs only 2 nh + 1 azimuths).
+    for (const int nh : {2, 3, 6, 12, 20, 30, 40, 49}) {
       const int M = std::max(30, 2 * nh + 2);
-      const Case c = load_case("flt-rotor", {"trim.harmonics=" + std::to_string(nh), "trim.azimuth_points=" + std::to_string(M)});
+      Case c = load_case("flt-rotor", {"trim.harmonics=" + std::to_string(std::min(nh, 20)),
+                                       "trim.azimuth_points=" + std::to_string(M)});
+      c.trim.harmonics = nh;
       const Model model = build_model(c);
       trim::FlightCondition f;
       f.speed = 0.25;
@@ -139,7 +153,7 @@ int main(int argc, char** argv) {
     const trim::HarmonicBalance hb(model, c.trim, f);
     for (const trim::TrimSolver s : solvers) {
       if (!only.empty() && only != std::string(p.name) + "/" + p.label + "/" + trim::to_string(s)) continue;
-      nlohmann::json row = measure(hb, s, repeats);
+      nlohmann::json row = measure(hb, s, repeats, variant);
       row["case"] = p.name;
       row["point"] = p.label;
       add_structure(row, hb);

@@ -3,7 +3,8 @@
 # the ratios measured in this one run:
 #   benchmarks/RESULTS.md       derivatives (Google Benchmark): AD, ADOL-C, colouring, differences
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
-#                               differences) and sweep throughput with 1 and 2 worker processes
+#                               differences), Ipopt's profile before and after issue 15, the size
+#                               study (22-304 unknowns), sweep throughput with 1 and 2 worker processes
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
 #   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation (flap-lag and flap-lag-torsion,
 #                               each integrator) and its cost split
@@ -20,6 +21,38 @@ trap 'rm -rf "$TMP"' EXIT
 echo "wrote benchmarks/RESULTS.md"
 
 build/bench_trim_solvers --repeats=9 > "$TMP/trim.json"
+# Ipopt as before issue 15 (structure probe at every solve, L-BFGS Hessian), the size study (22 to
+# 304 unknowns, about a minute), the profiles of 40 UH-60A 100 kt Ipopt solves before and after, and
+# the whole `rotorad trim` process (best of 15 runs)
+build/bench_trim_solvers --repeats=9 --no-cache --lbfgs > "$TMP/trim_before.json"
+build/bench_trim_solvers --sizes --repeats=3 > "$TMP/trim_sizes.json"
+trim_profile() {  # $1: output, then the bench options
+  local out=$1
+  shift
+  if command -v perf > /dev/null && perf record -o "$TMP/trim.perf" -F 2000 build/bench_trim_solvers --repeats=40 \
+      "--only=uh60a/100 kt/ipopt" "$@" > /dev/null 2>&1; then
+    { perf report -i "$TMP/trim.perf" --no-children --sort dso 2>/dev/null | grep -E '^ +[0-9.]+%' | head -8
+      perf report -i "$TMP/trim.perf" --no-children --sort symbol 2>/dev/null | grep -E '^ +[0-9.]+%' | head -10 | cut -c1-130
+    } > "$out" || true
+  fi
+}
+trim_profile "$TMP/trim_profile_before" --no-cache --lbfgs
+trim_profile "$TMP/trim_profile_after"
+build/rotorad trim uh60a --speed 100 > /dev/null  # the downwash cache, warm
+echo "[" > "$TMP/trim_process.json"
+sep=""
+for solver in hybrid-fd hybrid-ad ipopt; do
+  best=1e9
+  for run in $(seq 15); do
+    start=$(date +%s.%N)
+    build/rotorad trim uh60a --speed 100 --solver "$solver" > /dev/null
+    end=$(date +%s.%N)
+    best=$(/usr/bin/python3 -c "print(min($best, $end - $start))")
+  done
+  echo "$sep{\"solver\": \"$solver\", \"runs\": 15, \"seconds\": $best}" >> "$TMP/trim_process.json"
+  sep=","
+done
+echo "]" >> "$TMP/trim_process.json"
 # sweep throughput: the same sweep with 1 and 2 workers (the downwash cache is warmed first)
 build/rotorad trim uh60a --speed 100 > /dev/null
 echo "[" > "$TMP/sweep.json"
@@ -44,7 +77,9 @@ for solver in hybrid-ad ipopt; do
   done
 done
 echo "]" >> "$TMP/sweep.json"
-/usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md
+/usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md \
+  before="$TMP/trim_before.json" sizes="$TMP/trim_sizes.json" process="$TMP/trim_process.json" \
+  profile_before="$TMP/trim_profile_before" profile_after="$TMP/trim_profile_after"
 echo "wrote benchmarks/TRIM_RESULTS.md"
 
 build/bench_linearization --repeats=9 > "$TMP/linear.json"

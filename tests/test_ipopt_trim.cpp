@@ -69,6 +69,54 @@ TEST_CASE("sparse trim Jacobian equals the dense AD Jacobian", "[trim][ipopt]") 
   for (int k = 1; k < J.nonzeros(); ++k) CHECK(J.col_index()[k] >= J.col_index()[k - 1]);
 }
 
+TEST_CASE("the structure cache probes once per selection and changes no trim", "[trim][ipopt]") {
+  const Case c = load_case("uh60a");
+  const Model model = build_model(c);
+  // two flight conditions of one selection, then another selection (more harmonics)
+  const trim::HarmonicBalance hb80(model, c.trim, airspeed_kt(80.0));
+  const trim::HarmonicBalance hb100(model, c.trim, airspeed_kt(100.0));
+  TrimSettings more = c.trim;
+  more.harmonics = 4;
+  const trim::HarmonicBalance hb4(model, more, airspeed_kt(100.0));
+  CHECK(trim::TrimStructureCache::key(hb80) == trim::TrimStructureCache::key(hb100));
+  CHECK(trim::TrimStructureCache::key(hb80) != trim::TrimStructureCache::key(hb4));
+
+  auto cache = std::make_shared<trim::TrimStructureCache>();
+  trim::IpoptTrimOptions cached;
+  cached.structure_cache = cache;
+  const trim::TrimResult fresh = trim::solve_ipopt(hb100, trim::IpoptTrimOptions{});  // probes itself
+  const trim::TrimResult first = trim::solve_ipopt(hb80, cached);
+  CHECK(cache->size() == 1);
+  const trim::TrimResult second = trim::solve_ipopt(hb100, cached);  // the structure from 80 kt
+  CHECK(cache->size() == 1);
+  REQUIRE(first.converged);
+  REQUIRE(second.converged);
+  REQUIRE(fresh.converged);
+  // the probe is one dense AD Jacobian: 3 chunks of 8 for 23 unknowns, at every azimuth
+  const int probe = (hb100.unknowns() + 7) / 8 * hb100.azimuth_points();
+  CHECK(second.model_evaluations == fresh.model_evaluations - probe);
+  CHECK(second.iterations == fresh.iterations);
+  CHECK((second.V - fresh.V).cwiseAbs().maxCoeff() <= 1e-12);
+  // another selection probes its own structure
+  const trim::TrimResult other = trim::solve_ipopt(hb4, cached);
+  CHECK(other.converged);
+  CHECK(cache->size() == 2);
+}
+
+TEST_CASE("the feasibility problem without a Hessian reaches the L-BFGS trim", "[trim][ipopt]") {
+  const Case c = load_case("uh60a");
+  const Model model = build_model(c);
+  const trim::HarmonicBalance hb(model, c.trim, airspeed_kt(100.0));
+  trim::IpoptTrimOptions lbfgs;
+  lbfgs.limited_memory_hessian = true;
+  const trim::TrimResult a = trim::solve_ipopt(hb, trim::IpoptTrimOptions{});
+  const trim::TrimResult b = trim::solve_ipopt(hb, lbfgs);
+  REQUIRE(a.converged);
+  REQUIRE(b.converged);
+  // both solve F(V) = 0 to 1e-9 (scaled); the unknowns agree to the conditioning of that
+  CHECK((a.V - b.V).cwiseAbs().maxCoeff() <= 1e-6);
+}
+
 TEST_CASE("Ipopt and the hybrid baseline reach the same trim", "[trim][ipopt]") {
   struct Point { const char* name; double speed; };
   for (const Point p : {Point{"uh60a", 1.0}, Point{"uh60a", 100.0}, Point{"flt-rotor", 0.2}}) {

@@ -349,7 +349,7 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   // multipliers y that vanish at the solution: Ipopt's Newton step on F(V) = 0 needs none, and
   // without it the L-BFGS update's extra solves of the low-rank augmented system go away (issue
   // 15: same iterations, ~5 % less time). The objectives keep the quasi-Newton Hessian.
-  const bool feasibility = options.objective == TrimObjective::kNone;
+  const bool feasibility = options.objective == TrimObjective::kNone && !options.limited_memory_hessian;
   app->Options()->SetStringValue("hessian_approximation", feasibility ? "exact" : "limited-memory");
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // HarmonicBalance scales F itself
   app->Options()->SetStringValue("mu_strategy", "adaptive");

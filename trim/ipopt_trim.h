@@ -41,6 +41,9 @@ struct IpoptTrimOptions {
   double tolerance = 1e-9;          // on max |F| (scaled) and on the optimality error
   int max_iterations = 200;
   int print_level = 0;              // Ipopt's own output (0: none)
+  // The feasibility problem (no objective) is solved without a Hessian (Newton's step on F = 0);
+  // true: with the L-BFGS approximation the objectives use (as before issue 15, for comparison).
+  bool limited_memory_hessian = false;
   // The Jacobian's sparsity structure by selection (trim/trim_jacobian.h): trims of one model that
   // share a cache probe the structure once; null probes at every solve.
   std::shared_ptr<TrimStructureCache> structure_cache;
