@@ -194,8 +194,10 @@ if sizes:
         else:
             parts.append(f"Ipopt overtakes {other} from {n0} unknowns on ({other} / Ipopt = {ratio:.2f} at {big})")
     lines.append("Where sparse Ipopt overtakes the dense solvers: " + "; ".join(parts) + ". " +
-                 ("The Jacobian stays dense at every size (every harmonic of every blade DOF couples to every other "
-                  "through the aerodynamics and the inflow), so Ipopt's sparse linear algebra has nothing to gain; "
+                 ("The AD probe finds every entry of the Jacobian structurally nonzero at every size (nonzeros = "
+                  "unknowns squared, as many colours as unknowns: the blade's nonlinear aerodynamics, the tables and "
+                  "the inflow couple every harmonic to every other), so Ipopt's sparse linear algebra and colouring "
+                  "have nothing to gain; "
                   "what it wins over hybrid-fd is the AD Jacobian against 2n residuals per Jacobian, and what it "
                   "loses to hybrid-ad is an exact Jacobian at each of its iterations against the hybrid method's "
                   "single Jacobian and Broyden updates."

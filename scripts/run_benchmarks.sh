@@ -10,16 +10,22 @@
 #                               each integrator) and its cost split
 #   benchmarks/SENSITIVITY_RESULTS.md parameter sensitivities against re-trim differences: time and accuracy
 set -euo pipefail
+# An optional argument runs one part only: derivatives, trim, linear, simulation or sensitivity.
+ONLY=${1:-all}
+want() { [ "$ONLY" = all ] || [ "$ONLY" = "$1" ]; }
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
-[ -x "$BIN" ] || { echo "run scripts/setup.sh first ($BIN missing)" >&2; exit 1; }
+! want derivatives || [ -x "$BIN" ] || { echo "run scripts/setup.sh first ($BIN missing)" >&2; exit 1; }
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
+if want derivatives; then
 "$BIN" --accuracy_out="$TMP/accuracy.json" --benchmark_format=json --benchmark_min_time=0.5 \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$TMP/timing.json"
 /usr/bin/python3 benchmarks/make_results.py "$TMP/timing.json" "$TMP/accuracy.json" benchmarks/RESULTS.md
 echo "wrote benchmarks/RESULTS.md"
+fi
 
+if want trim; then
 build/bench_trim_solvers --repeats=9 > "$TMP/trim.json"
 # Ipopt as before issue 15 (structure probe at every solve, L-BFGS Hessian), the size study (22 to
 # 304 unknowns, about a minute), the profiles of 40 UH-60A 100 kt Ipopt solves before and after, and
@@ -81,17 +87,23 @@ echo "]" >> "$TMP/sweep.json"
   before="$TMP/trim_before.json" sizes="$TMP/trim_sizes.json" process="$TMP/trim_process.json" \
   profile_before="$TMP/trim_profile_before" profile_after="$TMP/trim_profile_after"
 echo "wrote benchmarks/TRIM_RESULTS.md"
+fi
 
+if want linear; then
 build/bench_linearization --repeats=9 > "$TMP/linear.json"
 /usr/bin/python3 benchmarks/make_linear_results.py "$TMP/linear.json" benchmarks/LINEAR_RESULTS.md
 echo "wrote benchmarks/LINEAR_RESULTS.md"
+fi
 
+if want simulation; then
 # the flap-lag and flap-lag-torsion models, dopri54 / verner65 / cvode-bdf / ida-bdf, TOLINT 1e-2, 1e-3 (the
 # case's) and 1e-5, 11 repetitions each (about 10 s)
 build/bench_simulation 2 1e-2,1e-3,1e-5 11 > "$TMP/sim.json"
 /usr/bin/python3 benchmarks/make_sim_results.py "$TMP/sim.json" benchmarks/SIM_RESULTS.md
 echo "wrote benchmarks/SIM_RESULTS.md"
+fi
 
+if want sensitivity; then
 # all sensitivities of the UH-60A 100 kt body8 eigenvalues to 20 parameters against re-trim differences,
 # with the accuracy of both (about 20 s), and the profile of the sensitivity part alone
 build/bench_sensitivity --repeats=3 > "$TMP/sens.json"
@@ -100,3 +112,4 @@ if command -v perf > /dev/null && perf record -o "$TMP/sens.perf" -g build/bench
 fi
 /usr/bin/python3 benchmarks/make_sensitivity_results.py "$TMP/sens.json" benchmarks/SENSITIVITY_RESULTS.md "$TMP/sens.profile"
 echo "wrote benchmarks/SENSITIVITY_RESULTS.md"
+fi
