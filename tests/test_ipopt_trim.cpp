@@ -103,6 +103,34 @@ TEST_CASE("the structure cache probes once per selection and changes no trim", "
   CHECK(cache->size() == 2);
 }
 
+TEST_CASE("a structure cached in hover serves forward flight exactly", "[trim][ipopt]") {
+  // In hover the forward speed is exactly zero and some derivatives vanish identically: the
+  // hover structure must not be used at 5 kt (the Jacobian would miss entries and Newton's
+  // quadratic convergence would become linear), as happened in a sweep from 0 kt.
+  const Case c = load_case("uh60a");
+  const Model model = build_model(c);
+  const trim::HarmonicBalance hover(model, c.trim, airspeed_kt(0.0));
+  const trim::HarmonicBalance slow(model, c.trim, airspeed_kt(5.0));
+  CHECK(trim::TrimStructureCache::key(hover) != trim::TrimStructureCache::key(slow));
+  auto cache = std::make_shared<trim::TrimStructureCache>();
+  trim::IpoptTrimOptions cached;
+  cached.structure_cache = cache;
+  cached.stick_travel_bounds = false;
+  const trim::TrimResult h = trim::solve_ipopt(hover, cached);
+  REQUIRE(h.converged);
+  trim::IpoptTrimOptions plain = cached;
+  plain.structure_cache.reset();
+  const trim::TrimResult a = trim::solve_ipopt(slow, cached, &h.V);  // continuation from hover
+  const trim::TrimResult b = trim::solve_ipopt(slow, plain, &h.V);
+  REQUIRE(a.converged);
+  REQUIRE(b.converged);
+  CHECK(a.iterations == b.iterations);
+  CHECK((a.V - b.V).cwiseAbs().maxCoeff() <= 1e-9);
+  // the dense UH-60A pattern: the colouring saves no chunk, so the cache keeps every entry
+  const auto s = cache->get(slow, h.V);
+  CHECK(static_cast<int>(s->row.size()) == slow.unknowns() * slow.equations());
+}
+
 TEST_CASE("the feasibility problem without a Hessian reaches the L-BFGS trim", "[trim][ipopt]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);

@@ -8,7 +8,7 @@
 namespace rotorad::trim {
 
 std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                              int probes, unsigned seed) {
+                                                              int probes, unsigned seed, bool dense_without_saving) {
   constexpr int kChunk = TrimSparseJacobian::kChunk;
   auto s = std::make_shared<TrimJacobianStructure>();
   const int m = hb.equations(), n = hb.unknowns();
@@ -30,6 +30,14 @@ std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalan
   for (int i = 0; i < m; ++i) s->pattern.columns_of_row[i].assign(rows[i].begin(), rows[i].end());
   s->colours = ad::colour_columns(s->pattern);
   s->colour_count = s->colours.empty() ? 0 : *std::max_element(s->colours.begin(), s->colours.end()) + 1;
+  if (dense_without_saving && (s->colour_count + kChunk - 1) / kChunk >= (n + kChunk - 1) / kChunk) {
+    for (int i = 0; i < m; ++i) {
+      s->pattern.columns_of_row[i].resize(n);
+      for (int j = 0; j < n; ++j) s->pattern.columns_of_row[i][j] = j;
+    }
+    for (int j = 0; j < n; ++j) s->colours[j] = j;
+    s->colour_count = n;
+  }
   // column-major structure
   std::vector<std::vector<int>> rows_of_col(n);
   for (int i = 0; i < m; ++i)
@@ -48,6 +56,10 @@ std::string TrimStructureCache::key(const HarmonicBalance& hb) {
   k << '|';
   // a scheduled surface makes i_TS depend on the controls and the attitude
   for (int x : hb.scheduled_inputs()) k << x << ',';
+  k << '|';
+  // exact zeros of the base state (hover, no climb, no wind, ...) make derivatives vanish identically
+  const Eigen::VectorXd& base = hb.base_state();
+  for (int i = 0; i < base.size(); ++i) k << (base(i) == 0.0 ? '0' : '1');
   return k.str();
 }
 
@@ -64,7 +76,7 @@ std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const Harmo
   }
   // probe outside the lock (it evaluates the model); a concurrent probe of the same key keeps
   // the first structure stored
-  auto s = probe_structure(hb, V);
+  auto s = probe_structure(hb, V, 1, 7, true);
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto [it, inserted] = entries_.emplace(k, std::move(s));
   if (probed) *probed = inserted;

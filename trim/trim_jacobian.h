@@ -10,9 +10,14 @@
 // carries 8 colour groups, so one Jacobian costs ceil(colours / 8) residual evaluations in AD.
 //
 // The structure depends on the model and the selection (unknowns, equations, harmonics, azimuth
-// points, scheduled surfaces), not on the flight condition or V: a TrimStructureCache keeps it
-// per selection so that repeated trims of one model (sweep points, continuation, re-trims for
-// sensitivities, repeated benchmark solves) probe once (issue 15).
+// points, scheduled surfaces), and through exact zeros of the base state on the flight condition
+// (in hover the forward speed is exactly zero and some derivatives vanish identically, so a
+// structure probed in hover misses entries at forward speed). A TrimStructureCache keeps it per
+// selection and base-state zero pattern, so that repeated trims of one model (sweep points,
+// continuation, re-trims, repeated benchmark solves) probe once per pattern (issue 15). When the
+// colouring saves no AD chunk (the UH-60A and flt-rotor trims are dense), the cache keeps the full
+// dense pattern instead: exact at every point, whatever branch (a limited schedule, a table
+// segment) the probe happened to sit on.
 #pragma once
 
 #include "ad/sparse_jacobian.h"
@@ -35,21 +40,24 @@ struct TrimJacobianStructure {
   std::vector<int> row, col;  // column-major order
 };
 
-// Probes hb's Jacobian structure about V (see above).
+// Probes hb's Jacobian structure about V (see above); `dense_without_saving`: the full pattern
+// when the colouring needs as many AD chunks as the dense Jacobian.
 std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                              int probes = 1, unsigned seed = 7);
+                                                              int probes = 1, unsigned seed = 7,
+                                                              bool dense_without_saving = false);
 
 // Structures by selection, for one model at a time or several (the key holds the model's address,
 // so the owner of the cache must keep the models it trims alive while the cache is in use, as a
 // sweep or a sensitivity study does). Thread-safe.
 class TrimStructureCache {
  public:
-  // The structure for hb's selection, probed about V on the first request; *probed tells whether
-  // this call probed.
+  // The structure for hb's selection, probed about V on the first request (dense when the
+  // colouring saves nothing); *probed tells whether this call probed.
   std::shared_ptr<const TrimJacobianStructure> get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
                                                    bool* probed = nullptr);
   size_t size() const;
-  // The key: the model's address and everything of the selection the structure depends on.
+  // The key: the model's address, everything of the selection the structure depends on and the
+  // base state's exact zeros.
   static std::string key(const HarmonicBalance& hb);
 
  private:
