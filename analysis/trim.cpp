@@ -1,5 +1,7 @@
 #include "analysis/trim.h"
 
+#include "trim/trim_jacobian.h"
+
 #include "core/case_error.h"
 #include "core/input_units.h"
 #include "core/layout.h"
@@ -44,7 +46,9 @@ trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalan
   r.print_level = o.ipopt_print_level;
   r.tolerance = o.tolerance;
   r.max_iterations = o.max_iterations;
-  r.structure_cache = o.structure_cache;
+  // one of its own when the caller shares none: a first probe that finds the Jacobian dense gives
+  // Ipopt's first Jacobian as well (trim/trim_jacobian.h)
+  r.structure_cache = o.structure_cache ? o.structure_cache : std::make_shared<trim::TrimStructureCache>();
   for (const NamedValue& ref : o.references) {
     require_unknown(hb, ref.name, "reference");
     if (!std::isfinite(ref.value)) throw OptionError("reference", ref.name + ": the value is not finite");

@@ -98,18 +98,21 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
   return s;
 }
 
-// The constraint Jacobian, its structure from the options' cache when there is one.
-TrimSparseJacobian sparse_jacobian(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0) {
+// The constraint Jacobian, its structure from the options' cache when there is one; a probe
+// into the cache may give J(V0) as well (trim/trim_jacobian.h), which the first eval_jac_g uses.
+TrimSparseJacobian sparse_jacobian(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0,
+                                   Eigen::MatrixXd& J0) {
+  J0.resize(0, 0);
   if (!o.structure_cache) return TrimSparseJacobian(hb, V0);
   bool probed = false;
-  auto structure = o.structure_cache->get(hb, V0, &probed);
+  auto structure = o.structure_cache->get(hb, V0, &probed, &J0);
   return TrimSparseJacobian(hb, std::move(structure), probed);
 }
 
 class TrimNlp : public Ipopt::TNLP {
  public:
   TrimNlp(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0)
-      : hb_(hb), o_(o), V0_(V0), jac_(sparse_jacobian(hb, o, V0)), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
+      : hb_(hb), o_(o), V0_(V0), jac_(sparse_jacobian(hb, o, V0, J0_)), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
     const int n = hb.unknowns();
     lower_ = Eigen::VectorXd::Constant(n, -1e19);
     upper_ = Eigen::VectorXd::Constant(n, 1e19);
@@ -234,8 +237,14 @@ class TrimNlp : public Ipopt::TNLP {
       return k == nele;
     }
     const Eigen::Map<const Eigen::VectorXd> V(x, n);
-    jac_.evaluate(V, buffer_);
-    ++jacobian_evaluations;
+    if (J0_.size() > 0 && V == V0_) {  // the probe's J(V0): Ipopt's first Jacobian, at the start
+      buffer_.resize(jac_.nonzeros());
+      for (int e = 0; e < jac_.nonzeros(); ++e) buffer_[e] = J0_(jac_.row_index()[e], jac_.col_index()[e]);
+    } else {
+      jac_.evaluate(V, buffer_);
+      ++jacobian_evaluations;
+    }
+    J0_.resize(0, 0);
     Index k = 0;
     for (double v : buffer_) values[k++] = v;
     if (sticks_)
@@ -264,6 +273,7 @@ class TrimNlp : public Ipopt::TNLP {
   const HarmonicBalance& hb_;
   IpoptTrimOptions o_;
   Eigen::VectorXd V0_;
+  Eigen::MatrixXd J0_;  // J(V0) from the structure probe, until the first eval_jac_g (declared before jac_)
   TrimSparseJacobian jac_;
   std::optional<StickRows> sticks_;
   Eigen::VectorXd lower_, upper_, reference_;

@@ -47,6 +47,55 @@ std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalan
   return s;
 }
 
+namespace {
+
+// The full dense pattern: every column its own colour.
+void make_dense(TrimJacobianStructure& s, int m, int n) {
+  s.pattern.rows = m;
+  s.pattern.cols = n;
+  s.pattern.columns_of_row.assign(m, std::vector<int>(n));
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) s.pattern.columns_of_row[i][j] = j;
+  s.colours.resize(n);
+  for (int j = 0; j < n; ++j) s.colours[j] = j;
+  s.colour_count = n;
+  s.row.clear();
+  s.col.clear();
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) s.row.push_back(i), s.col.push_back(j);
+}
+
+}  // namespace
+
+std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                                       Eigen::MatrixXd* J_at_V) {
+  constexpr int kChunk = TrimSparseJacobian::kChunk;
+  const int m = hb.equations(), n = hb.unknowns();
+  Eigen::MatrixXd J = hb.jacobian(V);
+  const int chunks = (n + kChunk - 1) / kChunk;
+  ad::SparsityPattern at_v;
+  at_v.rows = m;
+  at_v.cols = n;
+  at_v.columns_of_row.resize(m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j)
+      if (J(i, j) != 0.0) at_v.columns_of_row[i].push_back(j);
+  const std::vector<int> colours = ad::colour_columns(at_v);
+  const int colour_count = colours.empty() ? 0 : *std::max_element(colours.begin(), colours.end()) + 1;
+  if ((colour_count + kChunk - 1) / kChunk >= chunks) {
+    auto s = std::make_shared<TrimJacobianStructure>();
+    make_dense(*s, m, n);
+    s->setup_chunks = chunks;
+    if (J_at_V) *J_at_V = std::move(J);
+    return s;
+  }
+  // sparse enough to pay: the perturbed probe, whose pattern does not hang on zeros at V
+  auto s = std::make_shared<TrimJacobianStructure>(*probe_structure(hb, V, 1, 7, true));
+  s->setup_chunks += chunks;
+  if (J_at_V) J_at_V->resize(0, 0);
+  return s;
+}
+
 std::string TrimStructureCache::key(const HarmonicBalance& hb) {
   std::ostringstream k;
   k << static_cast<const void*>(&hb.model()) << '|' << hb.settings().harmonics << '|' << hb.azimuth_points() << '|';
@@ -64,22 +113,29 @@ std::string TrimStructureCache::key(const HarmonicBalance& hb) {
 }
 
 std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                                     bool* probed) {
+                                                                     bool* probed, Eigen::MatrixXd* J_at_V) {
   const std::string k = key(hb);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto it = entries_.find(k);
     if (it != entries_.end()) {
       if (probed) *probed = false;
+      if (J_at_V) J_at_V->resize(0, 0);
       return it->second;
     }
   }
   // probe outside the lock (it evaluates the model); a concurrent probe of the same key keeps
   // the first structure stored
-  auto s = probe_structure(hb, V, 1, 7, true);
+  Eigen::MatrixXd J;
+  auto s = probe_structure_at_start(hb, V, &J);
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto [it, inserted] = entries_.emplace(k, std::move(s));
   if (probed) *probed = inserted;
+  // J(V) belongs to the structure this call stored (a concurrent probe's is the same pattern)
+  if (J_at_V) {
+    if (inserted) *J_at_V = std::move(J);
+    else J_at_V->resize(0, 0);
+  }
   return it->second;
 }
 

@@ -46,6 +46,13 @@ std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalan
                                                               int probes = 1, unsigned seed = 7,
                                                               bool dense_without_saving = false);
 
+// The structure probed at V itself when the colouring of J(V)'s nonzeros saves no AD chunk: then
+// the full dense pattern is exact at every point (zeros at V only make J(V) look sparser), and
+// J(V) is returned in *J_at_V, the first Jacobian a solver starting at V needs, so the probe costs
+// nothing extra. Otherwise the perturbed probe above (sparse pattern) and J_at_V is emptied.
+std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                                                       Eigen::MatrixXd* J_at_V);
+
 // Structures by selection, for one model at a time or several (the key holds the model's address,
 // so the owner of the cache must keep the models it trims alive while the cache is in use, as a
 // sweep or a sensitivity study does). Thread-safe.
@@ -53,8 +60,10 @@ class TrimStructureCache {
  public:
   // The structure for hb's selection, probed about V on the first request (dense when the
   // colouring saves nothing); *probed tells whether this call probed.
+  // With J_at_V, a probe at V that yields the dense pattern gives J(V) there (see
+  // probe_structure_at_start); it is emptied otherwise.
   std::shared_ptr<const TrimJacobianStructure> get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                   bool* probed = nullptr);
+                                                   bool* probed = nullptr, Eigen::MatrixXd* J_at_V = nullptr);
   size_t size() const;
   // The key: the model's address, everything of the selection the structure depends on and the
   // base state's exact zeros.
