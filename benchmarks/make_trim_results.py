@@ -38,8 +38,8 @@ lines.append(f"Measured by `scripts/run_benchmarks.sh` on {platform.node()} ({pl
              "(scaled residuals, `docs/model.md` 3.21). Wall and CPU (the solving thread's) times are medians of "
              f"{rows[0]['repeats']} solves in this one run, after a first solve; the machine is shared, so the CPU "
              "time is the steadier figure and the ratios below use it. Ipopt's solves share a structure cache "
-             "(`trim::TrimStructureCache`), so the median solve does not probe the Jacobian's sparsity; the first "
-             "solve, which does, is the `first` column. A model evaluation is one evaluation of the "
+             "(`trim::TrimStructureCache`), so the median solve does not probe the Jacobian's sparsity; the `first solve` "
+             "column is the median of as many solves that do (a fresh cache each, as one `rotorad trim` has). A model evaluation is one evaluation of the "
              "model at one trim azimuth; an AD pass of 8 directions counts as one (it costs three to five double "
              "evaluations).")
 lines.append("")
@@ -74,19 +74,26 @@ if ip and ib and fb:
     fd = base[key]
     lines.append("## Where Ipopt's time goes (UH-60A, 100 kt, 23 unknowns)")
     lines.append("")
-    lines.append("Before: every solve probes the Jacobian's sparsity with a dense AD Jacobian and uses the L-BFGS "
-                 "Hessian (`bench_trim_solvers --no-cache --lbfgs`). After: the structure comes from the cache after "
-                 "the first solve of a selection, and the feasibility problem (no objective) is solved without a "
-                 "Hessian (Newton's step on F = 0; the objectives keep L-BFGS). Same run, same machine:")
+    lines.append("Before: every solve probes the Jacobian's sparsity with a dense AD Jacobian at a perturbed start and "
+                 "uses the L-BFGS Hessian (`bench_trim_solvers --no-cache --lbfgs`). After: a first solve that finds "
+                 "the Jacobian dense probes at the start itself and hands that Jacobian to Ipopt as its first; later "
+                 "solves of the selection take the structure from the cache (`trim::TrimStructureCache`); the "
+                 "feasibility problem (no objective) is solved without a Hessian (Newton's step on F = 0; the "
+                 "objectives keep L-BFGS). Same run, same machine:")
     lines.append("")
-    lines.append("| Ipopt | iterations | Jacobians | model evaluations | CPU (ms) | Ipopt / hybrid-fd (CPU) |")
+    lines.append("| Ipopt | iterations | dense AD Jacobians (probe included) | model evaluations | CPU (ms) | Ipopt / hybrid-fd (CPU) |")
     lines.append("|---|---|---|---|---|---|")
-    lines.append(f"| before | {ib['iterations']} | {ib['jacobian_evaluations']} + probe | {ib['model_evaluations']} | "
+
+    def jacobians(r, evaluations):
+        chunks = (r["unknowns"] + 7) // 8
+        return round((evaluations / r["azimuth_points"] - r["residual_evaluations"]) / chunks)
+
+    lines.append(f"| before | {ib['iterations']} | {jacobians(ib, ib['model_evaluations'])} | {ib['model_evaluations']} | "
                  f"{ms(ib['median_cpu_seconds'])} | {ib['median_cpu_seconds'] / fb['median_cpu_seconds']:.2f} |")
-    lines.append(f"| after, first solve (probes) | {ip['iterations']} | {ip['jacobian_evaluations']} + probe | "
-                 f"{ip['first_model_evaluations']} | {ms(ip['first_cpu_seconds'])} | "
+    lines.append(f"| after, first solve | {ip['iterations']} | {jacobians(ip, ip['first_model_evaluations'])} | "
+                 f"{ip['first_model_evaluations']} | {ms(ip['first_cpu_seconds'])} | "  # median of probing solves
                  f"{ip['first_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")
-    lines.append(f"| after, cached structure | {ip['iterations']} | {ip['jacobian_evaluations']} | "
+    lines.append(f"| after, cached structure | {ip['iterations']} | {jacobians(ip, ip['model_evaluations'])} | "
                  f"{ip['model_evaluations']} | {ms(ip['median_cpu_seconds'])} | "
                  f"{ip['median_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")
     lines.append("")
@@ -102,7 +109,7 @@ for label, k in (("before", "profile_before"), ("after", "profile_after")):
 if process:
     lines.append("Whole `rotorad trim uh60a --speed 100` process (best of "
                  f"{process[0]['runs']} runs, start-up and the downwash-table cache load included; one solve, so "
-                 "Ipopt probes the structure):")
+                 "the probe is Ipopt's first Jacobian):")
     lines.append("")
     lines.append("| solver | wall (ms) | / hybrid-fd |")
     lines.append("|---|---|---|")
@@ -117,11 +124,13 @@ if ip and ib:
         "What the profile shows: the interior-point machinery (Ipopt, MUMPS and its Fortran run time, BLAS) is "
         "about a tenth of Ipopt's time; the rest is the model, and most of that the 8-wide AD passes of the "
         f"Jacobians. The trim Jacobian is dense ({ip['jacobian_nonzeros']} of {ip['unknowns'] ** 2} entries, "
-        f"{ip['colours']} colours for {ip['unknowns']} unknowns), so colouring saves nothing, the probe costs one "
-        "more dense Jacobian, and Ipopt needs an exact Jacobian at every iterate: "
+        f"{ip['colours']} colours for {ip['unknowns']} unknowns), so colouring saves nothing, the probe cost one "
+        "more dense Jacobian per solve (now none: cached, or taken at the start as Ipopt's first), and Ipopt needs "
+        "an exact Jacobian at every iterate: "
         f"{jac} Jacobians of {(ip['unknowns'] + 7) // 8} AD passes for {ip['iterations']} iterations, where the "
-        "Powell hybrid forms one and updates it by Broyden's formula. Caching the structure and dropping the "
-        "Hessian remove what is not model work but leave that floor: at today's AD cost Ipopt stays above "
+        "Powell hybrid forms one and updates it by Broyden's formula. The L-BFGS Hessian cost its low-rank "
+        "solves for nothing (the feasibility problem's multipliers vanish at the solution). Removing the probe "
+        "and the Hessian removes what is not model work but leaves that floor: at today's AD cost Ipopt stays above "
         "the hybrid method with central differences at 23 unknowns, and reaching half of it needs the AD "
         "Jacobian itself to become cheaper (the AD part of issue 15: 0.20 residuals per column would bring the "
         f"{jac * ((ip['unknowns'] + 7) // 8)} passes to about the cost of {jac * ((ip['unknowns'] + 7) // 8) * 1.6:.0f} "

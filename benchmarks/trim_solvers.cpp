@@ -2,8 +2,9 @@
 // (Powell hybrid with central differences) and the hybrid method with the AD Jacobian, for hover
 // and 100 kt on uh60a and flt-rotor (advance ratio 0.25). Every solve starts from the same
 // initial guess; the wall time is the median of --repeats solves in this one run (Ipopt's solves
-// share a structure cache, so the median is a solve that does not probe the sparsity; the first,
-// probing solve is reported apart), the CPU time that of the thread. Writes JSON to stdout
+// share a structure cache, so the median is a solve that does not probe the sparsity; the median
+// of as many solves that probe, each with a fresh cache as `rotorad trim` has, is reported apart
+// as "first"), the CPU time that of the thread. Writes JSON to stdout
 // (benchmarks/make_trim_results.py turns it into TRIM_RESULTS.md).
 //
 //   --repeats=N           solves per solver and point (default 9)
@@ -61,15 +62,34 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
     cpu = thread_cpu_seconds() - c0;
     return run;
   };
-  double first_wall = 0.0, first_cpu = 0.0;
-  const trim::TrimRun first = timed(first_wall, first_cpu);
-  std::vector<double> walls, cpus;
+  // a solve that probes (its own fresh cache, as `rotorad trim` does) and the repeated solves that
+  // share one cache; medians of each
+  auto cold = [&](double& wall, double& cpu) {
+    trim::TrimRunOptions oc = o;
+    if (v.cache) oc.ipopt.structure_cache = std::make_shared<trim::TrimStructureCache>();
+    const double c0 = thread_cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    trim::TrimRun run = trim::run_trim(hb, oc);
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu = thread_cpu_seconds() - c0;
+    return run;
+  };
+  double w0 = 0.0, c0 = 0.0;
+  const trim::TrimRun first = cold(w0, c0);  // also warms the shared cache's code paths
+  timed(w0, c0);                              // fills the shared cache
+  std::vector<double> walls, cpus, first_walls, first_cpus;
   trim::TrimRun run = first;
   for (int r = 0; r < repeats; ++r) {
     double w = 0.0, c = 0.0;
     run = timed(w, c);
     walls.push_back(w), cpus.push_back(c);
+    if (s == trim::TrimSolver::kIpopt) {
+      cold(w, c);
+      first_walls.push_back(w), first_cpus.push_back(c);
+    }
   }
+  if (first_walls.empty()) first_walls = walls, first_cpus = cpus;  // the hybrid method has no probe
+  const double first_wall = median(first_walls), first_cpu = median(first_cpus);
   return {{"solver", trim::to_string(s)}, {"converged", run.converged && first.converged},
           {"residual_norm", run.result.residual_norm}, {"iterations", run.result.iterations},
           {"model_evaluations", run.result.model_evaluations},
