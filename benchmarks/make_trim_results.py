@@ -88,8 +88,12 @@ if ip and ib and fb:
         chunks = (r["unknowns"] + 7) // 8
         return round((evaluations / r["azimuth_points"] - r["residual_evaluations"]) / chunks)
 
-    lines.append(f"| before | {ib['iterations']} | {jacobians(ib, ib['model_evaluations'])} | {ib['model_evaluations']} | "
+    lines.append(f"| before, separate run | {ib['iterations']} | {jacobians(ib, ib['model_evaluations'])} | {ib['model_evaluations']} | "
                  f"{ms(ib['median_cpu_seconds'])} | {ib['median_cpu_seconds'] / fb['median_cpu_seconds']:.2f} |")
+    if "before_cpu_seconds" in ip:
+        lines.append(f"| before, interleaved with the solves below | {ip['before_iterations']} | "
+                     f"{jacobians(ip, ip['before_model_evaluations'])} | {ip['before_model_evaluations']} | "
+                     f"{ms(ip['before_cpu_seconds'])} | {ip['before_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")
     lines.append(f"| after, first solve | {ip['iterations']} | {jacobians(ip, ip['first_model_evaluations'])} | "
                  f"{ip['first_model_evaluations']} | {ms(ip['first_cpu_seconds'])} | "  # median of probing solves
                  f"{ip['first_cpu_seconds'] / fd['median_cpu_seconds']:.2f} |")

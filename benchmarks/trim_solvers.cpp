@@ -77,7 +77,13 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   double w0 = 0.0, c0 = 0.0;
   const trim::TrimRun first = cold(w0, c0);  // also warms the shared cache's code paths
   timed(w0, c0);                              // fills the shared cache
-  std::vector<double> walls, cpus, first_walls, first_cpus;
+  // Ipopt as before issue 15 (probe at every solve, L-BFGS), interleaved with the others so that
+  // the machine's load changes alike
+  trim::TrimRunOptions ob = o;
+  ob.ipopt.structure_cache.reset();
+  ob.ipopt.limited_memory_hessian = true;
+  trim::TrimRun before_run;
+  std::vector<double> walls, cpus, first_walls, first_cpus, before_cpus;
   trim::TrimRun run = first;
   for (int r = 0; r < repeats; ++r) {
     double w = 0.0, c = 0.0;
@@ -86,9 +92,13 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
     if (s == trim::TrimSolver::kIpopt) {
       cold(w, c);
       first_walls.push_back(w), first_cpus.push_back(c);
+      const double b0 = thread_cpu_seconds();
+      before_run = trim::run_trim(hb, ob);
+      before_cpus.push_back(thread_cpu_seconds() - b0);
     }
   }
-  if (first_walls.empty()) first_walls = walls, first_cpus = cpus;  // the hybrid method has no probe
+  if (first_walls.empty()) first_walls = walls, first_cpus = cpus, before_cpus = cpus;  // the hybrid method: no probe
+  if (s != trim::TrimSolver::kIpopt) before_run = run;
   const double first_wall = median(first_walls), first_cpu = median(first_cpus);
   return {{"solver", trim::to_string(s)}, {"converged", run.converged && first.converged},
           {"residual_norm", run.result.residual_norm}, {"iterations", run.result.iterations},
@@ -99,6 +109,8 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
           {"azimuth_points", hb.azimuth_points()}, {"harmonics", hb.settings().harmonics},
           {"median_seconds", median(walls)}, {"median_cpu_seconds", median(cpus)},
           {"first_seconds", first_wall}, {"first_cpu_seconds", first_cpu}, {"repeats", repeats},
+          {"before_cpu_seconds", median(before_cpus)}, {"before_model_evaluations", before_run.result.model_evaluations},
+          {"before_iterations", before_run.result.iterations},
           // the largest difference from the first solve's unknowns: repeated solves agree
           {"max_unknown_change", (run.result.V - first.result.V).cwiseAbs().maxCoeff()}};
 }
