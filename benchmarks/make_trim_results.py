@@ -190,9 +190,10 @@ if sizes:
     lines.append("")
 
     def overtakes(other):
-        """Smallest size from which Ipopt is faster than `other` at every larger size, or None."""
+        """Smallest size from which Ipopt is at least 10 % faster than `other` at every larger size
+        (smaller differences are within this shared machine's run-to-run noise), or None."""
         for i, n in enumerate(ns):
-            if all(by[(m, "ipopt")]["median_cpu_seconds"] < by[(m, other)]["median_cpu_seconds"] for m in ns[i:]):
+            if all(by[(m, "ipopt")]["median_cpu_seconds"] < 0.9 * by[(m, other)]["median_cpu_seconds"] for m in ns[i:]):
                 return n
         return None
 
@@ -205,7 +206,10 @@ if sizes:
         if n0 is None:
             parts.append(f"Ipopt does not overtake {other} up to {big} unknowns ({other} / Ipopt = {ratio:.2f} there)")
         else:
-            parts.append(f"Ipopt overtakes {other} from {n0} unknowns on ({other} / Ipopt = {ratio:.2f} at {big})")
+            small = ns[0]
+            r0 = by[(small, other)]["median_cpu_seconds"] / by[(small, "ipopt")]["median_cpu_seconds"]
+            parts.append(f"Ipopt overtakes {other} (by 10 % or more at every larger size) from {n0} unknowns on "
+                         f"({other} / Ipopt = {r0:.2f} at {small}, {ratio:.2f} at {big})")
     lines.append("Where sparse Ipopt overtakes the dense solvers: " + "; ".join(parts) + ". " +
                  ("The AD probe finds every entry of the Jacobian structurally nonzero at every size (nonzeros = "
                   "unknowns squared, as many colours as unknowns: the blade's nonlinear aerodynamics, the tables and "
