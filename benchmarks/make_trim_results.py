@@ -224,7 +224,7 @@ if sizes:
 if sweep:
     lines.append("Sweep throughput (`rotorad sweep uh60a`, continuation from the neighbouring point, "
                  "wall time of the whole command including start-up and the downwash-table cache load; "
-                 "Ipopt probes the structure once per worker; Ipopt with `--no-stick-bounds`, since the built-in "
+                 "Ipopt probes the structure once per worker and base-state zero pattern, i.e. for hover and for forward flight; Ipopt with `--no-stick-bounds`, since the built-in "
                  "case needs more than full forward stick above about 115 kt and Ipopt would otherwise, correctly, "
                  "report those points as not converged):")
     lines.append("")
