@@ -6,24 +6,64 @@
 #                               process runs of `rotorad --help` and `info`, shared libraries loaded;
 #                               ROTORAD_STARTUP_BEFORE=BIN also measures another rotorad, interleaved)
 #   benchmarks/TRIM_RESULTS.md  trim solvers (Ipopt, hybrid with AD, the seed's hybrid with central
-#                               differences) and sweep throughput with 1 and 2 worker processes
+#                               differences), Ipopt's profile before and after issue 15, the size
+#                               study (22-304 unknowns), sweep throughput with 1 and 2 worker processes
 #   benchmarks/LINEAR_RESULTS.md linear models with AD against central differences
 #   benchmarks/SIM_RESULTS.md   real-time factor of the nonlinear simulation (flap-lag and flap-lag-torsion,
 #                               each integrator) and its cost split
 #   benchmarks/SENSITIVITY_RESULTS.md parameter sensitivities against re-trim differences: time and accuracy
 set -euo pipefail
+# An optional argument runs one part only: derivatives, trim, linear, simulation or sensitivity.
+ONLY=${1:-all}
+want() { [ "$ONLY" = all ] || [ "$ONLY" = "$1" ]; }
 cd "$(dirname "$0")/.."
 BIN=build/bench_derivatives
-[ -x "$BIN" ] || { echo "run scripts/setup.sh first ($BIN missing)" >&2; exit 1; }
+! want derivatives || [ -x "$BIN" ] || { echo "run scripts/setup.sh first ($BIN missing)" >&2; exit 1; }
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
+if want derivatives; then
 "$BIN" --accuracy_out="$TMP/accuracy.json" --benchmark_format=json --benchmark_min_time=0.5 \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$TMP/timing.json"
 /usr/bin/python3 benchmarks/make_results.py "$TMP/timing.json" "$TMP/accuracy.json" benchmarks/RESULTS.md
 echo "wrote benchmarks/RESULTS.md"
+# the start-up section of RESULTS.md (after make_results.py, which rewrites the file)
 bash benchmarks/bench_startup.sh ${ROTORAD_STARTUP_BEFORE:+--before "$ROTORAD_STARTUP_BEFORE"}
+fi
 
+if want trim; then
 build/bench_trim_solvers --repeats=9 > "$TMP/trim.json"
+# Ipopt as before issue 15 (structure probe at every solve, L-BFGS Hessian), the size study (22 to
+# 304 unknowns, about a minute), the profiles of 40 UH-60A 100 kt Ipopt solves before and after, and
+# the whole `rotorad trim` process (best of 15 runs)
+build/bench_trim_solvers --repeats=9 --no-cache --lbfgs > "$TMP/trim_before.json"
+build/bench_trim_solvers --sizes --repeats=3 > "$TMP/trim_sizes.json"
+trim_profile() {  # $1: output, then the bench options
+  local out=$1
+  shift
+  if command -v perf > /dev/null && perf record -o "$TMP/trim.perf" -F 2000 build/bench_trim_solvers --repeats=40 \
+      "--only=uh60a/100 kt/ipopt" "$@" > /dev/null 2>&1; then
+    { perf report -i "$TMP/trim.perf" --no-children --sort dso 2>/dev/null | grep -E '^ +[0-9.]+%' | head -8
+      perf report -i "$TMP/trim.perf" --no-children --sort symbol 2>/dev/null | grep -E '^ +[0-9.]+%' | head -10 | cut -c1-130
+    } > "$out" || true
+  fi
+}
+trim_profile "$TMP/trim_profile_before" --no-cache --lbfgs
+trim_profile "$TMP/trim_profile_after"
+build/rotorad trim uh60a --speed 100 > /dev/null  # the downwash cache, warm
+echo "[" > "$TMP/trim_process.json"
+sep=""
+for solver in hybrid-fd hybrid-ad ipopt; do
+  best=1e9
+  for run in $(seq 15); do
+    start=$(date +%s.%N)
+    build/rotorad trim uh60a --speed 100 --solver "$solver" > /dev/null
+    end=$(date +%s.%N)
+    best=$(/usr/bin/python3 -c "print(min($best, $end - $start))")
+  done
+  echo "$sep{\"solver\": \"$solver\", \"runs\": 15, \"seconds\": $best}" >> "$TMP/trim_process.json"
+  sep=","
+done
+echo "]" >> "$TMP/trim_process.json"
 # sweep throughput: the same sweep with 1 and 2 workers (the downwash cache is warmed first)
 build/rotorad trim uh60a --speed 100 > /dev/null
 echo "[" > "$TMP/sweep.json"
@@ -48,24 +88,34 @@ for solver in hybrid-ad ipopt; do
   done
 done
 echo "]" >> "$TMP/sweep.json"
-/usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md
+/usr/bin/python3 benchmarks/make_trim_results.py "$TMP/trim.json" "$TMP/sweep.json" benchmarks/TRIM_RESULTS.md \
+  before="$TMP/trim_before.json" sizes="$TMP/trim_sizes.json" process="$TMP/trim_process.json" \
+  profile_before="$TMP/trim_profile_before" profile_after="$TMP/trim_profile_after"
 echo "wrote benchmarks/TRIM_RESULTS.md"
+fi
 
+if want linear; then
 build/bench_linearization --repeats=9 > "$TMP/linear.json"
 /usr/bin/python3 benchmarks/make_linear_results.py "$TMP/linear.json" benchmarks/LINEAR_RESULTS.md
 echo "wrote benchmarks/LINEAR_RESULTS.md"
+fi
 
+if want simulation; then
 # the flap-lag and flap-lag-torsion models, dopri54 / verner65 / cvode-bdf / ida-bdf, TOLINT 1e-2, 1e-3 (the
 # case's) and 1e-5, 11 repetitions each (about 10 s)
 build/bench_simulation 2 1e-2,1e-3,1e-5 11 > "$TMP/sim.json"
 /usr/bin/python3 benchmarks/make_sim_results.py "$TMP/sim.json" benchmarks/SIM_RESULTS.md
 echo "wrote benchmarks/SIM_RESULTS.md"
+fi
 
+if want sensitivity; then
 # all sensitivities of the UH-60A 100 kt body8 eigenvalues to 20 parameters against re-trim differences,
 # with the accuracy of both (about 20 s), and the profile of the sensitivity part alone
 build/bench_sensitivity --repeats=3 > "$TMP/sens.json"
+: > "$TMP/sens.profile"
 if command -v perf > /dev/null && perf record -o "$TMP/sens.perf" -g build/bench_sensitivity --repeats=1 --no-reference --only-sensitivity > /dev/null 2>&1; then
   perf report -i "$TMP/sens.perf" --no-children --sort symbol 2>/dev/null | grep -E '^ +[0-9.]+%' | head -8 | cut -c1-140 > "$TMP/sens.profile" || true
 fi
 /usr/bin/python3 benchmarks/make_sensitivity_results.py "$TMP/sens.json" benchmarks/SENSITIVITY_RESULTS.md "$TMP/sens.profile"
 echo "wrote benchmarks/SENSITIVITY_RESULTS.md"
+fi

@@ -98,10 +98,21 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
   return s;
 }
 
+// The constraint Jacobian, its structure from the options' cache when there is one; a probe
+// into the cache may give J(V0) as well (trim/trim_jacobian.h), which the first eval_jac_g uses.
+TrimSparseJacobian sparse_jacobian(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0,
+                                   Eigen::MatrixXd& J0) {
+  J0.resize(0, 0);
+  if (!o.structure_cache) return TrimSparseJacobian(hb, V0);
+  bool probed = false;
+  auto structure = o.structure_cache->get(hb, V0, &probed, &J0);
+  return TrimSparseJacobian(hb, std::move(structure), probed);
+}
+
 class TrimNlp : public Ipopt::TNLP {
  public:
   TrimNlp(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0)
-      : hb_(hb), o_(o), V0_(V0), jac_(hb, V0), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
+      : hb_(hb), o_(o), V0_(V0), jac_(sparse_jacobian(hb, o, V0, J0_)), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
     const int n = hb.unknowns();
     lower_ = Eigen::VectorXd::Constant(n, -1e19);
     upper_ = Eigen::VectorXd::Constant(n, 1e19);
@@ -226,14 +237,24 @@ class TrimNlp : public Ipopt::TNLP {
       return k == nele;
     }
     const Eigen::Map<const Eigen::VectorXd> V(x, n);
-    jac_.evaluate(V, buffer_);
-    ++jacobian_evaluations;
+    if (J0_.size() > 0 && V == V0_) {  // the probe's J(V0): Ipopt's first Jacobian, at the start
+      buffer_.resize(jac_.nonzeros());
+      for (int e = 0; e < jac_.nonzeros(); ++e) buffer_[e] = J0_(jac_.row_index()[e], jac_.col_index()[e]);
+    } else {
+      jac_.evaluate(V, buffer_);
+      ++jacobian_evaluations;
+    }
+    J0_.resize(0, 0);
     Index k = 0;
     for (double v : buffer_) values[k++] = v;
     if (sticks_)
       for (size_t i = 0; i < sticks_->columns.size(); ++i)
         for (int j : sticks_->columns[i]) values[k++] = sticks_->A(static_cast<int>(i), j);
     return std::all_of(values, values + nele, [](double v) { return std::isfinite(v); });
+  }
+
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*, Number*) override {
+    return true;  // nnz_h = 0 (asked only for the feasibility problem): no entries
   }
 
   void finalize_solution(Ipopt::SolverReturn s, Index n, const Number* x, const Number*, const Number*, Index,
@@ -252,6 +273,7 @@ class TrimNlp : public Ipopt::TNLP {
   const HarmonicBalance& hb_;
   IpoptTrimOptions o_;
   Eigen::VectorXd V0_;
+  Eigen::MatrixXd J0_;  // J(V0) from the structure probe, until the first eval_jac_g (declared before jac_)
   TrimSparseJacobian jac_;
   std::optional<StickRows> sticks_;
   Eigen::VectorXd lower_, upper_, reference_;
@@ -333,7 +355,12 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  // The square feasibility problem (no objective) has the Lagrangian Hessian sum_i y_i F_i'' with
+  // multipliers y that vanish at the solution: Ipopt's Newton step on F(V) = 0 needs none, and
+  // without it the L-BFGS update's extra solves of the low-rank augmented system go away (issue
+  // 15: same iterations, ~5 % less time). The objectives keep the quasi-Newton Hessian.
+  const bool feasibility = options.objective == TrimObjective::kNone && !options.limited_memory_hessian;
+  app->Options()->SetStringValue("hessian_approximation", feasibility ? "exact" : "limited-memory");
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // HarmonicBalance scales F itself
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetNumericValue("tol", options.tolerance);
