@@ -96,7 +96,15 @@ LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& 
   }
   r.pilot_inputs = !o.closed_loop && (o.inputs == LinearInputs::kPilot ||
                                       (o.inputs == LinearInputs::kAuto && o.reduce == Reduction::kBody8 && !P.mixer.empty()));
-  if (r.pilot_inputs) ss = linear::with_pilot_inputs(ss, P.mixer);
+  // (a selection without the controls the mixer drives: an input error of the case, not an
+  // internal one)
+  if (r.pilot_inputs) {
+    try {
+      ss = linear::with_pilot_inputs(ss, P.mixer);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(c.source, "linearization", std::string(e.what()) + " (use --inputs controls)");
+    }
+  }
   if (o.reduce != Reduction::kNone) ss = linear::quasi_static(ss);
   if (o.reduce == Reduction::kBody8) {
     try {

@@ -210,8 +210,10 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   ss.A = Eigen::MatrixXd::Zero(nz, nz);
   ss.B = Eigen::MatrixXd::Zero(nz, nu);
   for (int i = 0; i < nq; ++i) ss.A(i, nq + sel_.q_in_v[i]) = 1.0;  // q' = v
+  // (a block of B without inputs starts at a null data pointer plus nq rows: undefined
+  // behaviour, clang's UBSan replaying the fuzz corpus; B is already its empty answer)
   ss.A.bottomRows(nv + nx) = lower_z;
-  ss.B.bottomRows(nv + nx) = lower_u;
+  if (nu > 0) ss.B.bottomRows(nv + nx) = lower_u;
   const Eigen::MatrixXd Yz = dY.leftCols(nz), Yu = dY.middleCols(nz, nu), Yacc = dY.rightCols(nv + nx);
   ss.C = Yz + Yacc * lower_z;
   ss.D = Yu + Yacc * lower_u;

@@ -76,7 +76,9 @@ StateSpace body8(const StateSpace& m) {
     if (rows[k].output) {
       const int y = index_of(m.outputs, rows[k].output);
       if (y < 0) throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " missing");
-      if (m.D.rows() > 0 && m.D.row(y).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + m.C.row(y).cwiseAbs().maxCoeff()))
+      // (without inputs no output depends on them: the maximum of an empty row read through a
+      // null pointer and crashed, linearize --reduce body8 --inputs controls without controls)
+      if (m.D.cols() > 0 && m.D.row(y).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + m.C.row(y).cwiseAbs().maxCoeff()))
         throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " depends on the inputs");
       T.row(k) = m.C.row(y);
     } else {
@@ -95,7 +97,7 @@ StateSpace body8(const StateSpace& m) {
   out.B.resize(8, m.B.cols());
   for (int i = 0; i < 8; ++i) {
     for (int j = 0; j < 8; ++j) out.A(i, j) = scale[i] * F9(i, j) / scale[j];
-    out.B.row(i) = scale[i] * G9.row(i);
+    if (m.B.cols() > 0) out.B.row(i) = scale[i] * G9.row(i);  // (a row of a 0-column matrix is UB)
   }
   const std::string length = m.states[index_of(m.states, "R_mx_dot")].unit;  // e.g. ft/s
   const char* names[8] = {"u", "w", "q", "theta", "v", "p", "phi", "r"};

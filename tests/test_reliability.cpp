@@ -1,8 +1,10 @@
 // Reliability at library level (issue 16, issue 14 section 4): an empty trim selection refused at
 // load and by the harmonic balance (it crashed), physical ranges at load naming the key, the
 // hybrid solver's iteration limit, NaN propagation through safe_sqrt, every DOF without inertia
-// named whatever the pivot order, the linear model of a selection without inputs, Ipopt leaving
+// named whatever the pivot order, the linear model of a selection without inputs (full, reduced
+// and body-axis; the body-axis one crashed), Ipopt leaving
 // the caller's OpenMP setting alone, and the downwash cache as a policy the caller chooses.
+#include "analysis/linearize.h"
 #include "core/scalar.h"
 #include "io/case_file.h"
 #include "io/downwash_tables.h"
@@ -210,6 +212,35 @@ TEST_CASE("a linear model without inputs has an empty B (no solve on an empty bl
   CHECK(ss.D.cols() == 0);
   CHECK(ss.A.allFinite());
   CHECK(ss.A.rows() > 0);
+}
+
+TEST_CASE("the body-axis model of a linearization without inputs has an empty B (it crashed)", "[reliability][linear]") {
+  // linearize uh60a --speed 100 --reduce body8 --inputs controls without blade or fixed controls:
+  // body8 took the maximum of an empty row of D through a null pointer (SIGSEGV, exit 139)
+  Case c = load_case("uh60a");
+  c.linearization.selection.blade_control_types.clear();
+  c.linearization.selection.blade_control_components.clear();
+  c.linearization.selection.fixed_controls.clear();
+  const Model model = build_model(c);
+  analysis::LinearizeOptions o;
+  o.trim.flight.speed_kt = 100.0;
+  o.reduce = analysis::Reduction::kBody8;
+  o.inputs = analysis::LinearInputs::kControls;
+  const analysis::LinearModel m = analysis::linearize(c, model, o);
+  CHECK(m.model.A.rows() == 8);
+  CHECK(m.model.A.allFinite());
+  CHECK(m.model.B.rows() == 8);
+  CHECK(m.model.B.cols() == 0);
+  CHECK(m.model.D.cols() == 0);
+  // the same selection with the mixer's stick inputs: the mixer drives controls the model does
+  // not have, an input error of the case naming [linearization] (it was an internal error, exit 1)
+  o.inputs = analysis::LinearInputs::kAuto;
+  try {
+    analysis::linearize(c, model, o);
+    FAIL("pilot inputs without the mixer's controls were accepted");
+  } catch (const CaseError& e) {
+    CHECK_THAT(e.what(), Contains("linearization") && Contains("pitch_1s"));
+  }
 }
 
 TEST_CASE("Ipopt leaves the caller's OpenMP thread setting alone", "[reliability][trim]") {
