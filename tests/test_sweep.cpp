@@ -505,7 +505,10 @@ TEST_CASE("a sweep whose worker is killed keeps the finished rows and a re-run c
           CHECK(row.at("settings_hash").size() == 16);
         }
       } else {
-        for (const auto& p : nlohmann::json::parse(read_text(out))["points"]) CHECK(p["converged"] == true);
+        // (the parsed document is a named object: a range-for over a member of the temporary
+        // read freed memory, AddressSanitizer heap-use-after-free)
+        const nlohmann::json doc = nlohmann::json::parse(read_text(out));
+        for (const auto& p : doc["points"]) CHECK(p["converged"] == true);
       }
 
       const auto r = test::run_cli("sweep " + kCase + " --speed " + speeds + " --jobs 2 --out " + out);
