@@ -35,9 +35,17 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # OpenMPI's libraries have no frame pointers: ASan's fast unwinder loses their frames in the
-# leak reports of mpirun's ranks ("<unknown module>"), so lsan.supp cannot match them. The tests
-# that run mpirun use the slow unwinder (it makes every allocation slower, so only those).
+# leak reports of mpirun's ranks ("<unknown module>"), so lsan.supp cannot match them. The test
+# cases tagged [mpi] run with the slow unwinder, apart from the rest of their executable (it makes
+# every allocation slower: the other sweep tests would miss their time limits).
 mpi_tests=" test_sweep "
+run_test() {
+  if [[ $mpi_tests == *" $1 "* ]]; then
+    (cd "$dir/tests" && locked "./$1" "~[mpi]" && ASAN_OPTIONS=$ASAN_OPTIONS:fast_unwind_on_malloc=0 locked "./$1" "[mpi]")
+  else
+    locked ctest --test-dir "$dir" -R "^$1\$" --output-on-failure
+  fi
+}
 for t in rotorad flat_wake_profile fuzz_replay; do
   locked cmake --build "$dir" -j "$jobs" --target "$t" || exit 1
 done
@@ -57,9 +65,7 @@ for t in fuzz_replay $tests validation_report_smoke; do
     continue
   fi
   start=$(date +%s)
-  asan=$ASAN_OPTIONS
-  [[ $mpi_tests == *" $t "* ]] && asan=$asan:fast_unwind_on_malloc=0
-  if ASAN_OPTIONS=$asan locked ctest --test-dir "$dir" -R "^$t\$" --output-on-failure >"$dir/test-$t.log" 2>&1; then
+  if run_test "$t" >"$dir/test-$t.log" 2>&1; then
     echo "$t: passed ($(($(date +%s) - start)) s)" | tee -a "$summary"
   else
     echo "$t: FAILED after $(($(date +%s) - start)) s ($dir/test-$t.log)" | tee -a "$summary"
