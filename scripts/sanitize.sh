@@ -37,7 +37,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # OpenMPI's libraries have no frame pointers: ASan's fast unwinder loses their frames in the
 # leak reports of mpirun's ranks ("<unknown module>"), so lsan.supp cannot match them. The test
 # cases tagged [mpi] run with the slow unwinder, apart from the rest of their executable (it makes
-# every allocation slower: the other sweep tests would miss their time limits).
+# every allocation slower).
 mpi_tests=" test_sweep "
 run_test() {
   if [[ $mpi_tests == *" $1 "* ]]; then
