@@ -536,7 +536,9 @@ TEST_CASE("a second sweep on the same --out is refused while the first runs", "[
     CHECK(second.output.find(out) != std::string::npos);
   }
   const bool still_running = rows_in(out) < 401;
-  CHECK(wait_exit(first, 120) == 0);
+  // a few seconds in a Release build; about 0.4 s a point under ASan on a busy machine (the
+  // sanitizer run of docs/reliability.md), so the limit only catches a hang
+  CHECK(wait_exit(first, 900) == 0);
   INFO(read_text(log));
   CHECK(still_running);  // the second sweeps met the first at work
   CHECK(read_text(log).find("wrote " + out + ": 401 of 401 points converged") != std::string::npos);
