@@ -68,15 +68,16 @@ for m in r["models"]:
 
 
 def scheme(d):
-    return f"{d['ad_passes']} x 8" + (f" + {d['double_evaluations']} double" if d["double_evaluations"] else "")
+    return f"{d['ad_passes']} x {d.get('width', 8)}" + (f" + {d['double_evaluations']} double" if d["double_evaluations"] else "")
 
 
 lines += ["", "## The mass matrix per derivative", "",
           "E is affine in the accelerations, so its AD derivatives with respect to them do not depend on where the "
           "accelerations are, and E at a unit acceleration e_k is E(0) plus column k. `Simulator::derivative` "
-          "evaluates its first AD pass of 8 at zero acceleration (E(0), Y(0) and 8 columns) and every further pass "
-          "at e_k of the column after its own, so that its value minus E(0) gives one more column: q passes cover "
-          "9q - 1 columns, and up to two columns beyond that come from a double evaluation each. The alternatives, "
+          "evaluates its first AD pass of w (8 or 16) at zero acceleration (E(0), Y(0) and w columns) and every further "
+          "pass at e_k of the column after its own, so that its value minus E(0) gives one more column: q passes cover "
+          "(w + 1) q - 1 columns, and up to two columns beyond that come from a double evaluation each; w is the cheaper "
+          "plan for the column count by measured pass costs (`sim::mass_matrix_plan`). The alternatives, "
           "timed interleaved in the same run (microseconds per derivative, median of 15 x 100 calls):", "",
           "| model | double evaluation | one AD pass of 8 | one AD pass of 16 | derivative() (this scheme) | previous: passes of 8 + up to 3 double | passes of 16 + double | passes of 8 only |",
           "|---|---|---|---|---|---|---|---|"]
@@ -88,8 +89,10 @@ for m in r["models"]:
                  f"{c['passes_of_16_and_doubles']:.1f} ({m['width_16_scheme']['ad_passes']} x 16"
                  f"{' + %d double' % m['width_16_scheme']['double_evaluations'] if m['width_16_scheme']['double_evaluations'] else ''}) | "
                  f"{c['passes_of_8_only']:.1f} |")
-lines += ["", f"One AD pass of 16 costs {fl['costs_us']['ad_pass_16'] / fl['costs_us']['ad_pass_8']:.1f} passes of 8 here, "
-          "so wider passes do not pay. A whole derivative (state assembly, mass matrix, LU) costs "
+ratio16 = fl['costs_us']['ad_pass_16'] / fl['costs_us']['ad_pass_8']
+lines += ["", f"One AD pass of 16 costs {ratio16:.1f} passes of 8 here, "
+          + ("so a pass of 16 carries a direction for less than one of 8 (the plan's costs assume 1.4). " if ratio16 < 2.0
+             else "so wider passes do not pay. ") + "A whole derivative (state assembly, mass matrix, LU) costs "
           f"{fl['costs_us']['derivative']:.1f} us for flap-lag"
           + (f" and {flt['costs_us']['derivative']:.1f} us for flap-lag-torsion." if flt else ".")]
 

@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
         Xk(columns[k]) = 0.0;
       }
     };
-    const int prev_left = n_cols % ad::kChunk <= 3 && n_cols > ad::kChunk ? n_cols % ad::kChunk : 0;
+    const int prev_left = n_cols % 8 <= 3 && n_cols > 8 ? n_cols % 8 : 0;  // session 3's scheme: passes of 8
     const int w16_left = n_cols % 16 <= 3 && n_cols > 16 ? n_cols % 16 : 0;
     const std::vector<int> prev_cols(columns.begin(), columns.end() - prev_left);
     const std::vector<int> w16_cols(columns.begin(), columns.end() - w16_left);
@@ -269,7 +269,7 @@ int main(int argc, char** argv) {
         {"derivative", [&] { s.derivative(0.0, z0, zero_u, dz); }, {}},
         {"previous_passes_of_8_and_doubles",
          [&] {
-           ad::jacobian(model, rep, X, prev_cols, dE, dY, &E, &Y);
+           ad::jacobian_with_chunk(8, model, rep, X, prev_cols, dE, dY, &E, &Y);
            doubles(n_cols - prev_left);
          },
          {}},
@@ -279,7 +279,7 @@ int main(int argc, char** argv) {
            doubles(n_cols - w16_left);
          },
          {}},
-        {"passes_of_8_only", [&] { ad::jacobian(model, rep, X, columns, dE, dY, &E, &Y); }, {}},
+        {"passes_of_8_only", [&] { ad::jacobian_with_chunk(8, model, rep, X, columns, dE, dY, &E, &Y); }, {}},
     };
     sim::SimulatorTimings derivative_timings;
     for (int r = 0; r < 15; ++r)
@@ -303,13 +303,13 @@ int main(int argc, char** argv) {
     costs["derivative_linear_solve"] = 1e6 * derivative_timings.linear_solve / derivative_timings.evaluations;
     const double t_eval = 1e-6 * costs["double_evaluation"].get<double>();
     mj["costs_us"] = costs;
-    mj["previous_scheme"] = {{"ad_passes", (prev_cols.size() + ad::kChunk - 1) / ad::kChunk}, {"double_evaluations", prev_left}};
-    mj["width_16_scheme"] = {{"ad_passes", (w16_cols.size() + 15) / 16}, {"double_evaluations", w16_left}};
+    mj["previous_scheme"] = {{"ad_passes", (prev_cols.size() + 7) / 8}, {"width", 8}, {"double_evaluations", prev_left}};
+    mj["width_16_scheme"] = {{"ad_passes", (w16_cols.size() + 15) / 16}, {"width", 16}, {"double_evaluations", w16_left}};
     {
-      // derivative()'s scheme (sim/integrator.cpp): q passes of 8 cover 9q - 1 columns, up to two more by double evaluations
-      int q = std::max(1, (n_cols + ad::kChunk + 1) / (ad::kChunk + 1));
-      if (q > 1 && n_cols - ((ad::kChunk + 1) * (q - 1) - 1) <= 2) --q;
-      mj["derivative_scheme"] = {{"ad_passes", q}, {"double_evaluations", std::max(0, n_cols - ((ad::kChunk + 1) * q - 1))}};
+      // derivative()'s plan (sim::mass_matrix_plan): q passes of its width w cover (w + 1) q - 1 columns
+      const sim::MassMatrixPlan plan = sim::mass_matrix_plan(n_cols);
+      mj["derivative_scheme"] = {{"ad_passes", plan.passes}, {"width", plan.width},
+                                 {"double_evaluations", plan.double_evaluations}};
     }
 
     // reference final state: Dormand-Prince at a tight tolerance
