@@ -124,6 +124,8 @@ if process:
 if ip and ib:
     fd = base[key]
     jac = ip["jacobian_evaluations"]
+    cpu = lambda r: r.get("median_cpu_seconds")  # noqa: E731
+    ratio_ipopt = cpu(ip) / cpu(fd) if cpu(ip) and cpu(fd) else None
     lines.append(
         "What the profile shows: the interior-point machinery (Ipopt, MUMPS and its Fortran run time, BLAS) is "
         "about a tenth of Ipopt's time; the rest is the model, and most of that the 8-wide AD passes of the "
@@ -134,11 +136,12 @@ if ip and ib:
         f"{jac} Jacobians of {(ip['unknowns'] + 7) // 8} AD passes for {ip['iterations']} iterations, where the "
         "Powell hybrid forms one and updates it by Broyden's formula. The L-BFGS Hessian cost its low-rank "
         "solves for nothing (the feasibility problem's multipliers vanish at the solution). Removing the probe "
-        "and the Hessian removes what is not model work but leaves that floor: at today's AD cost Ipopt stays above "
-        "the hybrid method with central differences at 23 unknowns, and reaching half of it needs the AD "
-        "Jacobian itself to become cheaper (the AD part of issue 15: 0.20 residuals per column would bring the "
-        f"{jac * ((ip['unknowns'] + 7) // 8)} passes to about the cost of {jac * ((ip['unknowns'] + 7) // 8) * 1.6:.0f} "
-        "double residuals against hybrid-fd's "
+        "and the Hessian removes what is not model work but leaves that floor: "
+        + (f"in this run Ipopt takes {ratio_ipopt:.2f} of the hybrid method with central differences at "
+           f"{ip['unknowns']} unknowns (CPU), " if ratio_ipopt is not None else "")
+        + "and reaching half of it needs the AD Jacobian itself to become cheaper still (the AD part of issue 15: "
+        f"0.20 residuals per column would bring the {jac * ((ip['unknowns'] + 7) // 8)} passes to about the cost of "
+        f"{jac * ((ip['unknowns'] + 7) // 8) * 1.6:.0f} double residuals against hybrid-fd's "
         f"{fd['residual_evaluations']}).")
     lines.append("")
 
