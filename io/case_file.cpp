@@ -1699,8 +1699,10 @@ const std::string& builtin_case_text(const std::string& name) {
   return it->second;
 }
 
-Case parse_case(const std::string& toml_text, const std::string& source,
-                const std::vector<std::string>& overrides) {
+namespace {
+// The TOML document of a case's text with the overrides applied; CaseError for a syntax error.
+toml::table parse_document(const std::string& toml_text, const std::string& source,
+                           const std::vector<std::string>& overrides) {
   toml::table doc;
   try {
     doc = toml::parse(toml_text, source);
@@ -1710,7 +1712,13 @@ Case parse_case(const std::string& toml_text, const std::string& source,
                                 e.source().begin.line, e.source().begin.column, e.description()));
   }
   for (const auto& o : overrides) apply_override(doc, o, source);
-  return build_case(doc, source);
+  return doc;
+}
+}  // namespace
+
+Case parse_case(const std::string& toml_text, const std::string& source,
+                const std::vector<std::string>& overrides) {
+  return build_case(parse_document(toml_text, source, overrides), source);
 }
 
 std::vector<BlockParameters> load_blocks_file(const std::string& path) {
@@ -1758,13 +1766,31 @@ Case load_case(const std::string& name_or_path, const std::vector<std::string>& 
   return parse_case(text, source, overrides);
 }
 
-double case_number(const std::string& name_or_path, const std::vector<std::string>& overrides, const std::string& key) {
+struct CaseDocument::Impl {
+  toml::table doc;
   std::string source;
-  const std::string text = case_text(name_or_path, source);
-  // the whole case must load (so that its keys are known and valid) before one is read
-  parse_case(text, source, overrides);
-  toml::table doc = toml::parse(text, source);
-  for (const auto& o : overrides) apply_override(doc, o, source);
+};
+
+CaseDocument::CaseDocument(const std::string& name_or_path, const std::vector<std::string>& overrides) {
+  auto impl = std::make_shared<Impl>();
+  const std::string text = case_text(name_or_path, impl->source);
+  impl->doc = parse_document(text, impl->source, overrides);
+  build_case(impl->doc, impl->source);  // the whole case must load, so that its keys are known and valid
+  impl_ = std::move(impl);
+}
+
+const std::string& CaseDocument::source() const { return impl_->source; }
+
+Case CaseDocument::build(const std::vector<std::string>& more_overrides) const {
+  if (more_overrides.empty()) return build_case(impl_->doc, impl_->source);
+  toml::table doc = impl_->doc;  // a deep copy: the parsed document is shared and stays as loaded
+  for (const auto& o : more_overrides) apply_override(doc, o, impl_->source);
+  return build_case(doc, impl_->source);
+}
+
+double CaseDocument::number(const std::string& key) const {
+  const std::string& source = impl_->source;
+  const toml::table& doc = impl_->doc;
   const auto path = split_path(key);
   if (!path) throw CaseError(source, key, fmt::format("invalid key path {}", in_quotes(key)));
   const toml::node* cur = &doc;
@@ -1793,6 +1819,11 @@ double case_number(const std::string& name_or_path, const std::vector<std::strin
   const char* what = cur->is_boolean() ? "a boolean" : cur->is_string() ? "a string" : cur->is_table() ? "a table"
                      : cur->is_array() ? "an array (name one entry, e.g. KEY[0])" : "not a number";
   throw CaseError(source, key, fmt::format("is {}, not a number: only numeric keys are parameters", what));
+}
+
+
+double case_number(const std::string& name_or_path, const std::vector<std::string>& overrides, const std::string& key) {
+  return CaseDocument(name_or_path, overrides).number(key);
 }
 
 }  // namespace rotorad

@@ -12,15 +12,16 @@ analysis::CaseParameter case_parameter(const std::string& name_or_path, const st
                                        const std::string& key, std::shared_ptr<const Model> base) {
   analysis::CaseParameter p;
   p.name = key;
-  p.value = case_number(name_or_path, overrides, key);
+  // the case file is read and parsed once; each rebuild copies the parsed document
+  const CaseDocument document(name_or_path, overrides);
+  p.value = document.number(key);
   p.coefficient = ad::model_coefficient_of_key(key);  // exact partials where the model carries it
-  p.rebuild = [name_or_path, overrides, key, base](double value) {
-    std::vector<std::string> with = overrides;
+  p.rebuild = [document, key, base](double value) {
     // a TOML float in every case (an exponent), so that a float key never reads an integer
-    with.push_back(fmt::format("{}={:.17e}", key, value));
+    const std::string with = fmt::format("{}={:.17e}", key, value);
     analysis::RebuiltCase r;
     try {
-      r.c = load_case(name_or_path, with);
+      r.c = document.build({with});
     } catch (const CaseError& e) {
       throw CaseError(e.file(), key,
                       fmt::format("cannot differentiate about this value: the case refuses {} = {:.17g} ({}: {})", key,
