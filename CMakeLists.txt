@@ -130,6 +130,7 @@ add_library(rotorad_ad STATIC
   ad/derivative_check.cpp
   ad/jacobian.cpp
   ad/parameter_seeding.cpp
+  ad/second_order.cpp
   ad/sparse_jacobian.cpp
 )
 target_link_libraries(rotorad_ad PUBLIC rotorad_core rotorad_dep::ColPack rotorad_dep::UMFPACK)

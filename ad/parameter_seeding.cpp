@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <type_traits>
@@ -17,12 +18,30 @@ namespace {
 constexpr int kCoefficients = static_cast<int>(ModelCoefficient::kLagDamperZeroAngle) + 1;
 using Directions = std::array<int, kCoefficients>;  // AD direction of each coefficient, -1: not seeded
 
-// value as a SeedScalar: a unit derivative in its direction, if it has one
-SeedScalar seeded(double value, int direction) {
-  SeedScalar s(value);
-  s.derivatives().setZero();
-  if (direction >= 0) s.derivatives()(direction) = 1.0;
-  return s;
+// The scalar types a seeded copy carries its seeds in: SeedScalar (partials, direction k of the
+// derivatives) and SecondOrderScalar (tangents: direction k of the value's tangents, the
+// Jacobian directions zero; ad/second_order.h).
+template <typename T>
+inline constexpr bool carries_seeds_v = std::is_same_v<T, SeedScalar> || is_second_order_v<T>;
+
+// value as T: a unit derivative in its direction, if it has one
+template <typename T>
+T seeded(double value, int direction) {
+  if constexpr (std::is_same_v<T, SeedScalar>) {
+    SeedScalar s(value);
+    s.derivatives().setZero();
+    if (direction >= 0) s.derivatives()(direction) = 1.0;
+    return s;
+  } else {
+    TangentScalar v(value, TangentScalar::DerType::Zero());
+    // a copy seeded in more directions than the tangents hold must not pass as a valid one
+    if (direction >= kTangentDirections) v = TangentScalar(std::numeric_limits<double>::quiet_NaN());
+    else if (direction >= 0) v.derivatives()(direction) = 1.0;
+    T s;
+    s.value() = v;
+    s.derivatives().setConstant(TangentScalar(0.0, TangentScalar::DerType::Zero()));
+    return s;
+  }
 }
 int direction(const Directions& d, ModelCoefficient c) { return d[static_cast<size_t>(c)]; }
 
@@ -34,10 +53,10 @@ struct SeededGreenbergSection {
 
   template <typename T>
   SectionLoads<T> operator()(const SectionFlow<T>& flow) const {
-    if constexpr (std::is_same_v<T, SeedScalar>) {
+    if constexpr (carries_seeds_v<T>) {
       const GreenbergCoefficients<double> k = base.coefficients();
-      const auto at = [&](double v, ModelCoefficient c) { return seeded(v, direction(directions, c)); };
-      const GreenbergCoefficients<SeedScalar> s{
+      const auto at = [&](double v, ModelCoefficient c) { return seeded<T>(v, direction(directions, c)); };
+      const GreenbergCoefficients<T> s{
           at(k.lift_slope, ModelCoefficient::kSectionLiftSlope),
           {at(k.drag[0], ModelCoefficient::kSectionDrag0), at(k.drag[1], ModelCoefficient::kSectionDrag1),
            at(k.drag[2], ModelCoefficient::kSectionDrag2)},
@@ -60,14 +79,14 @@ struct SeededSprings {
 
   template <typename T>
   Vec3<T> operator()(const HingeState<T>& s) const {
-    if constexpr (std::is_same_v<T, SeedScalar>) {
-      Vec3<SeedScalar> K, C;
+    if constexpr (carries_seeds_v<T>) {
+      Vec3<T> K, C;
       for (int i = 0; i < 3; ++i) {
-        K(i) = seeded(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
-        C(i) = seeded(damping_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringDampingX) + i]);
+        K(i) = seeded<T>(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
+        C(i) = seeded<T>(damping_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringDampingX) + i]);
       }
       if constexpr (std::is_same_v<Springs, NonorthogonalSprings>) {  // (flap, lag, torsion) = (y, z, x)
-        const Vec3<SeedScalar> K_fls(K(1), K(2), K(0)), C_fls(C(1), C(2), C(0));
+        const Vec3<T> K_fls(K(1), K(2), K(0)), C_fls(C(1), C(2), C(0));
         return Springs::moments(s, K_fls, C_fls);
       } else {
         return Springs::moments(s, K, C);
@@ -84,11 +103,11 @@ struct SeededLagDamper {
 
   template <typename T>
   Vec3<T> operator()(const HingeState<T>& s) const {
-    if constexpr (std::is_same_v<T, SeedScalar>) {
-      return LinearLagDamper::moments(s, seeded(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
-                                      seeded(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
-                                      seeded(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
-                                      seeded(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
+    if constexpr (carries_seeds_v<T>) {
+      return LinearLagDamper::moments(s, seeded<T>(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
+                                      seeded<T>(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
+                                      seeded<T>(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
+                                      seeded<T>(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
     } else {
       return base(s);
     }
@@ -144,22 +163,39 @@ bool can_seed(const Model& model, ModelCoefficient c) {
   return false;
 }
 
-Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coefficients) {
-  if (static_cast<int>(coefficients.size()) > kSeedDirections)
-    throw std::invalid_argument("seeded_copy: more coefficients than seed directions");
-  Directions directions;
-  directions.fill(-1);
-  bool section = false, springs = false;
-  for (size_t k = 0; k < coefficients.size(); ++k) {
-    if (!can_seed(model, coefficients[k]))
-      throw std::invalid_argument("seeded_copy: the model's component is not the built-in one its parameters describe");
-    int& d = directions[static_cast<size_t>(coefficients[k])];
-    if (d >= 0) throw std::invalid_argument("seeded_copy: a coefficient given twice");
-    d = static_cast<int>(k);
-    (component_of(coefficients[k]) == Component::kSection ? section : springs) = true;
+namespace {
+
+// The model's coefficient c in P (the field the case key names).
+double& coefficient_in(HelicopterParameters& P, ModelCoefficient c) {
+  SectionAeroParameters& a = P.rotor.aero;
+  SpringParameters& s = P.rotor.springs;
+  switch (c) {
+    case ModelCoefficient::kSectionLiftSlope: return a.lift_slope;
+    case ModelCoefficient::kSectionDrag0: return a.drag[0];
+    case ModelCoefficient::kSectionDrag1: return a.drag[1];
+    case ModelCoefficient::kSectionDrag2: return a.drag[2];
+    case ModelCoefficient::kSectionCamberMoment0: return a.camber_moment[0];
+    case ModelCoefficient::kSectionCamberMoment1: return a.camber_moment[1];
+    case ModelCoefficient::kSpringStiffnessX: return s.stiffness(0);
+    case ModelCoefficient::kSpringStiffnessY: return s.stiffness(1);
+    case ModelCoefficient::kSpringStiffnessZ: return s.stiffness(2);
+    case ModelCoefficient::kSpringDampingX: return s.damping(0);
+    case ModelCoefficient::kSpringDampingY: return s.damping(1);
+    case ModelCoefficient::kSpringDampingZ: return s.damping(2);
+    case ModelCoefficient::kLagDamperStiffness: return s.lag_damper_stiffness;
+    case ModelCoefficient::kLagDamperDamping: return s.lag_damper_damping;
+    case ModelCoefficient::kLagDamperArm: return s.lag_damper_arm;
+    case ModelCoefficient::kLagDamperZeroAngle: return s.lag_damper_zero_angle;
   }
+  throw std::invalid_argument("coefficient_in: unknown coefficient");
+}
+
+// A copy of `model` whose section (if `section`) and spring (if `springs`) components are the
+// seeded ones, with their coefficients from P (the model's own, or one changed) and the seeds in
+// `directions`.
+Model copy_with_seeded_components(const Model& model, const HelicopterParameters& P, const Directions& directions,
+                                  bool section, bool springs) {
   Model copy = model;
-  const HelicopterParameters& P = model.parameters();
   if (section) {
     SeededGreenbergSection m;
     m.base.p = P.rotor.aero;
@@ -196,9 +232,40 @@ Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coeff
   return copy;
 }
 
+
+}  // namespace
+
+Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coefficients) {
+  if (static_cast<int>(coefficients.size()) > kSeedDirections)
+    throw std::invalid_argument("seeded_copy: more coefficients than seed directions");
+  Directions directions;
+  directions.fill(-1);
+  bool section = false, springs = false;
+  for (size_t k = 0; k < coefficients.size(); ++k) {
+    if (!can_seed(model, coefficients[k]))
+      throw std::invalid_argument("seeded_copy: the model's component is not the built-in one its parameters describe");
+    int& d = directions[static_cast<size_t>(coefficients[k])];
+    if (d >= 0) throw std::invalid_argument("seeded_copy: a coefficient given twice");
+    d = static_cast<int>(k);
+    (component_of(coefficients[k]) == Component::kSection ? section : springs) = true;
+  }
+  return copy_with_seeded_components(model, model.parameters(), directions, section, springs);
+}
+
+Model coefficient_copy(const Model& model, ModelCoefficient c, double value) {
+  if (!can_seed(model, c))
+    throw std::invalid_argument("coefficient_copy: the model's component is not the built-in one its parameters describe");
+  HelicopterParameters P = model.parameters();
+  coefficient_in(P, c) = value;
+  Directions none;
+  none.fill(-1);
+  const bool section = component_of(c) == Component::kSection;
+  return copy_with_seeded_components(model, P, none, section, !section);
+}
+
 VectorX<SeedScalar> to_seed_scalar(const Eigen::VectorXd& X) {
   VectorX<SeedScalar> x(X.size());
-  for (Eigen::Index i = 0; i < X.size(); ++i) x(i) = seeded(X(i), -1);
+  for (Eigen::Index i = 0; i < X.size(); ++i) x(i) = seeded<SeedScalar>(X(i), -1);
   return x;
 }
 

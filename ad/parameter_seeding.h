@@ -48,11 +48,19 @@ std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key)
 bool can_seed(const Model& model, ModelCoefficient c);
 
 // A copy of `model` in which coefficients[k] carries AD direction k when the model is evaluated
-// with SeedScalar, and only then (every other scalar type sees the plain model). Evaluated with the
+// with SeedScalar, and tangent k with SecondOrderScalar (ad/second_order.h; k < kTangentDirections,
+// a copy with more seeds gives NaN there), and only then (every other scalar type sees the plain
+// model). Evaluated with the
 // state's derivatives zero, the derivative parts are the exact partials in the coefficients. At
 // most kSeedDirections coefficients, none twice, each can_seed(). Nothing but the evaluations of
 // this header should see the copy: an AD Jacobian in X of SeedScalar width would mix the seeds in.
 Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coefficients);
+
+// A copy of `model` with coefficient c at `value` (can_seed(model, c) must hold): the model a case
+// rebuilt with that value gives, since c enters only its component, without rebuilding the case.
+// Sensitivities difference along the trim's tangent on these where they still difference
+// (the reported outputs). No bound of the case applies to the value.
+Model coefficient_copy(const Model& model, ModelCoefficient c, double value);
 
 // The exact partials of E and Y at the double state X in `coefficients` (any number: passes of
 // kSeedDirections).

@@ -36,8 +36,16 @@ LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions&
   return linearize_at(c, model, t, o);
 }
 
-LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o) {
+namespace {
+
+// The tangents (evaluated, dV, tangents) are all given or none.
+LinearModel linearize_about(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o,
+                            const Model* evaluated, const Eigen::MatrixXd* dV,
+                            std::vector<linear::StateSpaceTangent>* tangents) {
   require_converged(t, c.source, "no linear model");
+  if (tangents && o.closed_loop) throw OptionError("closed-loop", "the tangents are of the open-loop model");
+  if (tangents && o.derivatives != linear::Derivatives::kAD)
+    throw OptionError("derivatives", "the tangents need the AD derivatives");
   const auto& P = c.helicopter;
   if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
   if (o.closed_loop && (o.reduce != Reduction::kNone || o.inputs == LinearInputs::kPilot))
@@ -68,6 +76,11 @@ LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& 
   const auto t0 = std::chrono::steady_clock::now();
   linear::StateSpace ss = [&] {
     try {
+      if (tangents)
+        return o.azimuth_deg ? linear::linearize_trim_with_tangents(*lin, hb, t.result.V, *dV, *o.azimuth_deg * kPi / 180.0,
+                                                                    *evaluated, *tangents)
+                             : linear::averaged_model_with_tangents(*lin, hb, t.result.V, *dV,
+                                                                    c.linearization.azimuth_points, *evaluated, *tangents);
       return o.azimuth_deg ? linear::linearize_trim(*lin, hb, t.result.V, *o.azimuth_deg * kPi / 180.0, o.derivatives, step)
                            : linear::averaged_model(*lin, hb, t.result.V, c.linearization.azimuth_points, o.derivatives, step);
     } catch (const linear::SingularMassMatrix& e) {
@@ -100,15 +113,15 @@ LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& 
   // internal one)
   if (r.pilot_inputs) {
     try {
-      ss = linear::with_pilot_inputs(ss, P.mixer);
+      ss = linear::with_pilot_inputs(ss, P.mixer, tangents);
     } catch (const std::invalid_argument& e) {
       throw CaseError(c.source, "linearization", std::string(e.what()) + " (use --inputs controls)");
     }
   }
-  if (o.reduce != Reduction::kNone) ss = linear::quasi_static(ss);
+  if (o.reduce != Reduction::kNone) ss = linear::quasi_static(ss, tangents);
   if (o.reduce == Reduction::kBody8) {
     try {
-      ss = linear::body8(ss);
+      ss = linear::body8(ss, tangents);
     } catch (const std::invalid_argument& e) {
       throw CaseError(c.source, "linearization", e.what());
     }
@@ -127,6 +140,18 @@ LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& 
   }
   r.model = std::move(ss);
   return r;
+}
+
+}  // namespace
+
+LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o) {
+  return linearize_about(c, model, t, o, nullptr, nullptr, nullptr);
+}
+
+LinearModel linearize_at_with_tangents(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o,
+                                       const Model& evaluated, const Eigen::MatrixXd& dV,
+                                       std::vector<linear::StateSpaceTangent>& tangents) {
+  return linearize_about(c, model, t, o, &evaluated, &dV, &tangents);
 }
 
 }  // namespace rotorad::analysis

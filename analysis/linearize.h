@@ -69,4 +69,14 @@ LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions&
 // The linear model about a trim already solved (trim.balance refers to `model`).
 LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& trim, const LinearizeOptions& options);
 
+// The same with the model's exact derivatives along tangents of the trim (a sensitivity's total
+// dA/dp, dB/dp, dC/dp, dD/dp in the options' frame, azimuth or average, inputs and reduction):
+// tangent t moves the trim unknowns by dV.col(t) and, where `evaluated` is a seeded copy of
+// `model` (ad/parameter_seeding.h), its coefficient t by 1; tangents receives one per column (at
+// most kTangentDirections). By second-order AD (ad/second_order.h: not in a ROTORAD_FEW_SCALARS
+// build); open loop only (OptionError for --closed-loop), no --derivatives fd.
+LinearModel linearize_at_with_tangents(const Case& c, const Model& model, const TrimSolution& trim,
+                                       const LinearizeOptions& options, const Model& evaluated,
+                                       const Eigen::MatrixXd& dV, std::vector<linear::StateSpaceTangent>& tangents);
+
 }  // namespace rotorad::analysis

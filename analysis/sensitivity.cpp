@@ -2,6 +2,7 @@
 
 #include "core/case_error.h"
 #include "core/layout.h"
+#include "ad/second_order.h"
 #include "linear/modes.h"
 
 #include <Eigen/LU>
@@ -315,14 +316,45 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     r.eigenvalue_sensitivity = std::move(es);
   }
 
+  // The linear models' exact tangents for the seeded parameters, by second-order AD
+  // (ad/second_order.h): tangent j of a pass moves V by dV*/dp_j and coefficient j of a seeded
+  // copy by 1, kTangentDirections parameters per pass, no rebuilt model.
+  std::vector<std::optional<linear::StateSpaceTangent>> exact_linear(np);
+  if (want_linear && ad::has_second_order()) {
+    const size_t n_seeded_params = seeded.index.size();
+    for (size_t first = 0; first < n_seeded_params; first += kTangentDirections) {
+      const size_t count = std::min<size_t>(kTangentDirections, n_seeded_params - first);
+      const Model evaluated = ad::seeded_copy(
+          model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + static_cast<std::ptrdiff_t>(first),
+                                                   seeded.coefficients.begin() + static_cast<std::ptrdiff_t>(first + count)));
+      Eigen::MatrixXd dV(nv, static_cast<Eigen::Index>(count));
+      for (size_t j = 0; j < count; ++j) dV.col(static_cast<Eigen::Index>(j)) = -lu.solve(dF_ad.col(static_cast<Eigen::Index>(first + j)));
+      std::vector<linear::StateSpaceTangent> tangents;
+      linearize_at_with_tangents(c, model, r.trim, lo, evaluated, dV, tangents);
+      for (size_t j = 0; j < count; ++j) exact_linear[seeded.index[first + j]] = std::move(tangents[j]);
+    }
+  }
+
   for (size_t k = 0; k < np; ++k) {
     const CaseParameter& p = parameters[k];
     const Eigen::Index col = static_cast<Eigen::Index>(k);
     const double h = parameter_step(p, o.relative_step);
-    const Rebuilt rb = rebuild_around(p, h, r.model_rebuilds);
-    const Stencil& st = *rb.stencil;
     const int direction = seeded.direction_of(k);
-    r.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference"});
+    // the model at the stencil's points: a seeded coefficient's copies of the model itself (no
+    // case rebuilt, no bound: the central stencil), otherwise the rebuilt cases
+    Rebuilt rb;
+    if (direction >= 0) {
+      rb.cases.assign(kCentral.offsets.size(), RebuiltCase{});
+      for (size_t i = 0; i < kCentral.offsets.size(); ++i)
+        rb.cases[i] = {c, std::make_shared<const Model>(ad::coefficient_copy(model, seeded.coefficients[static_cast<size_t>(direction)],
+                                                                             p.value + kCentral.offsets[i] * h))};
+    } else {
+      rb = rebuild_around(p, h, r.model_rebuilds);
+    }
+    const Stencil& st = *rb.stencil;
+    const bool linear_exact = exact_linear[k].has_value();
+    r.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference",
+                            linear_exact ? "ad" : want_linear ? "difference" : ""});
     const size_t n = st.offsets.size();
 
     // the harmonic balance and the residual at the held trim, at each offset (0: the nominal one)
@@ -337,6 +369,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
           throw OptionError("param", p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
         balances[s] = std::move(b);
       }
+      if (direction >= 0) continue;  // dF/dp is exact: no residual to difference
       balances[s]->residual<double>(V, F[s]);
       if (!F[s].allFinite())
         throw OperationFailed(p.name + " = " + std::to_string(p.value + st.offsets[s] * h) +
@@ -382,7 +415,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       if (named.size() != base_outputs.size())
         throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
       outputs[s] = values_of(named);
-      if (want_linear) {
+      if (want_linear && !linear_exact) {
         TrimSolution at = r.trim;
         at.balance = balances[s];
         at.result = moved;
@@ -402,10 +435,17 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       return apply(st, m, h);
     };
     LinearSensitivity& ls = *r.linear_sensitivity;
-    ls.A.push_back(matrices(&linear::StateSpace::A));
-    ls.B.push_back(matrices(&linear::StateSpace::B));
-    ls.C.push_back(matrices(&linear::StateSpace::C));
-    ls.D.push_back(matrices(&linear::StateSpace::D));
+    if (linear_exact) {
+      ls.A.push_back(exact_linear[k]->A);
+      ls.B.push_back(exact_linear[k]->B);
+      ls.C.push_back(exact_linear[k]->C);
+      ls.D.push_back(exact_linear[k]->D);
+    } else {
+      ls.A.push_back(matrices(&linear::StateSpace::A));
+      ls.B.push_back(matrices(&linear::StateSpace::B));
+      ls.C.push_back(matrices(&linear::StateSpace::C));
+      ls.D.push_back(matrices(&linear::StateSpace::D));
+    }
     if (r.eigenvalue_sensitivity) {
       EigenvalueSensitivity& es = *r.eigenvalue_sensitivity;
       es.d_dp.col(col) = linear::eigenvalue_derivatives(es.decomposition, ls.A.back());

@@ -71,6 +71,10 @@ struct ParameterStep {
   // serves only what moves along the trim's tangent: outputs and linear models), else "difference"
   // by the scheme.
   std::string partials = "difference";
+  // How the linear model's total derivatives (dA/dp, ..., and so the eigenvalues') are formed, for
+  // --of linear and eigenvalues (else empty): "ad", exact by second-order AD along the trim's
+  // tangent (a seeded coefficient, ad/second_order.h), or "difference" by the scheme along it.
+  std::string linear = "";
 };
 
 // Columns are parameters, in the order given.

@@ -5,6 +5,7 @@
 // trim), in one run. Accuracy of both against a reference: Richardson-extrapolated differences of
 // re-trims at steps h and h/2 with the trims converged to 1e-13. JSON to stdout;
 // benchmarks/make_sensitivity_results.py writes SENSITIVITY_RESULTS.md.
+#include "ad/second_order.h"
 #include "analysis/sensitivity.h"
 #include "io/case_parameter.h"
 #include "core/heap_policy.h"
@@ -133,6 +134,70 @@ int main(int argc, char** argv) {
     out["time_ratio"] = t_ours[t_ours.size() / 2] / t_fd[t_fd.size() / 2];
   }
   out["model_rebuilds"] = s.model_rebuilds;
+
+  // Second-order AD (ad/second_order.h) against the differences along the trim's tangent, on the
+  // seeded coefficients among the parameters: the same sensitivities with the coefficient
+  // unmarked take the difference path. Time and agreement of dA/dp (body8), and the cost of one
+  // linear model with t tangents against one without.
+  if (ad::has_second_order()) {
+    std::vector<analysis::CaseParameter> exact, differenced_path;
+    for (const auto& p : params)
+      if (p.coefficient) {
+        exact.push_back(p);
+        differenced_path.push_back(p);
+        differenced_path.back().coefficient.reset();
+      }
+    if (!exact.empty()) {
+      analysis::SensitivityOptions lo = so;
+      lo.of = analysis::SensitivityOf::kLinear;
+      std::vector<double> t_ad, t_diff;
+      analysis::SensitivityResult a, d;
+      for (int r = 0; r < repeats; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        a = analysis::sensitivity(c, model, exact, lo);
+        t_ad.push_back(seconds_since(t0));
+        t0 = std::chrono::steady_clock::now();
+        d = analysis::sensitivity(c, model, differenced_path, lo);
+        t_diff.push_back(seconds_since(t0));
+      }
+      std::sort(t_ad.begin(), t_ad.end());
+      std::sort(t_diff.begin(), t_diff.end());
+      nlohmann::json so_json;
+      so_json["parameters"] = exact.size();
+      so_json["linear_ad_seconds"] = t_ad[t_ad.size() / 2];
+      so_json["linear_difference_seconds"] = t_diff[t_diff.size() / 2];
+      nlohmann::json agreement = nlohmann::json::array();
+      for (size_t k = 0; k < exact.size(); ++k) {
+        const Eigen::MatrixXd& A_ad = a.linear_sensitivity->A[k];
+        const Eigen::MatrixXd& A_diff = d.linear_sensitivity->A[k];
+        agreement.push_back({{"parameter", exact[k].name}, {"linear", a.parameters[k].linear},
+                             {"max_abs_dA_dp", A_ad.cwiseAbs().maxCoeff()},
+                             {"relative_difference", (A_ad - A_diff).cwiseAbs().maxCoeff() / A_ad.cwiseAbs().maxCoeff()}});
+      }
+      so_json["agreement"] = agreement;
+      // one linear model (body8, averaged) with 0..kTangentDirections tangents along dV of the first parameter
+      const Model evaluated = ad::seeded_copy(model, {*exact[0].coefficient});
+      nlohmann::json per_tangents = nlohmann::json::array();
+      for (int nt = 0; nt <= kTangentDirections; ++nt) {
+        std::vector<double> t;
+        for (int r = 0; r < repeats; ++r) {
+          const auto t0 = std::chrono::steady_clock::now();
+          if (nt == 0) {
+            analysis::linearize_at(c, model, s.trim, so.linearize);
+          } else {
+            std::vector<linear::StateSpaceTangent> tangents;
+            const Eigen::MatrixXd dV = s.trim_sensitivity.d_dp.leftCols(1).replicate(1, nt);
+            analysis::linearize_at_with_tangents(c, model, s.trim, so.linearize, evaluated, dV, tangents);
+          }
+          t.push_back(seconds_since(t0));
+        }
+        std::sort(t.begin(), t.end());
+        per_tangents.push_back({{"tangents", nt}, {"seconds", t[t.size() / 2]}});
+      }
+      so_json["linear_model_seconds"] = per_tangents;
+      out["second_order"] = so_json;
+    }
+  }
 
   if (reference) {
     analysis::LinearizeOptions tight = so.linearize;

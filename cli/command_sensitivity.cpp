@@ -131,9 +131,10 @@ int run(const SensitivityCliOptions& o) {
   fmt::print("sensitivities of {} at {} kt ({}): {} parameters, {} model rebuilds, {:.3f} s\n", c.helicopter.name,
              option_speed_kt(o.flight), o.of, r.parameters.size(), r.model_rebuilds, r.wall_seconds);
   for (const auto& p : r.parameters)
-    fmt::print("  {} = {:.10g} (step {:.3g}{}{})\n", p.name, p.value, p.step,
+    fmt::print("  {} = {:.10g} (step {:.3g}{}{}{})\n", p.name, p.value, p.step,
                p.scheme == "central" ? "" : ", " + p.scheme + " differences: the case refuses values on the other side",
-               p.partials == "ad" ? "; exact partials by AD" : "");
+               p.partials == "ad" ? "; exact partials by AD" : "",
+               p.linear == "ad" ? "; exact linear-model tangent by second-order AD" : "");
   if (r.eigenvalue_sensitivity) print_eigenvalues(r, o.top);
   else if (r.model_partials) print_model(r, o.top);
   else if (r.linear_sensitivity)

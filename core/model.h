@@ -24,7 +24,9 @@ inline constexpr int kMaxBladeAccelerometers = 8;
 // The closed set of scalar types every templated component is compiled for. A sanitizer build
 // (CMake ROTORAD_FEW_SCALARS, on with ROTORAD_SANITIZE) keeps the three that the operations need
 // (values, the 8-wide AD chunks, the dynamic AD of the blocks): the same code, in less than half
-// the compile time; the 16-wide chunks and the ADOL-C tape are then unavailable (ad/jacobian.h).
+// the compile time; the 16-wide chunks, the second-order scalar (exact tangents of linear models,
+// ad/second_order.h: sensitivities then difference along the trim's tangent) and the ADOL-C tape
+// are then unavailable (ad/jacobian.h).
 #ifdef ROTORAD_FEW_SCALARS
 #define ROTORAD_FOR_EACH_SCALAR(X) \
   X(double)                        \
@@ -36,6 +38,7 @@ inline constexpr int kMaxBladeAccelerometers = 8;
   X(::rotorad::AutoDiffN<8>)       \
   X(::rotorad::AutoDiffN<16>)      \
   X(::rotorad::AutoDiffDynamic)      \
+  X(::rotorad::SecondOrderScalar)    \
   X(adouble)
 #endif
 

@@ -38,24 +38,57 @@ struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 template <typename T>
 inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
 
+// Second order (issue 17): an AD scalar whose value and Jacobian directions are themselves
+// AutoDiffN<kTangentDirections> (forward over forward). The outer kSecondOrderChunk directions
+// are Jacobian columns; each carries its derivatives along kTangentDirections tangents of the
+// state and of the seeded coefficients, so one evaluation gives the Jacobian's directional
+// derivatives dJ[t] exactly (ad/second_order.h).
+inline constexpr int kSecondOrderChunk = 8;
+inline constexpr int kTangentDirections = 4;
+using TangentScalar = AutoDiffN<kTangentDirections>;
+using SecondOrderScalar = Eigen::AutoDiffScalar<Eigen::Matrix<TangentScalar, kSecondOrderChunk, 1>>;
+
+template <typename T>
+inline constexpr bool is_second_order_v = std::is_same_v<T, SecondOrderScalar>;
+}  // namespace rotorad
+
+// Eigen's AutoDiff module lets an AD scalar mix with its derivatives' scalar in matrix expressions
+// (AutoDiffN<8> with double); the nested scalar's derivatives hold TangentScalar, so mixing it
+// with double (a double matrix times a SecondOrderScalar vector) is declared here, as for the others.
+namespace Eigen {
+template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, double, BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
+};
+template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
+};
+}  // namespace Eigen
+
+namespace rotorad {
+
+// The plain value, through any depth of nesting.
 inline double value_of(double x) { return x; }
 template <typename D>
 inline double value_of(const Eigen::AutoDiffScalar<D>& x) {
-  return x.value();
+  return value_of(x.value());
 }
 
 // atan2 returning the caller's scalar type; derivative set to zero at the origin.
 inline double atan2_t(double y, double x) { return std::atan2(y, x); }
+// (recursive: the value of a nested scalar is itself an AD scalar, whose atan2 this is too)
 template <typename D>
 inline Eigen::AutoDiffScalar<D> atan2_t(const Eigen::AutoDiffScalar<D>& y,
                                         const Eigen::AutoDiffScalar<D>& x) {
+  using Inner = typename Eigen::AutoDiffScalar<D>::Scalar;
   Eigen::AutoDiffScalar<D> r;
-  r.value() = std::atan2(y.value(), x.value());
-  const double h2 = y.value() * y.value() + x.value() * x.value();
-  if (h2 > 0.0) {
+  r.value() = atan2_t(y.value(), x.value());
+  const Inner h2 = y.value() * y.value() + x.value() * x.value();
+  if (value_of(h2) > 0.0) {
     r.derivatives() = (y.derivatives() * x.value() - x.derivatives() * y.value()) / h2;
   } else {
-    r.derivatives() = y.derivatives() * 0.0;
+    r.derivatives() = y.derivatives() * Inner(0.0);
   }
   return r;
 }
@@ -73,18 +106,18 @@ inline T smooth_abs(const T& x, double eps) {
 inline double safe_sqrt(double x) { return x > 0.0 || std::isnan(x) ? std::sqrt(x) : 0.0; }
 template <typename D>
 inline Eigen::AutoDiffScalar<D> safe_sqrt(const Eigen::AutoDiffScalar<D>& x) {
-  if (x.value() > 0.0 || std::isnan(x.value())) {
+  if (value_of(x) > 0.0 || std::isnan(value_of(x))) {
     using std::sqrt;
     return sqrt(x);
   }
-  Eigen::AutoDiffScalar<D> r = x * 0.0;
+  Eigen::AutoDiffScalar<D> r = x * typename Eigen::AutoDiffScalar<D>::Scalar(0.0);
   return r;
 }
 
 inline double sign_of(double x) { return x < 0.0 ? -1.0 : 1.0; }
 template <typename D>
 inline double sign_of(const Eigen::AutoDiffScalar<D>& x) {
-  return x.value() < 0.0 ? -1.0 : 1.0;
+  return value_of(x) < 0.0 ? -1.0 : 1.0;
 }
 
 // |x| with derivative sign(x) (and +1 at exactly 0), as the drag function of eq. 103 needs.

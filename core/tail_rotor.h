@@ -459,14 +459,20 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   std::array<T, 4> x{T(lam) + zero, T(flap(0)) + zero, T(flap(1)) + zero, T(flap(2)) + zero};
   if (J_lu.isInvertible()) {
     const Mat4 J_inv = J_lu.inverse();
-    const d::Sums<T> sr = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3]);
-    const T ct_r = ct_factor * sr.ct;
-    const std::array<T, 4> R{x[0] - mu_z - ct_r / (2.0 * sqrt(mu2 + x[0] * x[0] + floor2)), sr.e0,
-                             sr.ec, sr.es};
-    std::array<T, 4> x_new = x;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) x_new[i] -= J_inv(i, j) * R[j];
-    x = x_new;
+    // Each step with the fixed (double) Jacobian makes one more order of the derivatives exact:
+    // one step for first derivatives, two for the second-order scalar (its tangents of the
+    // Jacobian are second derivatives; a chord step's error is the product of the last two).
+    constexpr int kChordSteps = is_second_order_v<T> ? 2 : 1;
+    for (int step = 0; step < kChordSteps; ++step) {
+      const d::Sums<T> sr = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3]);
+      const T ct_r = ct_factor * sr.ct;
+      const std::array<T, 4> R{x[0] - mu_z - ct_r / (2.0 * sqrt(mu2 + x[0] * x[0] + floor2)), sr.e0,
+                               sr.ec, sr.es};
+      std::array<T, 4> x_new = x;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) x_new[i] -= J_inv(i, j) * R[j];
+      x = x_new;
+    }
   } else {
     converged = false;  // singular Jacobian: the solution has no derivative here
   }

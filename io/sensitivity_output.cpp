@@ -42,7 +42,7 @@ nlohmann::json sensitivity_json(const analysis::SensitivityResult& r) {
       "model (steps below)";
   j["trim"] = trim_json(r.trim);
   nlohmann::json params = nlohmann::json::array();
-  for (const auto& p : r.parameters) params.push_back({{"name", p.name}, {"value", p.value}, {"step", p.step}, {"scheme", p.scheme}, {"partials", p.partials}});
+  for (const auto& p : r.parameters) params.push_back({{"name", p.name}, {"value", p.value}, {"step", p.step}, {"scheme", p.scheme}, {"partials", p.partials}, {"linear", p.linear}});
   j["parameters"] = params;
   const auto& ts = r.trim_sensitivity;
   const auto rows = [&](const std::vector<std::string>& names, const Eigen::VectorXd& values, const Eigen::MatrixXd& d) {
@@ -133,10 +133,11 @@ ExportSet sensitivity_export_set(const analysis::SensitivityResult& r) {
   s.matrices.emplace_back("output_values", Eigen::MatrixXd(ts.output_values));
   s.matrices.emplace_back("doutputs_dp", ts.outputs_d_dp);
   s.name_lists.emplace_back("parameters", parameter_names(r));
-  std::vector<std::string> schemes, partials;
-  for (const auto& p : r.parameters) schemes.push_back(p.scheme), partials.push_back(p.partials);
+  std::vector<std::string> schemes, partials, linear;
+  for (const auto& p : r.parameters) schemes.push_back(p.scheme), partials.push_back(p.partials), linear.push_back(p.linear);
   s.name_lists.emplace_back("parameter_schemes", schemes);
   s.name_lists.emplace_back("parameter_partials", partials);
+  if (r.linear_sensitivity) s.name_lists.emplace_back("parameter_linear", linear);
   s.name_lists.emplace_back("unknowns", ts.unknowns);
   s.name_lists.emplace_back("trim_outputs", ts.outputs);
   if (r.linear && r.linear_sensitivity) {

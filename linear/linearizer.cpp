@@ -1,6 +1,7 @@
 #include "linear/linearizer.h"
 
 #include "ad/jacobian.h"
+#include "ad/second_order.h"
 #include "core/layout.h"
 #include "core/multiblade.h"
 
@@ -104,9 +105,22 @@ Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : mo
 }
 
 Eigen::VectorXd Linearizer::from_rotating(const Eigen::VectorXd& XR) const {
+  if (frame_ == Frame::kRotating) return XR;
+  return nonrotating_map(XR, XR);
+}
+
+Eigen::VectorXd Linearizer::from_rotating_tangent(const Eigen::VectorXd& XR, const Eigen::VectorXd& dXR) const {
   const Layout& L = model_->layout();
-  Eigen::VectorXd X = XR;
-  if (frame_ == Frame::kRotating) return X;
+  if (dXR.size() != XR.size()) throw std::invalid_argument("from_rotating_tangent: sizes differ");
+  if (frame_ == Frame::kRotating) return dXR;
+  if (dXR(L.f() + kPsi) != 0.0 || dXR(L.fd() + kPsi) != 0.0 || dXR(L.fdd() + kPsi) != 0.0)
+    throw std::invalid_argument("from_rotating_tangent: the tangent moves the azimuth or the rotor speed");
+  return nonrotating_map(XR, dXR);
+}
+
+Eigen::VectorXd Linearizer::nonrotating_map(const Eigen::VectorXd& XR, const Eigen::VectorXd& in) const {
+  const Layout& L = model_->layout();
+  Eigen::VectorXd X = in;
   const int nb = L.nb;
   const double psi = XR(L.f() + kPsi), w = XR(L.fd() + kPsi), wd = XR(L.fdd() + kPsi);
   // T_RN and its azimuth derivatives at the blade azimuths (eq. 194-197)
@@ -118,9 +132,10 @@ Eigen::VectorXd Linearizer::from_rotating(const Eigen::VectorXd& XR) const {
   }
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(T);
   for (int t = 0; t < kRotorDofTypes; ++t) {
-    const Eigen::VectorXd xR = XR.segment(L.r() + t * nb, nb), xRd = XR.segment(L.rd() + t * nb, nb),
-                          xRdd = XR.segment(L.rdd() + t * nb, nb);
+    const Eigen::VectorXd xR = in.segment(L.r() + t * nb, nb), xRd = in.segment(L.rd() + t * nb, nb),
+                          xRdd = in.segment(L.rdd() + t * nb, nb);
     // inverting x_R = T x_N, x_R' = T x_N' + w dT x_N, x_R'' = T x_N'' + 2 w dT x_N' + (wd dT + w^2 ddT) x_N
+    // (linear in the rotor DOF for the azimuth and speed held)
     const Eigen::VectorXd xN = lu.solve(xR);
     const Eigen::VectorXd xNd = lu.solve(xRd - w * dT * xN);
     const Eigen::VectorXd xNdd = lu.solve(xRdd - 2.0 * w * dT * xNd - (wd * dT + w * w * ddT) * xN);
@@ -159,32 +174,65 @@ namespace {
 
 }  // namespace
 
+std::vector<int> Linearizer::columns() const {
+  std::vector<int> columns;
+  for (const auto* block : {&sel_.q, &sel_.v, &sel_.x, &sel_.u, &sel_.a, &sel_.xd}) columns.insert(columns.end(), block->begin(), block->end());
+  return columns;
+}
+
 StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double step) const {
   const Layout& L = model_->layout();
   if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
   const Representation rep = representation();
-  std::vector<int> columns;
-  for (const auto* block : {&sel_.q, &sel_.v, &sel_.x, &sel_.u, &sel_.a, &sel_.xd}) columns.insert(columns.end(), block->begin(), block->end());
+  const std::vector<int> cols = columns();
   Eigen::MatrixXd dE, dY;
   if (d == Derivatives::kAD) {
-    ad::jacobian(*model_, rep, X, columns, dE, dY);
+    ad::jacobian(*model_, rep, X, cols, dE, dY);
   } else {
-    std::vector<double> h(columns.size());
-    for (size_t j = 0; j < columns.size(); ++j) h[j] = step * (1.0 + std::abs(X(columns[j])));
-    ad::central_difference(*model_, rep, X, columns, h, dE, dY);
+    std::vector<double> h(cols.size());
+    for (size_t j = 0; j < cols.size(); ++j) h[j] = step * (1.0 + std::abs(X(cols[j])));
+    ad::central_difference(*model_, rep, X, cols, h, dE, dY);
   }
-  if (!dE.allFinite() || !dY.allFinite()) throw_not_finite(L, rep, columns, dE, dY);
+  return assemble(X, dE, dY, nullptr, nullptr, nullptr);
+}
+
+StateSpace Linearizer::linearize_with_tangents(const Eigen::VectorXd& X, const Eigen::MatrixXd& dX, const Model& evaluated,
+                                               std::vector<StateSpaceTangent>& tangents) const {
+  const Layout& L = model_->layout();
+  if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
+  if (evaluated.layout().size_x() != L.size_x() || evaluated.layout().size_e() != L.size_e() ||
+      evaluated.layout().size_y() != L.size_y())
+    throw std::invalid_argument("linearize_with_tangents: the evaluated model is not a copy of this one");
+  const ad::JacobianTangents j = ad::jacobian_tangents(evaluated, representation(), X, dX, columns());
+  return assemble(X, j.dE, j.dY, &j.dE_t, &j.dY_t, &tangents);
+}
+
+StateSpace Linearizer::assemble(const Eigen::VectorXd& X, const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY,
+                                const std::vector<Eigen::MatrixXd>* dE_t, const std::vector<Eigen::MatrixXd>* dY_t,
+                                std::vector<StateSpaceTangent>* tangents) const {
+  const Layout& L = model_->layout();
+  const Representation rep = representation();
+  const std::vector<int> cols = columns();
+  if (!dE.allFinite() || !dY.allFinite()) throw_not_finite(L, rep, cols, dE, dY);
+  if (dE_t)
+    for (size_t t = 0; t < dE_t->size(); ++t)
+      if (!(*dE_t)[t].allFinite() || !(*dY_t)[t].allFinite()) throw_not_finite(L, rep, cols, (*dE_t)[t], (*dY_t)[t]);
   const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
-  Eigen::MatrixXd Ez(neq, nz), Eu(neq, nu), Macc(neq, nv + nx);
-  for (int r = 0; r < neq; ++r) {
-    // (a row of a matrix without columns, e.g. Eu without inputs, is a null pointer plus an
-    // offset: undefined behaviour, UBSan in the fuzzing run)
-    const auto row = dE.row(sel_.equations[r]);
-    if (nz > 0) Ez.row(r) = row.segment(0, nz);
-    if (nu > 0) Eu.row(r) = row.segment(nz, nu);
-    if (nv + nx > 0) Macc.row(r) = row.segment(nz + nu, nv + nx);
-  }
+  // the rows of the selected equations, split into the state, input and acceleration blocks
+  const auto split = [&](const Eigen::MatrixXd& J, Eigen::MatrixXd& Ez, Eigen::MatrixXd& Eu, Eigen::MatrixXd& Macc) {
+    Ez.resize(neq, nz), Eu.resize(neq, nu), Macc.resize(neq, nv + nx);
+    for (int r = 0; r < neq; ++r) {
+      // (a row of a matrix without columns, e.g. Eu without inputs, is a null pointer plus an
+      // offset: undefined behaviour, UBSan in the fuzzing run)
+      const auto row = J.row(sel_.equations[r]);
+      if (nz > 0) Ez.row(r) = row.segment(0, nz);
+      if (nu > 0) Eu.row(r) = row.segment(nz, nu);
+      if (nv + nx > 0) Macc.row(r) = row.segment(nz + nu, nv + nx);
+    }
+  };
+  Eigen::MatrixXd Ez, Eu, Macc;
+  split(dE, Ez, Eu, Macc);
   // (no factorisation of an empty block: Eigen's FullPivLU takes the norm of the empty matrix,
   // undefined behaviour; found by the fuzz target under the sanitizer build)
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
@@ -217,6 +265,24 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   const Eigen::MatrixXd Yz = dY.leftCols(nz), Yu = dY.middleCols(nz, nu), Yacc = dY.rightCols(nv + nx);
   ss.C = Yz + Yacc * lower_z;
   ss.D = Yu + Yacc * lower_u;
+  if (tangents && dE_t) {
+    // lower = -M^-1 E: d lower = -M^-1 (dE + dM lower); C = Y_z + Y_acc lower: dC = dY_z + dY_acc lower + Y_acc d lower
+    tangents->assign(dE_t->size(), StateSpaceTangent{});
+    for (size_t t = 0; t < dE_t->size(); ++t) {
+      Eigen::MatrixXd dEz, dEu, dMacc;
+      split((*dE_t)[t], dEz, dEu, dMacc);
+      const Eigen::MatrixXd dlower_z = solve(dEz + dMacc * lower_z), dlower_u = solve(dEu + dMacc * lower_u);
+      StateSpaceTangent& d = (*tangents)[t];
+      d.A = Eigen::MatrixXd::Zero(nz, nz);  // (q' = v is constant)
+      d.B = Eigen::MatrixXd::Zero(nz, nu);
+      d.A.bottomRows(nv + nx) = dlower_z;
+      if (nu > 0) d.B.bottomRows(nv + nx) = dlower_u;
+      const Eigen::MatrixXd& dYt = (*dY_t)[t];
+      const Eigen::MatrixXd dYz = dYt.leftCols(nz), dYu = dYt.middleCols(nz, nu), dYacc = dYt.rightCols(nv + nx);
+      d.C = dYz + dYacc * lower_z + Yacc * dlower_z;
+      d.D = dYu + dYacc * lower_u + Yacc * dlower_u;
+    }
+  }
   return ss;
 }
 

@@ -56,15 +56,34 @@ class Linearizer {
   // The model input in this linearizer's representation from one in the trim representation
   // (rotating rotor DOF with rates and accelerations, nonrotating controls).
   Eigen::VectorXd from_rotating(const Eigen::VectorXd& X_rotating) const;
+  // Its derivative at X_rotating along dX_rotating: the same linear map of the rotor DOF, for a
+  // tangent that holds the azimuth, the rotor speed and its rate (std::invalid_argument otherwise).
+  Eigen::VectorXd from_rotating_tangent(const Eigen::VectorXd& X_rotating, const Eigen::VectorXd& dX_rotating) const;
 
   // The linear model at X (this linearizer's representation). The central-difference step is
   // relative: h = step (1 + |x|).
   StateSpace linearize(const Eigen::VectorXd& X, Derivatives d = Derivatives::kAD, double step = 1e-5) const;
+  // The linear model at X and its exact derivatives along tangents, by second-order AD
+  // (ad/second_order.h; at most kTangentDirections): tangent t moves X by dX.col(t) and, where
+  // `evaluated` is a seeded copy of this linearizer's model (ad/parameter_seeding.h), coefficient
+  // t by 1; `evaluated` is the model itself or such a copy. tangents receives one per column of dX.
+  StateSpace linearize_with_tangents(const Eigen::VectorXd& X, const Eigen::MatrixXd& dX, const Model& evaluated,
+                                     std::vector<StateSpaceTangent>& tangents) const;
 
   // The state vector z = [q, v, x] of an input X (for comparisons with simulations).
   Eigen::VectorXd state_of(const Eigen::VectorXd& X) const;
 
  private:
+  // The columns of X a linearization differentiates: q, v, x, u, then the accelerations a, x'.
+  std::vector<int> columns() const;
+  // A, B, C, D from the Jacobian at X (and their tangents from the Jacobian's, when given).
+  StateSpace assemble(const Eigen::VectorXd& X, const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY,
+                      const std::vector<Eigen::MatrixXd>* dE_t, const std::vector<Eigen::MatrixXd>* dY_t,
+                      std::vector<StateSpaceTangent>* tangents) const;
+  // The nonrotating form of `input` with the multiblade transform at X_rotating's azimuth and
+  // rotor speed (input = X_rotating: from_rotating; a tangent: its derivative).
+  Eigen::VectorXd nonrotating_map(const Eigen::VectorXd& X_rotating, const Eigen::VectorXd& input) const;
+
   const Model* model_;
   Frame frame_;
   StateSelection sel_;

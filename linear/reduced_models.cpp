@@ -15,7 +15,7 @@ bool is_fast(const Signal& s) { return s.frame == "rotating" || s.frame == "nonr
 
 }  // namespace
 
-StateSpace quasi_static(const StateSpace& m) {
+StateSpace quasi_static(const StateSpace& m, std::vector<StateSpaceTangent>* tangents) {
   std::vector<int> f, r;
   for (int i = 0; i < static_cast<int>(m.states.size()); ++i) (is_fast(m.states[i]) ? r : f).push_back(i);
   auto pick = [](const Eigen::MatrixXd& M, const std::vector<int>& rows, const std::vector<int>& cols) {
@@ -42,6 +42,8 @@ StateSpace quasi_static(const StateSpace& m) {
   out.outputs = m.outputs;
   if (r.empty()) {
     out.A = Aff, out.B = Bf, out.C = Cf, out.D = m.D;
+    if (tangents)
+      for (StateSpaceTangent& t : *tangents) t = {pick(t.A, f, f), pick(t.B, f, all_u), pick(t.C, all_y, f), t.D};
     return out;
   }
   // (an empty right-hand side, no inputs or no kept states, is built directly: Eigen's solve on
@@ -55,10 +57,21 @@ StateSpace quasi_static(const StateSpace& m) {
   out.B = Bf - Afr * X_u;   // eq. 236
   out.C = Cf - Cr * X_f;    // eq. 237
   out.D = m.D - Cr * X_u;   // eq. 238
+  if (tangents) {
+    for (StateSpaceTangent& t : *tangents) {
+      const Eigen::MatrixXd dAff = pick(t.A, f, f), dAfr = pick(t.A, f, r), dArf = pick(t.A, r, f),
+                            dArr = pick(t.A, r, r);
+      const Eigen::MatrixXd dBf = pick(t.B, f, all_u), dBr = pick(t.B, r, all_u);
+      const Eigen::MatrixXd dCf = pick(t.C, all_y, f), dCr = pick(t.C, all_y, r);
+      const Eigen::MatrixXd dX_f = solve(dArf - dArr * X_f), dX_u = solve(dBr - dArr * X_u);
+      t = {dAff - dAfr * X_f - Afr * dX_f, dBf - dAfr * X_u - Afr * dX_u, dCf - dCr * X_f - Cr * dX_f,
+           t.D - dCr * X_u - Cr * dX_u};
+    }
+  }
   return out;
 }
 
-StateSpace body8(const StateSpace& m) {
+StateSpace body8(const StateSpace& m, std::vector<StateSpaceTangent>* tangents) {
   const char* needed[] = {"theta_x", "theta_y", "theta_z", "theta_x_dot", "theta_y_dot", "theta_z_dot",
                           "R_mx_dot", "R_my_dot", "R_mz_dot"};
   if (m.states.size() != 9)
@@ -72,6 +85,7 @@ StateSpace body8(const StateSpace& m) {
   const Row rows[] = {{"u_cg", nullptr}, {"w_cg", nullptr}, {"q", nullptr}, {nullptr, "theta_y"}, {"v_cg", nullptr},
                       {"p", nullptr},    {nullptr, "theta_x"}, {"r", nullptr}, {nullptr, "theta_z"}};
   Eigen::MatrixXd T = Eigen::MatrixXd::Zero(9, 9);
+  std::vector<int> output_row(9, -1);  // the output each row of T is, if any
   for (int k = 0; k < 9; ++k) {
     if (rows[k].output) {
       const int y = index_of(m.outputs, rows[k].output);
@@ -81,13 +95,15 @@ StateSpace body8(const StateSpace& m) {
       if (m.D.cols() > 0 && m.D.row(y).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + m.C.row(y).cwiseAbs().maxCoeff()))
         throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " depends on the inputs");
       T.row(k) = m.C.row(y);
+      output_row[k] = y;
     } else {
       T(k, index_of(m.states, rows[k].state)) = 1.0;
     }
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
   if (lu.rank() < 9) throw std::invalid_argument("body8: the body-axis states do not determine the fuselage states");
-  const Eigen::MatrixXd F9 = T * m.A * lu.inverse(), G9 = T * m.B;
+  const Eigen::MatrixXd T_inv = lu.inverse();
+  const Eigen::MatrixXd F9 = T * m.A * T_inv, G9 = T * m.B;
   // drop the heading (eq. 240); scale angles and rates to degrees
   const double scale[8] = {1.0, 1.0, kDeg, kDeg, 1.0, kDeg, kDeg, kDeg};
   StateSpace out;
@@ -107,10 +123,26 @@ StateSpace body8(const StateSpace& m) {
   out.outputs = out.states;
   out.C = Eigen::MatrixXd::Identity(8, 8);
   out.D = Eigen::MatrixXd::Zero(8, m.B.cols());
+  if (tangents) {
+    for (StateSpaceTangent& t : *tangents) {
+      // T's output rows move with C: d(T A T^-1) = dT A T^-1 + T dA T^-1 - (T A T^-1) dT T^-1
+      Eigen::MatrixXd dT = Eigen::MatrixXd::Zero(9, 9);
+      for (int k = 0; k < 9; ++k)
+        if (output_row[k] >= 0) dT.row(k) = t.C.row(output_row[k]);
+      const Eigen::MatrixXd dF9 = dT * m.A * T_inv + T * t.A * T_inv - F9 * dT * T_inv, dG9 = dT * m.B + T * t.B;
+      StateSpaceTangent d{Eigen::MatrixXd(8, 8), Eigen::MatrixXd(8, m.B.cols()), Eigen::MatrixXd::Zero(8, 8),
+                          Eigen::MatrixXd::Zero(8, m.B.cols())};
+      for (int i = 0; i < 8; ++i) {
+        for (int j = 0; j < 8; ++j) d.A(i, j) = scale[i] * dF9(i, j) / scale[j];
+        if (m.B.cols() > 0) d.B.row(i) = scale[i] * dG9.row(i);
+      }
+      t = std::move(d);
+    }
+  }
   return out;
 }
 
-StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer) {
+StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer, std::vector<StateSpaceTangent>* tangents) {
   if (mixer.empty()) throw std::invalid_argument("the case has no mixer: pilot inputs are not defined");
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m.inputs.size(), mixer.inputs.size());  // d(controls)/d(inches)
   for (size_t k = 0; k < mixer.controls.size(); ++k) {
@@ -121,6 +153,8 @@ StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer) 
   StateSpace out = m;
   out.B = m.B * S;
   out.D = m.D * S;
+  if (tangents)
+    for (StateSpaceTangent& t : *tangents) t.B = t.B * S, t.D = t.D * S;  // S is constant
   out.inputs.clear();
   for (size_t k = 0; k < mixer.inputs.size(); ++k) out.inputs.push_back({mixer.inputs[k], "in", "pilot"});
   return out;

@@ -17,16 +17,19 @@ namespace rotorad::linear {
 
 // Rotor states are those in the rotating or nonrotating frame, inflow states those in the disk
 // frame. Throws std::runtime_error when A_rr is singular.
-StateSpace quasi_static(const StateSpace& model);
+// tangents (optional): derivatives of `model` on entry, of the result on return (each transform
+// below is differentiated exactly: d(M^-1 N) = M^-1 (dN - dM M^-1 N)).
+StateSpace quasi_static(const StateSpace& model, std::vector<StateSpaceTangent>* tangents = nullptr);
 
 // From a quasi-static model whose states are exactly the Euler angles theta_x, theta_y, theta_z,
 // their rates and R_mx', R_my', R_mz' (any order), with outputs u_cg, v_cg, w_cg, p, q, r that do
 // not depend on the inputs (D = 0 for them). Outputs of the result are its states (C = I, D = 0).
 // Throws std::invalid_argument otherwise.
-StateSpace body8(const StateSpace& quasi_static_model);
+StateSpace body8(const StateSpace& quasi_static_model, std::vector<StateSpaceTangent>* tangents = nullptr);
 
 // B, D on the mixer's inputs: B_pilot = B(:, controls) gain (rad per inch); inputs the mixer
 // does not drive are dropped. Throws std::invalid_argument when a mixer control is not an input.
-StateSpace with_pilot_inputs(const StateSpace& model, const MixerParameters& mixer);
+StateSpace with_pilot_inputs(const StateSpace& model, const MixerParameters& mixer,
+                             std::vector<StateSpaceTangent>* tangents = nullptr);
 
 }  // namespace rotorad::linear

@@ -21,6 +21,13 @@ struct StateSpace {
   Eigen::MatrixXd A, B, C, D;
 };
 
+// The derivative of a StateSpace's matrices along one direction (a parameter's total derivative
+// along the trim's tangent, analysis/sensitivity.h). The functions that transform models
+// (linear/reduced_models.h) carry these along when given them.
+struct StateSpaceTangent {
+  Eigen::MatrixXd A, B, C, D;
+};
+
 // Index of a named state, input or output (-1 when absent).
 int index_of(const std::vector<Signal>& signals, const std::string& name);
 

@@ -27,6 +27,45 @@ StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb
   return lin.linearize(trim_point(lin, hb, V, psi), d, step);
 }
 
+StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                        const Eigen::MatrixXd& dV, double psi, const Model& evaluated,
+                                        std::vector<StateSpaceTangent>& tangents) {
+  const Eigen::VectorXd XR = hb.state_at(V, psi);
+  const Eigen::MatrixXd dXR = hb.state_tangents_at(V, dV, psi);
+  Eigen::MatrixXd dX(XR.size(), dV.cols());
+  for (Eigen::Index t = 0; t < dV.cols(); ++t) dX.col(t) = lin.from_rotating_tangent(XR, dXR.col(t));
+  return lin.linearize_with_tangents(lin.from_rotating(XR), dX, evaluated, tangents);
+}
+
+StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
+                                        std::vector<StateSpaceTangent>& tangents) {
+  std::vector<double> nodes, weights;
+  gauss_legendre(points, nodes, weights);
+  const double period = fundamental_period(lin.frame(), hb.model().layout().nb);
+  StateSpace avg;
+  std::vector<StateSpaceTangent> at;
+  for (int k = 0; k < points; ++k) {
+    const double psi = 0.5 * period * (nodes[k] + 1.0);
+    const StateSpace s = linearize_trim_with_tangents(lin, hb, V, dV, psi, evaluated, at);
+    const double w = 0.5 * weights[k];  // (as averaged_model)
+    if (k == 0) {
+      avg = s;
+      avg.A *= w, avg.B *= w, avg.C *= w, avg.D *= w;
+      tangents = at;
+      for (StateSpaceTangent& t : tangents) t.A *= w, t.B *= w, t.C *= w, t.D *= w;
+    } else {
+      avg.A += w * s.A, avg.B += w * s.B, avg.C += w * s.C, avg.D += w * s.D;
+      for (size_t t = 0; t < at.size(); ++t) {
+        tangents[t].A += w * at[t].A, tangents[t].B += w * at[t].B;
+        tangents[t].C += w * at[t].C, tangents[t].D += w * at[t].D;
+      }
+    }
+  }
+  avg.azimuth = std::numeric_limits<double>::quiet_NaN();
+  return avg;
+}
+
 StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
                           int points, Derivatives d, double step) {
   std::vector<double> nodes, weights;

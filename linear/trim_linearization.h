@@ -26,4 +26,15 @@ StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb
 StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
                           int points, Derivatives d = Derivatives::kAD, double step = 1e-5);
 
+// The same with exact derivatives along the trim's tangents (Linearizer::linearize_with_tangents):
+// tangent t moves the trim unknowns by dV.col(t) and, where `evaluated` is a seeded copy of the
+// model, its coefficient t by 1. tangents receives one per column of dV (at most
+// kTangentDirections).
+StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                        const Eigen::MatrixXd& dV, double psi, const Model& evaluated,
+                                        std::vector<StateSpaceTangent>& tangents);
+StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
+                                        std::vector<StateSpaceTangent>& tangents);
+
 }  // namespace rotorad::linear

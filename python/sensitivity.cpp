@@ -77,6 +77,12 @@ void bind_sensitivity(py::module_& m) {
         for (const auto& p : s.r.parameters) n.push_back(p.partials);
         return n;
       }, "ad where the partials at the held state are exact (the model carries the parameter), else difference")
+      .def_property_readonly("linear_derivatives", [](const PySensitivity& s) {
+        std::vector<std::string> n;
+        for (const auto& p : s.r.parameters) n.push_back(p.linear);
+        return n;
+      }, "per parameter, for of=linear or eigenvalues: ad where dA/dp, ... are exact by second-order AD, else "
+         "difference (along the trim's tangent); empty for other quantities")
       .def_property_readonly("trim", [](const PySensitivity& s) { return PyTrim{s.r.trim, s.model}; })
       .def_property_readonly("linear", [](const PySensitivity& s) -> py::object {
         if (!s.r.linear) return py::none();

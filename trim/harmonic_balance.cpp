@@ -327,6 +327,30 @@ Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) 
   return X;
 }
 
+Eigen::MatrixXd HarmonicBalance::state_tangents_at(const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi) const {
+  using S = TangentScalar;
+  const Layout& L = model_->layout();
+  if (V.size() != unknowns() || dV.rows() != unknowns() || dV.cols() > kTangentDirections)
+    throw std::invalid_argument("state_tangents_at: V or dV has the wrong size");
+  const int nh = settings_.harmonics;
+  const int n_fixed = static_cast<int>(fixed_x_.size());
+  const int nt = static_cast<int>(dV.cols());
+  VectorX<S> Va(unknowns()), X(L.size_x());
+  for (int i = 0; i < unknowns(); ++i) {
+    Va(i) = S(V(i), S::DerType::Zero());
+    Va(i).derivatives().head(nt) = dV.row(i).transpose();
+  }
+  for (int i = 0; i < L.size_x(); ++i) X(i) = S(base_(i), S::DerType::Zero());
+  for (int i = 0; i < n_fixed; ++i) X(fixed_x_[i]) = Va(i);
+  apply_schedules(X);  // (a schedule moves with the controls: not linear in V)
+  X(L.f() + kPsi) = S(psi, S::DerType::Zero());
+  const S omega = X(L.fd() + kPsi);
+  set_rotor_state<S>(L, rotor_types_, Va, n_fixed, nh, psi, omega, X);
+  Eigen::MatrixXd dX(L.size_x(), nt);
+  for (int i = 0; i < L.size_x(); ++i) dX.row(i) = X(i).derivatives().head(nt).transpose();
+  return dX;
+}
+
 namespace {
 
 // Columns [begin, end) of dF/dV in passes of N directions.

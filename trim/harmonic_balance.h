@@ -73,6 +73,9 @@ class HarmonicBalance {
                 T* mean_tail_rotor_torque = nullptr) const;
   // The model input X (rotating rotor DOF, nonrotating controls) at blade-1 azimuth psi.
   Eigen::VectorXd state_at(const Eigen::VectorXd& V, double psi) const;
+  // Its derivatives along the columns of dV (at most kTangentDirections), exactly: one column of
+  // X's derivative per column of dV.
+  Eigen::MatrixXd state_tangents_at(const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi) const;
   // dF/dV exactly, by AD in fixed-size chunks.
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& V) const;
   // The representation the trim evaluates the model in (rotating DOF, nonrotating controls).

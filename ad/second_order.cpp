@@ -1,0 +1,81 @@
+#include "ad/second_order.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rotorad::ad {
+
+#ifdef ROTORAD_FEW_SCALARS
+
+bool has_second_order() { return false; }
+
+JacobianTangents jacobian_tangents(const Model&, const Representation&, const Eigen::VectorXd&, const Eigen::MatrixXd&,
+                                   const std::vector<int>&) {
+  throw std::logic_error("jacobian_tangents: this build (ROTORAD_FEW_SCALARS) has no second-order scalar");
+}
+
+#else
+
+bool has_second_order() { return true; }
+
+JacobianTangents jacobian_tangents(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
+                                   const Eigen::MatrixXd& dX, const std::vector<int>& columns) {
+  using S = SecondOrderScalar;
+  const Layout& L = model.layout();
+  const int nt = static_cast<int>(dX.cols());
+  if (X.size() != L.size_x() || dX.rows() != L.size_x())
+    throw std::invalid_argument("jacobian_tangents: X or dX does not fit the model's inputs");
+  if (nt > kTangentDirections)
+    throw std::invalid_argument("jacobian_tangents: more tangents than kTangentDirections");
+  for (int c : columns)
+    if (c < 0 || c >= L.size_x()) throw std::out_of_range("jacobian_tangents: column out of range");
+  const int n = static_cast<int>(columns.size());
+  JacobianTangents out;
+  out.dE.resize(L.size_e(), n);
+  out.dY.resize(L.size_y(), n);
+  out.dE_t.assign(static_cast<size_t>(nt), Eigen::MatrixXd(L.size_e(), n));
+  out.dY_t.assign(static_cast<size_t>(nt), Eigen::MatrixXd(L.size_y(), n));
+
+  // the inputs: values carry the tangents, Jacobian directions start at zero (no tangent part)
+  VectorX<S> Xa(L.size_x()), Ea(L.size_e()), Ya(L.size_y());
+  const TangentScalar zero(0.0, TangentScalar::DerType::Zero());
+  for (int i = 0; i < L.size_x(); ++i) {
+    TangentScalar v(X(i), TangentScalar::DerType::Zero());
+    for (int t = 0; t < nt; ++t) v.derivatives()(t) = dX(i, t);
+    Xa(i).value() = v;
+    Xa(i).derivatives().setConstant(zero);
+  }
+  const TangentScalar one(1.0, TangentScalar::DerType::Zero());
+  // (one pass even without columns: the values and their tangents)
+  for (int start = 0; start < std::max(n, 1); start += kSecondOrderChunk) {
+    const int width = std::min(kSecondOrderChunk, n - start);
+    for (int j = 0; j < width; ++j) Xa(columns[start + j]).derivatives()(j) = one;
+    evaluate<S>(model, rep, Xa, Ea, Ya);
+    for (int j = 0; j < width; ++j) Xa(columns[start + j]).derivatives()(j) = zero;
+    const auto take = [&](const VectorX<S>& v, Eigen::MatrixXd& d, std::vector<Eigen::MatrixXd>& d_t) {
+      for (Eigen::Index i = 0; i < v.size(); ++i) {
+        const auto& der = v(i).derivatives();
+        for (int j = 0; j < width; ++j) {
+          // (an output that no input reaches keeps an empty derivative vector)
+          d(i, start + j) = der.size() ? der(j).value() : 0.0;
+          for (int t = 0; t < nt; ++t)
+            d_t[static_cast<size_t>(t)](i, start + j) = der.size() && der(j).derivatives().size() ? der(j).derivatives()(t) : 0.0;
+        }
+      }
+    };
+    take(Ea, out.dE, out.dE_t);
+    take(Ya, out.dY, out.dY_t);
+    if (start == 0) {
+      out.E.resize(L.size_e());
+      out.Y.resize(L.size_y());
+      for (int i = 0; i < L.size_e(); ++i) out.E(i) = value_of(Ea(i));
+      for (int i = 0; i < L.size_y(); ++i) out.Y(i) = value_of(Ya(i));
+    }
+    if (n == 0) break;
+  }
+  return out;
+}
+
+#endif
+
+}  // namespace rotorad::ad

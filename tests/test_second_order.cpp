@@ -1,0 +1,306 @@
+// Second derivatives by forward-over-forward AD (ad/second_order.h) and the linear models' exact
+// tangents built on them (issue 17): the Jacobian's tangents against Richardson differences of
+// exact AD Jacobians, the reduced models' tangents against differences of the reductions, the
+// multiblade map's tangent, a closed form (vacuum lag frequency against the lag spring) to
+// round-off, and the UH-60A's total dA/dp against the difference path.
+#include "ad/jacobian.h"
+#include "ad/parameter_seeding.h"
+#include "ad/second_order.h"
+#include "analysis/sensitivity.h"
+#include "io/case_file.h"
+#include "io/case_parameter.h"
+#include "io/model_from_case.h"
+#include "linear/reduced_models.h"
+#include "linear/trim_linearization.h"
+#include "tests/support.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+
+using namespace rotorad;
+
+namespace {
+
+// The trim state of the UH-60A at 100 kt, blade-1 azimuth 50 deg, in nonrotating coordinates, and
+// a tangent of it (the trim's own tangent along the lift slope, so that every DOF moves).
+struct TrimPoint {
+  Case c;
+  std::shared_ptr<const Model> model;
+  analysis::TrimSolution trim;
+};
+const TrimPoint& uh60a_100kt() {
+  static const TrimPoint t = [] {
+    TrimPoint p;
+    p.c = load_case("uh60a");
+    p.model = std::make_shared<const Model>(build_model(p.c));
+    analysis::TrimOptions o;
+    o.flight.speed_kt = 100.0;
+    o.tolerance = 1e-11;
+    p.trim = analysis::trim(p.c, *p.model, o);
+    REQUIRE(p.trim.status == analysis::TrimStatus::kConverged);
+    return p;
+  }();
+  return t;
+}
+
+double max_abs(const Eigen::MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
+
+}  // namespace
+
+TEST_CASE("the Jacobian's tangents by second-order AD equal Richardson differences of exact Jacobians",
+          "[second-order][ad]") {
+  const TrimPoint& t = uh60a_100kt();
+  const Model& model = *t.model;
+  if (!ad::has_second_order()) {  // a ROTORAD_FEW_SCALARS build: refused, never a wrong answer
+    CHECK_THROWS_AS(ad::jacobian_tangents(model, {}, Eigen::VectorXd::Zero(model.layout().size_x()),
+                                          Eigen::MatrixXd::Zero(model.layout().size_x(), 1), {0}),
+                    std::logic_error);
+    return;
+  }
+  const Layout& L = model.layout();
+  const linear::Linearizer lin(model, t.c.linearization.selection, linear::Frame::kNonrotating);
+  const double psi = 50.0 * 3.14159265358979323846 / 180.0;
+  const Eigen::VectorXd XR = t.trim.balance->state_at(t.trim.result.V, psi);
+  const Eigen::VectorXd X = lin.from_rotating(XR);
+  // two tangents: the harmonics moved by a smooth pattern, with the profile drag d0 (seeded as
+  // tangent 0) and with the lift slope (tangent 1)
+  Eigen::VectorXd dV(t.trim.result.V.size());
+  for (Eigen::Index i = 0; i < dV.size(); ++i) dV(i) = 0.01 * std::cos(0.7 * static_cast<double>(i));
+  const Eigen::VectorXd dXR = t.trim.balance->state_tangents_at(t.trim.result.V, dV, psi).col(0);
+  const Eigen::VectorXd dX = lin.from_rotating_tangent(XR, dXR);
+  Eigen::MatrixXd dXs(L.size_x(), 2);
+  dXs.col(0) = dX;
+  dXs.col(1) = dX;
+  const Model seeded = ad::seeded_copy(model, {ad::ModelCoefficient::kSectionDrag0, ad::ModelCoefficient::kSectionLiftSlope});
+  std::vector<int> columns;
+  for (int i = 0; i < L.size_x(); ++i) columns.push_back(i);
+  const Representation rep = lin.representation();
+  const ad::JacobianTangents j = ad::jacobian_tangents(seeded, rep, X, dXs, columns);
+
+  // the values and the Jacobian itself are the first-order AD ones
+  Eigen::MatrixXd dE, dY;
+  Eigen::VectorXd E, Y;
+  ad::jacobian(model, rep, X, columns, dE, dY, &E, &Y);
+  CHECK(max_abs(j.E - E) <= 1e-12 * (1.0 + max_abs(E)));
+  CHECK(max_abs(j.dE - dE) <= 1e-12 * max_abs(dE));
+  CHECK(max_abs(j.dY - dY) <= 1e-12 * max_abs(dY));
+
+  // d/ds J(X + s dX, p + s) by Richardson on exact first-order Jacobians, p = d0 or a
+  const double a0 = model.parameters().rotor.aero.lift_slope;
+  const double c0 = model.parameters().rotor.aero.drag[0];
+  for (int tangent = 0; tangent < 2; ++tangent) {
+    INFO("tangent " << tangent);
+    const auto jacobian_at = [&](double s) {
+      const Model m = tangent == 0 ? ad::coefficient_copy(model, ad::ModelCoefficient::kSectionDrag0, c0 + s)
+                                   : ad::coefficient_copy(model, ad::ModelCoefficient::kSectionLiftSlope, a0 + s);
+      Eigen::MatrixXd e, y;
+      ad::jacobian(m, rep, X + s * dX, columns, e, y);
+      Eigen::MatrixXd both(e.rows() + y.rows(), e.cols());
+      both << e, y;
+      return both;
+    };
+    const double h = 1e-3;
+    const Eigen::MatrixXd d1 = (jacobian_at(h) - jacobian_at(-h)) / (2.0 * h);
+    const Eigen::MatrixXd d2 = (jacobian_at(h / 2) - jacobian_at(-h / 2)) / h;
+    const Eigen::MatrixXd reference = (4.0 * d2 - d1) / 3.0;
+    Eigen::MatrixXd exact(reference.rows(), reference.cols());
+    exact << j.dE_t[static_cast<size_t>(tangent)], j.dY_t[static_cast<size_t>(tangent)];
+    const double scale = max_abs(reference);
+    REQUIRE(scale > 0.0);
+    CHECK(max_abs(exact - reference) <= 1e-7 * scale);
+    // and a tangent that is not there fails: the other tangent's derivative differs
+    Eigen::MatrixXd other(reference.rows(), reference.cols());
+    other << j.dE_t[static_cast<size_t>(1 - tangent)], j.dY_t[static_cast<size_t>(1 - tangent)];
+    CHECK(max_abs(other - reference) > 1e-4 * scale);
+  }
+}
+
+TEST_CASE("the multiblade map's tangent is the map's derivative; a tangent moving the azimuth is refused",
+          "[second-order][linear]") {
+  const TrimPoint& t = uh60a_100kt();
+  const linear::Linearizer lin(*t.model, t.c.linearization.selection, linear::Frame::kNonrotating);
+  const Layout& L = t.model->layout();
+  const Eigen::VectorXd XR = t.trim.balance->state_at(t.trim.result.V, 0.3);
+  Eigen::VectorXd dXR = Eigen::VectorXd::Zero(XR.size());
+  for (int i = 0; i < L.f(); ++i) dXR(i) = std::sin(1.0 + i);  // rotor DOF, rates, accelerations
+  dXR(L.x()) = 0.5;                                            // and an inflow state, copied
+  const Eigen::VectorXd d = lin.from_rotating_tangent(XR, dXR);
+  const double h = 1e-4;
+  const Eigen::VectorXd fd = (lin.from_rotating(XR + h * dXR) - lin.from_rotating(XR - h * dXR)) / (2.0 * h);
+  CHECK((d - fd).cwiseAbs().maxCoeff() <= 1e-8 * d.cwiseAbs().maxCoeff());
+  CHECK(d(L.x()) == 0.5);
+  dXR(L.f() + kPsi) = 1.0;
+  CHECK_THROWS_AS(lin.from_rotating_tangent(XR, dXR), std::invalid_argument);
+}
+
+TEST_CASE("quasi-static, body8 and pilot-input models carry their tangents exactly", "[second-order][linear]") {
+  // a 13-state model: the nine fuselage states body8 needs and four rotor states, outputs u_cg ...
+  // r (independent of the inputs) and one more; a tangent of every matrix
+  linear::StateSpace m;
+  for (const char* n : {"theta_x", "theta_y", "theta_z", "theta_x_dot", "theta_y_dot", "theta_z_dot", "R_mx_dot",
+                        "R_my_dot", "R_mz_dot"})
+    m.states.push_back({n, "rad", "euler"});
+  for (const char* n : {"flap_0", "flap_1c", "flap_0_dot", "lambda_0"})
+    m.states.push_back({n, "rad", std::string(n) == "lambda_0" ? "disk" : "nonrotating"});
+  m.inputs = {{"theta_0", "rad", "nonrotating"}, {"theta_1c", "rad", "nonrotating"}};
+  for (const char* n : {"u_cg", "v_cg", "w_cg", "p", "q", "r", "a_z"}) m.outputs.push_back({n, "ft/s", "body"});
+  const auto smooth = [](int rows, int cols, double phase) {
+    Eigen::MatrixXd x(rows, cols);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) x(i, j) = std::sin(phase + 1.3 * i * i + 0.7 * j + 0.37 * i * j) + (i == j ? 3.0 : 0.0);
+    return x;
+  };
+  m.A = smooth(13, 13, 0.1) - 6.0 * Eigen::MatrixXd::Identity(13, 13);
+  m.B = smooth(13, 2, 0.2);
+  m.C = smooth(7, 13, 0.3);
+  m.D = smooth(7, 2, 0.4);
+  // u_cg ... r do not depend on the inputs, nor on the rotor states (so not on the inputs after
+  // the quasi-static reduction either: body8's condition)
+  m.D.topRows(6).setZero();
+  m.C.block(0, 9, 6, 4).setZero();
+  linear::StateSpaceTangent dm{smooth(13, 13, 1.1), smooth(13, 2, 1.2), smooth(7, 13, 1.3), smooth(7, 2, 1.4)};
+  dm.D.topRows(6).setZero();
+  dm.C.block(0, 9, 6, 4).setZero();
+  MixerParameters mixer;
+  mixer.inputs = {"XA", "XB"};
+  mixer.controls = {"theta_0", "theta_1c"};
+  mixer.gain.resize(2, 2);
+  mixer.gain << 0.1, 0.02, -0.03, 0.2;
+  const auto moved = [&](double s) {
+    linear::StateSpace x = m;
+    x.A += s * dm.A, x.B += s * dm.B, x.C += s * dm.C, x.D += s * dm.D;
+    return x;
+  };
+  const auto reduce = [&](const linear::StateSpace& x, std::vector<linear::StateSpaceTangent>* t) {
+    return linear::body8(linear::quasi_static(linear::with_pilot_inputs(x, mixer, t), t), t);
+  };
+  std::vector<linear::StateSpaceTangent> tangents{dm};
+  const linear::StateSpace r = reduce(m, &tangents);
+  const double h = 1e-4;
+  const linear::StateSpace p1 = reduce(moved(h), nullptr), m1 = reduce(moved(-h), nullptr);
+  const linear::StateSpace p2 = reduce(moved(h / 2), nullptr), m2 = reduce(moved(-h / 2), nullptr);
+  const auto richardson = [&](Eigen::MatrixXd linear::StateSpace::*member) {
+    const Eigen::MatrixXd d1 = (p1.*member - m1.*member) / (2.0 * h), d2 = (p2.*member - m2.*member) / h;
+    return Eigen::MatrixXd((4.0 * d2 - d1) / 3.0);
+  };
+  const Eigen::MatrixXd dA = richardson(&linear::StateSpace::A), dB = richardson(&linear::StateSpace::B);
+  REQUIRE(tangents.size() == 1);
+  CHECK(tangents[0].A.rows() == 8);
+  CHECK(max_abs(tangents[0].A - dA) <= 1e-8 * max_abs(dA));
+  CHECK(max_abs(tangents[0].B - dB) <= 1e-8 * max_abs(dB));
+  CHECK(max_abs(tangents[0].C) == 0.0);  // C = I, D = 0 whatever the parameter
+  CHECK(max_abs(tangents[0].D) == 0.0);
+  CHECK(r.A.rows() == 8);
+  // without the tangent of C (which moves body8's transform) the answer would differ
+  std::vector<linear::StateSpaceTangent> no_c{dm};
+  no_c[0].C.setZero();
+  reduce(m, &no_c);
+  CHECK(max_abs(no_c[0].A - dA) > 1e-3 * max_abs(dA));
+}
+
+TEST_CASE("vacuum lag frequency by second-order AD: d(nu^2)/dK = 1/(I Omega^2) to round-off", "[second-order][physics]") {
+  const bool exact = ad::has_second_order();  // (else the difference path, to its truncation)
+  Case c;
+  c.source = "test";
+  c.helicopter = test::simple_helicopter(1, HingeSequence::kFlpt);
+  c.trim.selection.rotor_dofs = {kLag};
+  c.trim.harmonics = 2;
+  c.trim.azimuth_points = 12;
+  c.linearization.selection.rotor_dofs = {kLag};
+  c.linearization.azimuth_points = 6;
+  auto& r = c.helicopter.rotor;
+  r.omega = 20.0;
+  r.first_offset = 0.05;
+  r.springs.stiffness = Vec3d(0.0, 0.0, 30.0);
+  const Model model(c.helicopter);
+  analysis::CaseParameter p;
+  p.name = "rotor.springs.stiffness[2]";
+  p.value = r.springs.stiffness(2);
+  p.coefficient = ad::ModelCoefficient::kSpringStiffnessZ;
+  p.rebuild = [c](double v) {
+    analysis::RebuiltCase rc;
+    rc.c = c;
+    rc.c.helicopter.rotor.springs.stiffness(2) = v;
+    rc.model = std::make_shared<const Model>(rc.c.helicopter);
+    return rc;
+  };
+  REQUIRE(ad::can_seed(model, *p.coefficient));
+  analysis::SensitivityOptions o;
+  o.linearize.frame = linear::Frame::kRotating;
+  const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
+  CHECK(s.parameters[0].linear == (exact ? "ad" : "difference"));
+  CHECK(s.parameters[0].partials == "ad");
+  CHECK(s.model_rebuilds == 0);
+  const auto& es = *s.eigenvalue_sensitivity;
+  REQUIRE(es.decomposition.eigenvalues.size() == 2);
+  const double I_lag = r.blade_inertia(2, 2) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const std::complex<double> l = es.decomposition.eigenvalues(i);
+    const double dnu2 = 2.0 * std::abs(l) * es.frequency_d_dp(i, 0) / (r.omega * r.omega);
+    CHECK(dnu2 == Approx(1.0 / (I_lag * r.omega * r.omega)).epsilon(exact ? 1e-12 : 1e-8));
+  }
+}
+
+TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differences along the trim's tangent",
+          "[second-order][sensitivity]") {
+  const std::string name = "uh60a";
+  const TrimPoint& t = uh60a_100kt();
+  std::vector<analysis::CaseParameter> exact{case_parameter(name, {}, "rotor.aero.lift_slope", t.model),
+                                             case_parameter(name, {}, "rotor.springs.lag_damper.damping", t.model),
+                                             case_parameter(name, {}, "fuselage.mass", t.model)};
+  std::vector<analysis::CaseParameter> differenced = exact;
+  for (auto& p : differenced) p.coefficient.reset();
+  analysis::SensitivityOptions o;
+  o.of = analysis::SensitivityOf::kEigenvalues;
+  o.linearize.trim.flight.speed_kt = 100.0;
+  o.linearize.trim.tolerance = 1e-11;
+  o.linearize.reduce = analysis::Reduction::kBody8;
+  const auto a = analysis::sensitivity(t.c, *t.model, exact, o);
+  const auto d = analysis::sensitivity(t.c, *t.model, differenced, o);
+  if (!ad::has_second_order()) {  // a ROTORAD_FEW_SCALARS build differences along the tangent
+    for (const auto& p : a.parameters) CHECK(p.linear == "difference");
+    return;
+  }
+  CHECK(a.parameters[0].linear == "ad");
+  CHECK(a.parameters[1].linear == "ad");
+  CHECK(a.parameters[2].linear == "difference");  // not a seeded coefficient
+  CHECK(d.parameters[0].linear == "difference");
+  CHECK(a.model_rebuilds == 4);  // the fuselage mass's four; the coefficients' copies are not rebuilt cases
+  for (size_t k = 0; k < exact.size(); ++k) {
+    INFO(exact[k].name);
+    const Eigen::MatrixXd& A = a.linear_sensitivity->A[k];
+    CHECK(max_abs(A - d.linear_sensitivity->A[k]) <= 1e-7 * max_abs(A));
+    CHECK(max_abs(a.linear_sensitivity->B[k] - d.linear_sensitivity->B[k]) <=
+          1e-7 * max_abs(a.linear_sensitivity->B[k]));
+    const Eigen::VectorXd oa = a.trim_sensitivity.outputs_d_dp.col(static_cast<Eigen::Index>(k));
+    const Eigen::VectorXd od = d.trim_sensitivity.outputs_d_dp.col(static_cast<Eigen::Index>(k));
+    CHECK((oa - od).cwiseAbs().maxCoeff() <= 1e-7 * oa.cwiseAbs().maxCoeff());
+  }
+  // averaged over the period in nonrotating coordinates without reduction too
+  o.of = analysis::SensitivityOf::kLinear;
+  o.linearize.reduce = analysis::Reduction::kNone;
+  const auto full = analysis::sensitivity(t.c, *t.model, {exact[0]}, o);
+  const auto full_d = analysis::sensitivity(t.c, *t.model, {differenced[0]}, o);
+  const Eigen::MatrixXd& A = full.linear_sensitivity->A[0];
+  CHECK(full.parameters[0].linear == "ad");
+  CHECK(max_abs(A - full_d.linear_sensitivity->A[0]) <= 1e-7 * max_abs(A));
+  CHECK(max_abs(full.linear_sensitivity->C[0] - full_d.linear_sensitivity->C[0]) <=
+        1e-7 * max_abs(full.linear_sensitivity->C[0]));
+}
+
+TEST_CASE("a case document parsed once builds the cases its overrides describe", "[io][sensitivity]") {
+  const CaseDocument doc("uh60a", {"rotor.blade.mass=7.0"});
+  CHECK(doc.number("rotor.blade.mass") == 7.0);
+  const Case a = doc.build({"rotor.aero.lift_slope=6.0"});
+  const Case b = load_case("uh60a", {"rotor.blade.mass=7.0", "rotor.aero.lift_slope=6.0"});
+  CHECK(a.helicopter.rotor.aero.lift_slope == 6.0);
+  CHECK(a.helicopter.rotor.blade_mass == b.helicopter.rotor.blade_mass);
+  CHECK(a.helicopter.rotor.blade_mass == 7.0);
+  // the document is unchanged by a build
+  CHECK(doc.build().helicopter.rotor.aero.lift_slope == load_case("uh60a").helicopter.rotor.aero.lift_slope);
+  CHECK_THROWS_AS(doc.build({"rotor.aero.lift_slope=-1.0"}), CaseError);
+  CHECK_THROWS_AS(doc.number("rotor.no_such_key"), CaseError);
+  CHECK_THROWS_AS(CaseDocument("uh60a", {"rotor.blade.mass=\"heavy\""}), CaseError);
+}
