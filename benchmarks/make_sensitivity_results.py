@@ -16,13 +16,15 @@ lines = ["# Sensitivity benchmarks", "",
          f"{r['reduce']} eigenvalues with respect to {len(r['parameters'])} case parameters "
          "(benchmarks/sensitivity.cpp), in one run:", "",
          "| method | wall time (s) | ratio |", "|---|---|---|",
-         f"| `analysis::sensitivity` (implicit function theorem, tangent derivatives, Richardson in p; "
-         f"{r['model_rebuilds']} model rebuilds) | {r['sensitivity_seconds']:.3f} | {ratio:.2f} |",
+         f"| `analysis::sensitivity` (implicit function theorem; tangent derivatives: exact by AD for the seeded "
+         f"coefficients, Richardson in p for the others, {r['model_rebuilds']} model rebuilds) | "
+         f"{r['sensitivity_seconds']:.3f} | {ratio:.2f} |",
          f"| central differences of re-trims (warm-started) and re-linearizations, step 1e-4 relative | "
          f"{r['differences_seconds']:.3f} | 1 |", "",
          f"The issue's aim is a ratio of 0.2 or less; measured {ratio:.2f}. "
-         + ("Met." if ratio <= 0.2 else "Not met: each parameter costs four rebuilt models and four linearizations "
-            "(the Richardson points) where the differences need two of each and two warm-started re-trims."), ""]
+         + ("Met." if ratio <= 0.2 else "Not met: each parameter that is not a seeded coefficient costs four rebuilt "
+            "models and four linearizations (the Richardson points) where the differences need two of each and two "
+            "warm-started re-trims; the seeded ones cost about the same in the second-order pass (below)."), ""]
 if "accuracy" in r:
     lines += ["Accuracy against a reference (Richardson-extrapolated differences of re-trims at steps 1e-3 and "
               "5e-4 relative, trims converged to 1e-13): the largest error over the simple eigenvalues, relative to "
@@ -40,6 +42,29 @@ if "accuracy" in r:
         lines += ["", f"Sensitivities: {min(a['error_sensitivity'] for a in good):.0e} to "
                   f"{max(a['error_sensitivity'] for a in good):.0e}; re-trim differences: "
                   f"{min(a['error_differences'] for a in good):.0e} to {max(a['error_differences'] for a in good):.0e}."]
+so = r.get("second_order")
+if so:
+    per = {p["tangents"]: p["seconds"] for p in so["linear_model_seconds"]}
+    lines += ["", "## Second order: forward over forward against Richardson along the tangent", "",
+              f"The {so['parameters']} seeded coefficients among the parameters, `--of linear` (body8): their "
+              "dA/dp exact by second-order AD (`ad/second_order.h`) and, with the coefficient unmarked, by "
+              "Richardson differences of linear models along the trim's tangent (four per parameter, each with "
+              "exact first-order AD Jacobians).", "",
+              "| path | wall time (s) |", "|---|---|",
+              f"| second-order AD | {so['linear_ad_seconds']:.4f} |",
+              f"| Richardson along the tangent | {so['linear_difference_seconds']:.4f} |", "",
+              "| parameter | max abs dA/dp | relative difference of the two |", "|---|---|---|"]
+    for a in so["agreement"]:
+        lines.append(f"| `{a['parameter']}` | {a['max_abs_dA_dp']:.3g} | {a['relative_difference']:.1e} |")
+    base = per.get(0, float("nan"))
+    lines += ["", "One averaged body8 linear model with t tangents:", "",
+              "| tangents | wall time (s) | ratio to none |", "|---|---|---|"]
+    for t in sorted(per):
+        lines.append(f"| {t} | {per[t]:.4f} | {per[t] / base:.1f} |")
+    lines += ["", "The nested scalar costs the same for one tangent as for four (its size is fixed), about "
+              f"{per.get(1, float('nan')) / base:.0f} plain linear models: with four seeded parameters the exact path "
+              "costs what the differences do, with one it is four times slower. The two agree to the differences' "
+              "truncation; the exact path has none."]
 if profile:
     lines += ["", "Profile of the sensitivity run (`perf report --no-children`, top entries):", "", "```", profile, "```"]
 open(out, "w").write("\n".join(lines) + "\n")

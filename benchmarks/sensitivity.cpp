@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
   // seeded coefficients among the parameters: the same sensitivities with the coefficient
   // unmarked take the difference path. Time and agreement of dA/dp (body8), and the cost of one
   // linear model with t tangents against one without.
-  if (ad::has_second_order()) {
+  if (ad::has_second_order() && differences) {
     std::vector<analysis::CaseParameter> exact, differenced_path;
     for (const auto& p : params)
       if (p.coefficient) {
