@@ -89,3 +89,16 @@ def test_errors(uh60a):
     assert e.value.key == "relative-step"
     with pytest.raises(rotorad.TrimNotConverged):
         rotorad.sensitivity(uh60a, ["fuselage.mass"], speed=400, max_iterations=20)
+
+
+def test_seeded_coefficients_have_exact_linear_tangents(uh60a):
+    # the lift slope's dA/dp by second-order AD, the c.g. station's by differences along the tangent
+    keys = ["rotor.aero.lift_slope", "fuselage.cg.station"]
+    s = rotorad.sensitivity(uh60a, keys, speed=100, reduce="body8")
+    assert s.linear_derivatives == ["ad", "difference"]
+    assert [p["linear"] for p in s.to_dict()["parameters"]] == ["ad", "difference"]
+    # the same numbers as the difference path, to its truncation
+    with_set = rotorad.sensitivity(uh60a, keys, speed=100, reduce="body8", of="trim")
+    assert with_set.linear_derivatives == ["", ""]
+    j = cli_json("sensitivity", "uh60a", "--speed", 100, "--reduce", "body8", "--param", keys[0])
+    assert j["parameters"][0]["linear"] == "ad"
