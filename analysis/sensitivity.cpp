@@ -411,7 +411,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       }
       trim::TrimResult moved = r.trim.result;
       moved.V = V + st.offsets[s] * h * dV;
-      const auto named = trim_outputs(trim::summarize(*balances[s], moved, r.trim.tolerance));
+      const auto named = trim_outputs(trim::summarize_outputs(*balances[s], moved));
       if (named.size() != base_outputs.size())
         throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
       outputs[s] = values_of(named);

@@ -28,7 +28,10 @@ std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance&
   return out;
 }
 
-TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& r, double tolerance) {
+namespace {
+
+// with_residual: evaluate F(V) for the convergence verdict and the residual norms
+TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double tolerance, bool with_residual) {
   TrimSummary s;
   const Model& model = hb.model();
   const Layout& L = model.layout();
@@ -53,11 +56,11 @@ TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& r, double tol
     tail_ok = tail_ok && rs.tail_rotor_converged && std::isfinite(rs.tail_rotor_thrust);
   }
   Eigen::VectorXd F;
-  hb.residual<double>(r.V, F);
+  if (with_residual) hb.residual<double>(r.V, F);
   s.tail_rotor_converged = tail_ok;
-  s.residual_finite = F.allFinite();
-  s.converged = r.converged && tail_ok && s.residual_finite && F.cwiseAbs().maxCoeff() <= tolerance;
-  s.residual_norms = group_residual_norms(hb, F);
+  s.residual_finite = with_residual && F.allFinite();
+  s.converged = with_residual && r.converged && tail_ok && s.residual_finite && F.cwiseAbs().maxCoeff() <= tolerance;
+  if (with_residual) s.residual_norms = group_residual_norms(hb, F);
   if (!tail_ok) s.message = "the tail-rotor solve did not converge at some azimuth";
 
   const auto& names = hb.unknown_names();
@@ -104,6 +107,16 @@ TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& r, double tol
     for (int i = 0; i < F.size(); ++i)
       if (!(std::abs(F(i)) <= tolerance)) s.unsatisfied_equations.push_back(hb.equation_names()[i]);
   return s;
+}
+
+}  // namespace
+
+TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& r, double tolerance) {
+  return summary_of(hb, r, tolerance, true);
+}
+
+TrimSummary summarize_outputs(const HarmonicBalance& hb, const TrimResult& r) {
+  return summary_of(hb, r, 0.0, false);
 }
 
 }  // namespace rotorad::trim

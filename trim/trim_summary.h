@@ -68,6 +68,10 @@ struct TrimSummary {
 };
 
 TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& result, double tolerance);
+// Only the reported quantities (controls, attitude, air data, inflow, power) of the unknowns in
+// `result`, without the residual's revolution of evaluations: for points that are not trims (a
+// sensitivity's steps along the trim's tangent). converged is false, residual_norms empty.
+TrimSummary summarize_outputs(const HarmonicBalance& hb, const TrimResult& result);
 
 // Stick positions (percent of travel) for the given unknowns, or empty without a mixer.
 std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V);
