@@ -7,6 +7,7 @@
 #include "ad/parameter_seeding.h"
 #include "ad/second_order.h"
 #include "analysis/sensitivity.h"
+#include "core/tail_rotor.h"
 #include "io/case_file.h"
 #include "io/case_parameter.h"
 #include "io/model_from_case.h"
@@ -114,6 +115,56 @@ TEST_CASE("the Jacobian's tangents by second-order AD equal Richardson differenc
     Eigen::MatrixXd other(reference.rows(), reference.cols());
     other << j.dE_t[static_cast<size_t>(1 - tangent)], j.dY_t[static_cast<size_t>(1 - tangent)];
     CHECK(max_abs(other - reference) > 1e-4 * scale);
+  }
+}
+
+TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two chord steps", "[second-order][tail-rotor]") {
+  // the UH-60A's tail rotor in forward flight; inputs x = (air velocity in T, collective), a
+  // tangent d of them: d/ds of the Jacobian of (thrust, torque, F_x, M_y) against Richardson of
+  // exact first-order Jacobians at x +- h d. One chord step (the first-order count) would leave the
+  // tangents wrong at O(1): the first derivatives' own error is second order.
+  const TrimPoint& t = uh60a_100kt();
+  const TailRotorParameters& p = t.model->parameters().tail_rotor.rotor;
+  const double rho = t.model->parameters().environment.air_density;
+  const Eigen::Vector4d x(-150.0, 20.0, 35.0, 0.15), d(10.0, -5.0, 8.0, 0.02);
+  const auto jacobian_at = [&](double s) {  // AutoDiffN<8>, 4 directions
+    using A = AutoDiffN<8>;
+    Vec3<A> v;
+    for (int i = 0; i < 3; ++i) v(i) = A(x(i) + s * d(i), 8, i);
+    const A th(x(3) + s * d(3), 8, 3);
+    const TailRotorResult<A> r = tail_rotor_loads<A>(p, v, th, rho);
+    REQUIRE(r.converged);
+    Eigen::Matrix4d J;
+    const A* out[4] = {&r.thrust, &r.torque, &r.force_T.x(), &r.moment_T.y()};
+    for (int k = 0; k < 4; ++k) J.row(k) = out[k]->derivatives().head<4>().transpose();
+    return J;
+  };
+  const double h = 1e-3;
+  const Eigen::Matrix4d reference = (4.0 * (jacobian_at(h / 2) - jacobian_at(-h / 2)) / h -
+                                     (jacobian_at(h) - jacobian_at(-h)) / (2.0 * h)) / 3.0;
+  // (header-only: the scalar type exists in every build, so this runs in ROTORAD_FEW_SCALARS builds too)
+  using S = SecondOrderScalar;
+  const TangentScalar zero(0.0, TangentScalar::DerType::Zero());
+  const auto input = [&](int i) {
+    S a;
+    a.value() = TangentScalar(x(i), TangentScalar::DerType::Zero());
+    a.value().derivatives()(0) = d(i);
+    a.derivatives().setConstant(zero);
+    a.derivatives()(i) = TangentScalar(1.0, TangentScalar::DerType::Zero());
+    return a;
+  };
+  const Vec3<S> v(input(0), input(1), input(2));
+  const TailRotorResult<S> r = tail_rotor_loads<S>(p, v, input(3), rho);
+  REQUIRE(r.converged);
+  Eigen::Matrix4d exact;
+  const S* out[4] = {&r.thrust, &r.torque, &r.force_T.x(), &r.moment_T.y()};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j) exact(k, j) = out[k]->derivatives()(j).derivatives()(0);
+  for (int k = 0; k < 4; ++k) {
+    INFO("output " << k);
+    const double scale = reference.row(k).cwiseAbs().maxCoeff();
+    REQUIRE(scale > 0.0);
+    CHECK((exact.row(k) - reference.row(k)).cwiseAbs().maxCoeff() <= 1e-6 * scale);
   }
 }
 
