@@ -33,13 +33,10 @@ T seeded(double value, int direction) {
     if (direction >= 0) s.derivatives()(direction) = 1.0;
     return s;
   } else {
-    TangentScalar v(value, TangentScalar::DerType::Zero());
+    T s(value);
     // a copy seeded in more directions than the tangents hold must not pass as a valid one
-    if (direction >= kTangentDirections) v = TangentScalar(std::numeric_limits<double>::quiet_NaN());
-    else if (direction >= 0) v.derivatives()(direction) = 1.0;
-    T s;
-    s.value() = v;
-    s.derivatives().setConstant(TangentScalar(0.0, TangentScalar::DerType::Zero()));
+    if (direction >= kTangentDirections) s = T(std::numeric_limits<double>::quiet_NaN());
+    else if (direction >= 0) s.t(direction) = 1.0;
     return s;
   }
 }

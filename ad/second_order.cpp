@@ -36,40 +36,32 @@ JacobianTangents jacobian_tangents(const Model& model, const Representation& rep
   out.dE_t.assign(static_cast<size_t>(nt), Eigen::MatrixXd(L.size_e(), n));
   out.dY_t.assign(static_cast<size_t>(nt), Eigen::MatrixXd(L.size_y(), n));
 
-  // the inputs: values carry the tangents, Jacobian directions start at zero (no tangent part)
+  // the inputs: values carry the tangents, Jacobian directions start at zero
   VectorX<S> Xa(L.size_x()), Ea(L.size_e()), Ya(L.size_y());
-  const TangentScalar zero(0.0, TangentScalar::DerType::Zero());
   for (int i = 0; i < L.size_x(); ++i) {
-    TangentScalar v(X(i), TangentScalar::DerType::Zero());
-    for (int t = 0; t < nt; ++t) v.derivatives()(t) = dX(i, t);
-    Xa(i).value() = v;
-    Xa(i).derivatives().setConstant(zero);
+    Xa(i) = S(X(i));
+    for (int t = 0; t < nt; ++t) Xa(i).t(t) = dX(i, t);
   }
-  const TangentScalar one(1.0, TangentScalar::DerType::Zero());
-  // (one pass even without columns: the values and their tangents)
+  // (one pass even without columns: the values)
   for (int start = 0; start < std::max(n, 1); start += kSecondOrderChunk) {
     const int width = std::min(kSecondOrderChunk, n - start);
-    for (int j = 0; j < width; ++j) Xa(columns[start + j]).derivatives()(j) = one;
+    for (int j = 0; j < width; ++j) Xa(columns[start + j]).j(j) = 1.0;
     evaluate<S>(model, rep, Xa, Ea, Ya);
-    for (int j = 0; j < width; ++j) Xa(columns[start + j]).derivatives()(j) = zero;
+    for (int j = 0; j < width; ++j) Xa(columns[start + j]).j(j) = 0.0;
     const auto take = [&](const VectorX<S>& v, Eigen::MatrixXd& d, std::vector<Eigen::MatrixXd>& d_t) {
-      for (Eigen::Index i = 0; i < v.size(); ++i) {
-        const auto& der = v(i).derivatives();
+      for (Eigen::Index i = 0; i < v.size(); ++i)
         for (int j = 0; j < width; ++j) {
-          // (an output that no input reaches keeps an empty derivative vector)
-          d(i, start + j) = der.size() ? der(j).value() : 0.0;
-          for (int t = 0; t < nt; ++t)
-            d_t[static_cast<size_t>(t)](i, start + j) = der.size() && der(j).derivatives().size() ? der(j).derivatives()(t) : 0.0;
+          d(i, start + j) = v(i).j(j);
+          for (int t = 0; t < nt; ++t) d_t[static_cast<size_t>(t)](i, start + j) = v(i).jt(j, t);
         }
-      }
     };
     take(Ea, out.dE, out.dE_t);
     take(Ya, out.dY, out.dY_t);
     if (start == 0) {
       out.E.resize(L.size_e());
       out.Y.resize(L.size_y());
-      for (int i = 0; i < L.size_e(); ++i) out.E(i) = value_of(Ea(i));
-      for (int i = 0; i < L.size_y(); ++i) out.Y(i) = value_of(Ya(i));
+      for (int i = 0; i < L.size_e(); ++i) out.E(i) = Ea(i).v;
+      for (int i = 0; i < L.size_y(); ++i) out.Y(i) = Ya(i).v;
     }
     if (n == 0) break;
   }

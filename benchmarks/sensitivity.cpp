@@ -21,9 +21,58 @@
 
 using namespace rotorad;
 
+// Eigen's AutoDiffScalar nested in itself, for the scalar comparison below: it mixes with double in
+// matrix expressions once this is declared (its derivatives' scalar is not double).
+namespace Eigen {
+template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, double, BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
+};
+template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
+};
+}  // namespace Eigen
+
 namespace {
 
 using cd = std::complex<double>;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A kernel of the model's kind (cross products, a 3x3 inverse, trigonometry, atan2, a square root,
+// divisions) for the cost of one evaluation in each scalar type.
+template <class T>
+__attribute__((noinline)) T kernel(const Vec3<T>& a, const Vec3<T>& b, const Mat3<T>& M) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Vec3<T> c = a.cross(b);
+  const Vec3<T> d = M * c + 2.0 * a;
+  const T s = sin(d(0)) * cos(d(1)) + sqrt(d.squaredNorm() + 1.0) + atan2_t(d(2), d(0));
+  const Vec3<T> e = M.inverse() * (d * s) - b.cross(c);
+  return e.dot(a) + s * s / d(1);
+}
+// Nanoseconds per kernel call, best of 5 runs of 20000; seed: the input's first entry.
+template <class T>
+double kernel_ns(const T& seed) {
+  Vec3<T> a, b;
+  Mat3<T> M;
+  for (int i = 0; i < 3; ++i) {
+    a(i) = seed * (0.1 + i);
+    b(i) = seed * (0.3 - i) + 1.0;
+    for (int j = 0; j < 3; ++j) M(i, j) = seed * (0.01 * (i + j)) + (i == j ? 1.0 : 0.0);
+  }
+  double best = 1e30;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 20000; ++k) a(0) = a(0) + kernel(a, b, M) * 1e-12;
+    best = std::min(best, seconds_since(t0));
+  }
+  return best / 20000 * 1e9;
+}
 
 const std::vector<std::string> kParameters{
     "environment.air_density",        "rotor.omega",
@@ -37,9 +86,6 @@ const std::vector<std::string> kParameters{
     "fuselage.cg.waterline",          "fuselage.shaft_tilt.pitch",
     "tail.surfaces[0].area",          "tail.surfaces[2].area"};
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 Eigen::VectorXcd eigenvalues(const analysis::LinearModel& m) {
   Eigen::VectorXcd v(static_cast<Eigen::Index>(m.modes.size()));
@@ -195,6 +241,19 @@ int main(int argc, char** argv) {
         per_tangents.push_back({{"tangents", nt}, {"seconds", t[t.size() / 2]}});
       }
       so_json["linear_model_seconds"] = per_tangents;
+      // one kernel evaluation: first order (AutoDiffN<8>), Eigen's AutoDiffScalar nested (8
+      // Jacobian directions of AutoDiffN<4>) and the jet rotorad uses (the same numbers)
+      using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<AutoDiffN<4>, 8, 1>>;
+      Nested nested;
+      nested.value() = AutoDiffN<4>(0.5, 4, 0);
+      nested.derivatives().setConstant(AutoDiffN<4>(0.0, Eigen::Vector4d::Zero()));
+      nested.derivatives()(0) = AutoDiffN<4>(1.0, Eigen::Vector4d::Zero());
+      SecondOrderScalar jet(0.5);
+      jet.t(0) = 1.0;
+      jet.j(0) = 1.0;
+      so_json["kernel_ns"] = {{"autodiff_8", kernel_ns(AutoDiffN<8>(0.5, 8, 0))},
+                              {"eigen_nested_8x4", kernel_ns(nested)},
+                              {"jet_8x4", kernel_ns(jet)}};
       out["second_order"] = so_json;
     }
   }

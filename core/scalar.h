@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "core/scalar_adolc.h"
+#include "core/second_order_jet.h"
 
 #include <cmath>
 #include <type_traits>
@@ -38,38 +39,25 @@ struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 template <typename T>
 inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
 
-// Second order (issue 17): an AD scalar whose value and Jacobian directions are themselves
-// AutoDiffN<kTangentDirections> (forward over forward). The outer kSecondOrderChunk directions
-// are Jacobian columns; each carries its derivatives along kTangentDirections tangents of the
-// state and of the seeded coefficients, so one evaluation gives the Jacobian's directional
-// derivatives dJ[t] exactly (ad/second_order.h).
+// Second order (issue 17): forward over forward, kSecondOrderChunk Jacobian directions each with
+// its derivatives along kTangentDirections tangents of the state and of seeded coefficients, so
+// one evaluation gives the Jacobian's directional derivatives dJ[t] exactly (ad/second_order.h).
+// A hand-written jet (core/second_order_jet.h), not Eigen's AutoDiffScalar nested in itself,
+// which carries the same numbers at several times the cost (benchmarks/SENSITIVITY_RESULTS.md).
 inline constexpr int kSecondOrderChunk = 8;
 inline constexpr int kTangentDirections = 4;
-using TangentScalar = AutoDiffN<kTangentDirections>;
-using SecondOrderScalar = Eigen::AutoDiffScalar<Eigen::Matrix<TangentScalar, kSecondOrderChunk, 1>>;
+using TangentScalar = AutoDiffN<kTangentDirections>;  // first order along the tangents only
+using SecondOrderScalar = SecondOrderJet<kSecondOrderChunk, kTangentDirections>;
 
 template <typename T>
 inline constexpr bool is_second_order_v = std::is_same_v<T, SecondOrderScalar>;
-}  // namespace rotorad
-
-// Eigen's AutoDiff module lets an AD scalar mix with its derivatives' scalar in matrix expressions
-// (AutoDiffN<8> with double); the nested scalar's derivatives hold TangentScalar, so mixing it
-// with double (a double matrix times a SecondOrderScalar vector) is declared here, as for the others.
-namespace Eigen {
-template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
-struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, double, BinaryOp> {
-  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
-};
-template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, BinaryOp> {
-  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
-};
-}  // namespace Eigen
-
-namespace rotorad {
 
 // The plain value, through any depth of nesting.
 inline double value_of(double x) { return x; }
+template <int N, int K>
+inline double value_of(const SecondOrderJet<N, K>& x) {
+  return x.v;
+}
 template <typename D>
 inline double value_of(const Eigen::AutoDiffScalar<D>& x) {
   return value_of(x.value());
@@ -93,6 +81,11 @@ inline Eigen::AutoDiffScalar<D> atan2_t(const Eigen::AutoDiffScalar<D>& y,
   return r;
 }
 
+template <int N, int K>
+inline SecondOrderJet<N, K> atan2_t(const SecondOrderJet<N, K>& y, const SecondOrderJet<N, K>& x) {
+  return atan2_jet(y, x);
+}
+
 // Smooth magnitude sqrt(x^2 + eps^2): differentiable at 0, within eps of |x|.
 template <typename T>
 inline T smooth_abs(const T& x, double eps) {
@@ -114,7 +107,17 @@ inline Eigen::AutoDiffScalar<D> safe_sqrt(const Eigen::AutoDiffScalar<D>& x) {
   return r;
 }
 
+template <int N, int K>
+inline SecondOrderJet<N, K> safe_sqrt(const SecondOrderJet<N, K>& x) {
+  if (x.v > 0.0 || std::isnan(x.v)) return sqrt(x);
+  return x * 0.0;
+}
+
 inline double sign_of(double x) { return x < 0.0 ? -1.0 : 1.0; }
+template <int N, int K>
+inline double sign_of(const SecondOrderJet<N, K>& x) {
+  return x.v < 0.0 ? -1.0 : 1.0;
+}
 template <typename D>
 inline double sign_of(const Eigen::AutoDiffScalar<D>& x) {
   return value_of(x) < 0.0 ? -1.0 : 1.0;

@@ -118,6 +118,73 @@ TEST_CASE("the Jacobian's tangents by second-order AD equal Richardson differenc
   }
 }
 
+TEST_CASE("the second-order jet's rules equal Eigen's nested AutoDiffScalar", "[second-order][ad]") {
+  // every operation and function of core/second_order_jet.h on two inputs (x: Jacobian direction
+  // 0 and tangent 0, y: direction 1 and tangent 1, plus cross terms from their mix), against the
+  // nested AutoDiffScalar that carries the same numbers
+  using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<AutoDiffN<2>, 2, 1>>;
+  using Jet = SecondOrderJet<2, 2>;
+  const auto nested = [](double v, int k) {
+    Nested a;
+    a.value() = AutoDiffN<2>(v, 2, k);
+    a.derivatives().setConstant(AutoDiffN<2>(0.0, Eigen::Vector2d::Zero()));
+    a.derivatives()(k) = AutoDiffN<2>(1.0, Eigen::Vector2d::Zero());
+    return a;
+  };
+  const auto jet = [](double v, int k) {
+    Jet a(v);
+    a.t(k) = 1.0;
+    a.j(k) = 1.0;
+    return a;
+  };
+  const auto f = [](const auto& x, const auto& y) {
+    using std::acos;
+    using std::asin;
+    using std::cos;
+    using std::exp;
+    using std::log;
+    using std::sin;
+    using std::sqrt;
+    using std::tan;
+    using T = std::decay_t<decltype(x)>;
+    // (arguments as T: Eigen's nested type takes no expressions in its functions; it has no atan
+    // and no pow of a nested value: those are checked against closed forms below)
+    const T a = sin(T(x * y)) + cos(T(x - y)) * tan(T(0.3 * y)) + sqrt(T(x * x + 2.0)) / (1.0 + y * y);
+    const T b = exp(T(0.2 * x)) * log(T(y + 3.0)) - asin(T(0.1 * x)) + acos(T(0.2 * y));
+    const T c = abs_t(T(x - 2.0)) + atan2_t(y, x) + 2.0 / (x + 4.0) - 3.0 * y;
+    T d = a * b - c / a;
+    d += 1.5;
+    d -= y;
+    d *= 0.7;
+    d /= 1.0 + x * x;
+    return d;
+  };
+  for (const auto& [xv, yv] : {std::pair{0.4, 0.9}, std::pair{-0.7, 1.3}, std::pair{1.1, -0.5}}) {
+    INFO("x = " << xv << ", y = " << yv);
+    const Nested n = f(nested(xv, 0), nested(yv, 1));
+    const Jet g = f(jet(xv, 0), jet(yv, 1));
+    CHECK(g.v == Approx(n.value().value()).epsilon(1e-14));
+    for (int k = 0; k < 2; ++k) {
+      CHECK(g.t(k) == Approx(n.value().derivatives()(k)).epsilon(1e-13));
+      CHECK(g.j(k) == Approx(n.derivatives()(k).value()).epsilon(1e-13));
+      for (int t = 0; t < 2; ++t) CHECK(g.jt(k, t) == Approx(n.derivatives()(k).derivatives()(t)).epsilon(1e-12));
+    }
+  }
+  // atan and pow: with x moving along direction 0 and tangent 0, jt = f''(x)
+  for (const double xv : {0.3, -1.2, 2.5}) {
+    const Jet a = atan(jet(xv, 0)), p = pow(jet(std::abs(xv), 0), 1.5);
+    CHECK(a.j(0) == Approx(1.0 / (1.0 + xv * xv)).epsilon(1e-14));
+    CHECK(a.jt(0, 0) == Approx(-2.0 * xv / ((1.0 + xv * xv) * (1.0 + xv * xv))).epsilon(1e-14));
+    CHECK(p.jt(0, 0) == Approx(0.75 / std::sqrt(std::abs(xv))).epsilon(1e-14));
+    CHECK(a.jt(1, 0) == 0.0);  // direction 1 does not move x
+  }
+  // atan2 at the origin: derivatives 0, not NaN (as atan2_t's)
+  const Jet z = atan2_t(jet(0.0, 0), jet(0.0, 1));
+  CHECK(z.v == 0.0);
+  CHECK(z.j.allFinite());
+  CHECK(z.jt.allFinite());
+}
+
 TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two chord steps", "[second-order][tail-rotor]") {
   // the UH-60A's tail rotor in forward flight; inputs x = (air velocity in T, collective), a
   // tangent d of them: d/ds of the Jacobian of (thrust, torque, F_x, M_y) against Richardson of
@@ -144,13 +211,10 @@ TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two
                                      (jacobian_at(h) - jacobian_at(-h)) / (2.0 * h)) / 3.0;
   // (header-only: the scalar type exists in every build, so this runs in ROTORAD_FEW_SCALARS builds too)
   using S = SecondOrderScalar;
-  const TangentScalar zero(0.0, TangentScalar::DerType::Zero());
   const auto input = [&](int i) {
-    S a;
-    a.value() = TangentScalar(x(i), TangentScalar::DerType::Zero());
-    a.value().derivatives()(0) = d(i);
-    a.derivatives().setConstant(zero);
-    a.derivatives()(i) = TangentScalar(1.0, TangentScalar::DerType::Zero());
+    S a(x(i));
+    a.t(0) = d(i);
+    a.j(i) = 1.0;
     return a;
   };
   const Vec3<S> v(input(0), input(1), input(2));
@@ -159,7 +223,7 @@ TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two
   Eigen::Matrix4d exact;
   const S* out[4] = {&r.thrust, &r.torque, &r.force_T.x(), &r.moment_T.y()};
   for (int k = 0; k < 4; ++k)
-    for (int j = 0; j < 4; ++j) exact(k, j) = out[k]->derivatives()(j).derivatives()(0);
+    for (int j = 0; j < 4; ++j) exact(k, j) = out[k]->jt(j, 0);
   for (int k = 0; k < 4; ++k) {
     INFO("output " << k);
     const double scale = reference.row(k).cwiseAbs().maxCoeff();
