@@ -15,30 +15,13 @@ namespace rotorad::ad {
 
 namespace {
 
-constexpr int kCoefficients = static_cast<int>(ModelCoefficient::kLagDamperZeroAngle) + 1;
+constexpr int kCoefficients = static_cast<int>(ModelCoefficient::kTailSurfaceArea4) + 1;
 using Directions = std::array<int, kCoefficients>;  // AD direction of each coefficient, -1: not seeded
 
-// The scalar types a seeded copy carries its seeds in: SeedScalar (partials, direction k of the
-// derivatives) and SecondOrderScalar (tangents: direction k of the value's tangents, the
-// Jacobian directions zero; ad/second_order.h).
-template <typename T>
-inline constexpr bool carries_seeds_v = std::is_same_v<T, SeedScalar> || is_second_order_v<T>;
-
-// value as T: a unit derivative in its direction, if it has one
+// value as T: a unit derivative in its direction, if it has one (core/scalar.h)
 template <typename T>
 T seeded(double value, int direction) {
-  if constexpr (std::is_same_v<T, SeedScalar>) {
-    SeedScalar s(value);
-    s.derivatives().setZero();
-    if (direction >= 0) s.derivatives()(direction) = 1.0;
-    return s;
-  } else {
-    T s(value);
-    // a copy seeded in more directions than the tangents hold must not pass as a valid one
-    if (direction >= kTangentDirections) s = T(std::numeric_limits<double>::quiet_NaN());
-    else if (direction >= 0) s.t(direction) = 1.0;
-    return s;
-  }
+  return seed_input<T>(value, direction);
 }
 int direction(const Directions& d, ModelCoefficient c) { return d[static_cast<size_t>(c)]; }
 
@@ -111,17 +94,34 @@ struct SeededLagDamper {
   }
 };
 
-enum class Component { kSection, kSprings, kLagDamper };
+enum class Component { kSection, kSprings, kLagDamper, kModelData };
 Component component_of(ModelCoefficient c) {
   if (c <= ModelCoefficient::kSectionCamberMoment1) return Component::kSection;
   if (c <= ModelCoefficient::kSpringDampingZ) return Component::kSprings;
-  return Component::kLagDamper;
+  if (c <= ModelCoefficient::kLagDamperZeroAngle) return Component::kLagDamper;
+  return Component::kModelData;
 }
+// The model-level seed (core/model.h) of a kModelData coefficient.
+int model_seed_of(ModelCoefficient c) {
+  return static_cast<int>(ModelSeed::kFuselageMass) + (static_cast<int>(c) - static_cast<int>(ModelCoefficient::kFuselageMass));
+}
+static_assert(static_cast<int>(ModelCoefficient::kTailSurfaceArea4) - static_cast<int>(ModelCoefficient::kFuselageMass) + 1 ==
+                  kModelSeeds,
+              "one model coefficient per model seed, in the same order");
 
 }  // namespace
 
 std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key) {
   static const std::array<std::pair<const char*, ModelCoefficient>, kCoefficients> keys{{
+      {"fuselage.mass", ModelCoefficient::kFuselageMass},
+      {"fuselage.inertia.ixx", ModelCoefficient::kFuselageIxx},
+      {"fuselage.inertia.iyy", ModelCoefficient::kFuselageIyy},
+      {"fuselage.inertia.izz", ModelCoefficient::kFuselageIzz},
+      {"tail.surfaces[0].area", ModelCoefficient::kTailSurfaceArea0},
+      {"tail.surfaces[1].area", ModelCoefficient::kTailSurfaceArea1},
+      {"tail.surfaces[2].area", ModelCoefficient::kTailSurfaceArea2},
+      {"tail.surfaces[3].area", ModelCoefficient::kTailSurfaceArea3},
+      {"tail.surfaces[4].area", ModelCoefficient::kTailSurfaceArea4},
       {"rotor.aero.lift_slope", ModelCoefficient::kSectionLiftSlope},
       {"rotor.aero.drag[0]", ModelCoefficient::kSectionDrag0},
       {"rotor.aero.drag[1]", ModelCoefficient::kSectionDrag1},
@@ -156,6 +156,10 @@ bool can_seed(const Model& model, ModelCoefficient c) {
              (s.type == SpringType::kOrthogonal && spring == "orthogonal");
     case Component::kLagDamper:
       return s.type == SpringType::kUser && s.user_model == "linear-lag-damper" && spring == "linear-lag-damper";
+    case Component::kModelData: {  // read by the evaluation itself; a tail surface the model has
+      const int surface = static_cast<int>(c) - static_cast<int>(ModelCoefficient::kTailSurfaceArea0);
+      return surface < 0 || surface < static_cast<int>(model.tail_surfaces().size());
+    }
   }
   return false;
 }
@@ -183,6 +187,7 @@ double& coefficient_in(HelicopterParameters& P, ModelCoefficient c) {
     case ModelCoefficient::kLagDamperDamping: return s.lag_damper_damping;
     case ModelCoefficient::kLagDamperArm: return s.lag_damper_arm;
     case ModelCoefficient::kLagDamperZeroAngle: return s.lag_damper_zero_angle;
+    default: break;  // the model's own data: Model::set_seed, not the parameters
   }
   throw std::invalid_argument("coefficient_in: unknown coefficient");
 }
@@ -244,14 +249,25 @@ Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coeff
     int& d = directions[static_cast<size_t>(coefficients[k])];
     if (d >= 0) throw std::invalid_argument("seeded_copy: a coefficient given twice");
     d = static_cast<int>(k);
-    (component_of(coefficients[k]) == Component::kSection ? section : springs) = true;
+    const Component component = component_of(coefficients[k]);
+    if (component == Component::kSection) section = true;
+    else if (component != Component::kModelData) springs = true;
   }
-  return copy_with_seeded_components(model, model.parameters(), directions, section, springs);
+  Model copy = copy_with_seeded_components(model, model.parameters(), directions, section, springs);
+  for (size_t k = 0; k < coefficients.size(); ++k)
+    if (component_of(coefficients[k]) == Component::kModelData)
+      copy.set_seed(model_seed_of(coefficients[k]), static_cast<int>(k), std::numeric_limits<double>::quiet_NaN());
+  return copy;
 }
 
 Model coefficient_copy(const Model& model, ModelCoefficient c, double value) {
   if (!can_seed(model, c))
     throw std::invalid_argument("coefficient_copy: the model's component is not the built-in one its parameters describe");
+  if (component_of(c) == Component::kModelData) {  // the evaluation reads the copy's value instead
+    Model copy = model;
+    copy.set_seed(model_seed_of(c), -1, value);
+    return copy;
+  }
   HelicopterParameters P = model.parameters();
   coefficient_in(P, c) = value;
   Directions none;

@@ -7,6 +7,9 @@
 // damper (core/springs.h). Each enters the model only in its component, so the derivative of the
 // component's loads is the whole partial derivative. A model whose component was replaced
 // (Model::set_section_aero_model, set_spring_model) cannot be seeded there; callers difference.
+// And parameters of the model's own data that the evaluation reads directly, through
+// Model::seeded_value (core/model.h ModelSeed): the fuselage's mass and principal moments of
+// inertia and the tail surfaces' areas.
 #pragma once
 
 #include "core/helicopter.h"
@@ -36,9 +39,20 @@ enum class ModelCoefficient {
   kLagDamperDamping,      // rotor.springs.lag_damper.damping
   kLagDamperArm,          // rotor.springs.lag_damper.arm
   kLagDamperZeroAngle,    // rotor.springs.lag_damper.zero_angle
+  // the model's own data, read at evaluation time (core/model.h ModelSeed)
+  kFuselageMass,          // fuselage.mass
+  kFuselageIxx,           // fuselage.inertia.ixx
+  kFuselageIyy,           // fuselage.inertia.iyy
+  kFuselageIzz,           // fuselage.inertia.izz
+  kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i, i < kMaxSeededTailSurfaces
+  kTailSurfaceArea1,
+  kTailSurfaceArea2,
+  kTailSurfaceArea3,
+  kTailSurfaceArea4,
 };
-inline constexpr int kSeedDirections = 8;  // coefficients per seeded copy (AutoDiffN<8>)
-using SeedScalar = AutoDiffN<kSeedDirections>;
+// coefficients per seeded copy (SeedScalar = AutoDiffN<8>, core/scalar.h)
+using ::rotorad::kSeedDirections;
+using ::rotorad::SeedScalar;
 
 // The coefficient a case key names (as --set names it), if the model can carry it.
 std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key);

@@ -432,8 +432,13 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   // ---- Fuselage (eq. 1-13, 28-39) -----------------------------------------------------------
   const Vec3<T> p_mc_F = cast3<T>(model.p_mc_F());
   const PointMotion<T> c_motion = body_point(m_motion, w_F, dw_F, p_mc_F);
-  const Mat3<T> I_F = cast3<T>(model.fuselage_inertia_F());
-  const Vec3<T> Q_IG = P.fuselage.mass * (g_F - c_motion.a);
+  // (the mass and the principal moments as the sensitivities may seed them: Model::seeded_value)
+  Mat3<T> I_F = cast3<T>(model.fuselage_inertia_F());
+  I_F(0, 0) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIxx), model.fuselage_inertia_F()(0, 0));
+  I_F(1, 1) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIyy), model.fuselage_inertia_F()(1, 1));
+  I_F(2, 2) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIzz), model.fuselage_inertia_F()(2, 2));
+  const T fuselage_mass = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageMass), P.fuselage.mass);
+  const Vec3<T> Q_IG = fuselage_mass * (g_F - c_motion.a);
   const Vec3<T> L_IG = inertial_moment(I_F, w_F, dw_F) + cross3(p_mc_F, Q_IG);
 
   const Vec3<T> p_ma_F = cast3<T>(model.p_ma_F());
@@ -525,7 +530,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> V_fd_F = g.fuselage_downwash ? V_fuselage_downwash_F : Vec3<T>(Vec3<T>::Zero());
     const Vec3<T> V_s_S = C_FS.transpose() * Vec3<T>(V_G_F + V_fd_F + d_TS * C_FS.col(2) - s_motion.v);  // eq. 136, 165
     const T q_ratio = tail_dynamic_pressure_ratio(sp, alpha_f, beta_f);
-    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, sp.area, rho, V_s_S, q_ratio);
+    const T area = model.seeded_value<T>(static_cast<int>(ModelSeed::kTailSurfaceArea0) + static_cast<int>(j), sp.area);
+    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, area, rho, V_s_S, q_ratio);
     Q_S += F_s_F;
     L_S += cross3(p_ms_F, F_s_F);  // eq. 7: no moment at the surface itself
     if (summary && j < static_cast<size_t>(kMaxTailSurfaces))
@@ -620,7 +626,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
                                      ld.main_rotor_gravity.moment_m_F)};
     ld.hub_moment_F = M_H;
     ld.hinge_offset_moment_F = M_offset;
-    const Vec3<T> W_F = P.fuselage.mass * g_F;
+    const Vec3<T> W_F = fuselage_mass * g_F;
     ld.fuselage_gravity = {W_F, cross3(p_mc_F, W_F)};
     ld.fuselage_inertia = {Vec3<T>(Q_IG - W_F), Vec3<T>(L_IG - cross3(p_mc_F, W_F))};
     ld.fuselage_aero = {aero.force_F, L_A};

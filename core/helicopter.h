@@ -15,6 +15,7 @@
 namespace rotorad {
 
 inline constexpr int kMaxTailSurfaces = 5;
+static_assert(kMaxTailSurfaces == kMaxSeededTailSurfaces, "a seed for every tail surface (core/model.h)");
 
 // A load one component applies to the fuselage: force and moment about the body-frame origin m,
 // both resolved in F. The fixed-DOF equations (eq. 8-13) are linear in these, so loads of

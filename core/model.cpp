@@ -223,4 +223,10 @@ void Model::set_fuselage_aero_model(std::shared_ptr<const FuselageAeroLoadsModel
   fuselage_aero_ = std::move(m);
 }
 
+void Model::set_seed(int seed, int direction, double value) {
+  if (seed < 0 || seed >= kModelSeeds) throw std::out_of_range("Model::set_seed: no such seed");
+  seed_direction_[static_cast<size_t>(seed)] = direction;
+  seed_value_[static_cast<size_t>(seed)] = value;
+}
+
 }  // namespace rotorad

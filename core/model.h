@@ -12,6 +12,9 @@
 #include "core/downwash_table.h"
 #include "core/tail_surface.h"
 
+#include <array>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -179,6 +182,21 @@ struct Representation {
   bool outputs_nonrotating = false;   // w in multiblade coordinates
 };
 
+// Parameters of the model's own data that a sensitivity can carry as AD inputs
+// (ad/parameter_seeding.h): evaluate reads them through Model::seeded_value, which gives them
+// their seed direction in the seed-carrying scalars (core/scalar.h) and, in a copy made for a
+// changed value, that value. Each enters the evaluation only where it is read this way (tested
+// against rebuilt models, tests/test_sensitivity.cpp).
+enum class ModelSeed {
+  kFuselageMass,          // fuselage.mass
+  kFuselageIxx,           // fuselage.inertia.ixx
+  kFuselageIyy,           // fuselage.inertia.iyy
+  kFuselageIzz,           // fuselage.inertia.izz
+  kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i
+};
+inline constexpr int kMaxSeededTailSurfaces = 5;  // (= kMaxTailSurfaces, core/helicopter.h)
+inline constexpr int kModelSeeds = static_cast<int>(ModelSeed::kTailSurfaceArea0) + kMaxSeededTailSurfaces;
+
 class Model {
  public:
   explicit Model(HelicopterParameters parameters);
@@ -235,6 +253,22 @@ class Model {
   // A point given in station/buttline/waterline, expressed in F relative to m.
   Vec3d station_to_F(const StationPoint& s) const;
 
+  // Model-level seeds (ModelSeed): the AD direction of parameter `seed` (-1: none) and a value
+  // that replaces the parameters' own (NaN: none). Set only by ad/parameter_seeding.h's copies.
+  int seed_direction(int seed) const { return seed_direction_[static_cast<size_t>(seed)]; }
+  void set_seed(int seed, int direction, double value);
+  // A parameter read at evaluation time: `value` (the parameters' own) or the copy's, as T with
+  // the seed's direction where T carries seeds.
+  template <typename T>
+  T seeded_value(int seed, double value) const {
+    const double v = std::isnan(seed_value_[static_cast<size_t>(seed)]) ? value : seed_value_[static_cast<size_t>(seed)];
+    if constexpr (carries_seeds_v<T>) {
+      const int d = seed_direction_[static_cast<size_t>(seed)];
+      if (d >= 0) return seed_input<T>(v, d);
+    }
+    return T(v);
+  }
+
  private:
   HelicopterParameters p_;
   Layout layout_;
@@ -254,6 +288,14 @@ class Model {
   std::shared_ptr<const SpringModel> spring_;
   std::shared_ptr<const SectionAeroModel> section_aero_;
   std::shared_ptr<const FuselageAeroLoadsModel> fuselage_aero_;
+  std::array<int, kModelSeeds> seed_direction_ = filled<int, kModelSeeds>(-1);
+  std::array<double, kModelSeeds> seed_value_ = filled<double, kModelSeeds>(std::numeric_limits<double>::quiet_NaN());
+  template <typename V, int N>
+  static std::array<V, N> filled(V v) {
+    std::array<V, N> a;
+    a.fill(v);
+    return a;
+  }
 };
 
 }  // namespace rotorad

@@ -15,6 +15,7 @@
 #include "core/second_order_jet.h"
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace rotorad {
@@ -51,6 +52,33 @@ using SecondOrderScalar = SecondOrderJet<kSecondOrderChunk, kTangentDirections>;
 
 template <typename T>
 inline constexpr bool is_second_order_v = std::is_same_v<T, SecondOrderScalar>;
+
+// Parameters as AD inputs (issue 17, ad/parameter_seeding.h): a seeded model gives its seeded
+// coefficients derivative direction k in SeedScalar (partials) and tangent k in SecondOrderScalar
+// (ad/second_order.h), and only in those two types.
+inline constexpr int kSeedDirections = 8;
+using SeedScalar = AutoDiffN<kSeedDirections>;
+template <typename T>
+inline constexpr bool carries_seeds_v = std::is_same_v<T, SeedScalar> || is_second_order_v<T>;
+
+// value as T with a unit derivative in direction `direction` (none for -1): the AD input of a
+// seeded coefficient. A direction the type does not hold gives NaN, never a plausible number.
+template <typename T>
+T seed_input(double value, int direction) {
+  static_assert(carries_seeds_v<T>, "seed_input: a seed-carrying scalar");
+  if constexpr (std::is_same_v<T, SeedScalar>) {
+    SeedScalar s(value);
+    s.derivatives().setZero();
+    if (direction >= kSeedDirections) s.value() = std::numeric_limits<double>::quiet_NaN();
+    else if (direction >= 0) s.derivatives()(direction) = 1.0;
+    return s;
+  } else {
+    T s(value);
+    if (direction >= kTangentDirections) s = T(std::numeric_limits<double>::quiet_NaN());
+    else if (direction >= 0) s.t(direction) = 1.0;
+    return s;
+  }
+}
 
 // The plain value, through any depth of nesting.
 inline double value_of(double x) { return x; }

@@ -54,7 +54,7 @@ def compute(rotorad, jobs=2):
     return {"params": [p["name"] for p in params], "values": [p["value"] for p in params],
             "phugoid": mode(phugoid), "dutch_roll": mode(dutch),
             "trim_pitch_deg": j["trim"]["attitude"]["pitch_deg"], "wall_seconds": j["wall_seconds"],
-            "rebuilds": j["model_rebuilds"]}
+            "rebuilds": j["model_rebuilds"], "exact": sum(1 for p in params if p.get("linear") == "ad")}
 
 
 def ranked(m, key="d_re"):
@@ -96,8 +96,9 @@ def markdown(data, fig_rel="figures"):
     return f"""## Beyond the seed: parameter sensitivities of the 100 kt body modes
 
 `rotorad {' '.join(command()[:6])} --param ...` ({len(data['params'])} parameters, {data['rebuilds']} model
-rebuilds, {data['wall_seconds']:.1f} s) gives the exact-to-truncation derivatives of every body8 eigenvalue
-of the seed's `uh60a` at {SPEED} kt with respect to each case key (docs/sensitivity.md). Normalised as
+rebuilds, {data['wall_seconds']:.1f} s) gives the derivatives of every body8 eigenvalue
+of the seed's `uh60a` at {SPEED} kt with respect to each case key (docs/sensitivity.md): exact for the
+{data['exact']} seeded coefficients (second-order AD), exact to the differences' truncation for the others. Normalised as
 p d(lambda)/dp, each number is the change of the eigenvalue per unit relative change of the parameter
 (a 1 % change moves it by a hundredth of that). The trim moves with every parameter (pitch attitude
 {data['trim_pitch_deg']:.2f} deg at the nominal point): these are total derivatives, not frozen-trim ones.

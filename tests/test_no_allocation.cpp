@@ -52,6 +52,10 @@ long allocations_during_evaluate(const Model& model, const Representation& rep, 
     for (int i = 0; i < L.size_x(); ++i) X(i).derivatives().setZero(8);
     X(L.f()).derivatives()(0) = 1.0;
   }
+  if constexpr (is_second_order_v<T>) {  // a Jacobian direction and a tangent
+    X(L.f()).j(0) = 1.0;
+    X(L.f() + 1).t(0) = 1.0;
+  }
   RotorSummary<T> summary;
   evaluate<T>(model, rep, X, E, Y, &summary);  // warm-up
   g_allocations = 0;
@@ -75,6 +79,7 @@ TEST_CASE("evaluate does not allocate", "[performance][model]") {
       CHECK(allocations_during_evaluate<AutoDiffN<8>>(model, rep, X) == 0);
 #ifndef ROTORAD_FEW_SCALARS
       CHECK(allocations_during_evaluate<AutoDiffN<16>>(model, rep, X) == 0);
+      CHECK(allocations_during_evaluate<SecondOrderScalar>(model, rep, X) == 0);
 #endif
     }
     // the counter works: dynamic-size derivatives allocate at every operation

@@ -364,7 +364,10 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
   const TrimPoint& t = uh60a_100kt();
   std::vector<analysis::CaseParameter> exact{case_parameter(name, {}, "rotor.aero.lift_slope", t.model),
                                              case_parameter(name, {}, "rotor.springs.lag_damper.damping", t.model),
-                                             case_parameter(name, {}, "fuselage.mass", t.model)};
+                                             case_parameter(name, {}, "fuselage.mass", t.model),
+                                             case_parameter(name, {}, "tail.surfaces[0].area", t.model),
+                                             case_parameter(name, {}, "fuselage.inertia.iyy", t.model),
+                                             case_parameter(name, {}, "fuselage.cg.station", t.model)};
   std::vector<analysis::CaseParameter> differenced = exact;
   for (auto& p : differenced) p.coefficient.reset();
   analysis::SensitivityOptions o;
@@ -378,11 +381,10 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
     for (const auto& p : a.parameters) CHECK(p.linear == "difference");
     return;
   }
-  CHECK(a.parameters[0].linear == "ad");
-  CHECK(a.parameters[1].linear == "ad");
-  CHECK(a.parameters[2].linear == "difference");  // not a seeded coefficient
+  for (size_t k = 0; k < 5; ++k) CHECK(a.parameters[k].linear == "ad");  // five seeded: two passes of four
+  CHECK(a.parameters[5].linear == "difference");  // the c.g. station moves the model's geometry: differenced
   CHECK(d.parameters[0].linear == "difference");
-  CHECK(a.model_rebuilds == 4);  // the fuselage mass's four; the coefficients' copies are not rebuilt cases
+  CHECK(a.model_rebuilds == 4);  // the c.g. station's four; the coefficients' copies are not rebuilt cases
   for (size_t k = 0; k < exact.size(); ++k) {
     INFO(exact[k].name);
     const Eigen::MatrixXd& A = a.linear_sensitivity->A[k];
@@ -403,6 +405,15 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
   CHECK(max_abs(A - full_d.linear_sensitivity->A[0]) <= 1e-7 * max_abs(A));
   CHECK(max_abs(full.linear_sensitivity->C[0] - full_d.linear_sensitivity->C[0]) <=
         1e-7 * max_abs(full.linear_sensitivity->C[0]));
+  // at one azimuth in rotating coordinates
+  o.linearize.azimuth_deg = 30.0;
+  o.linearize.frame = linear::Frame::kRotating;
+  const auto at = analysis::sensitivity(t.c, *t.model, {exact[1]}, o);
+  const auto at_d = analysis::sensitivity(t.c, *t.model, {differenced[1]}, o);
+  CHECK(at.parameters[0].linear == "ad");
+  CHECK(max_abs(at.linear_sensitivity->A[0] - at_d.linear_sensitivity->A[0]) <= 1e-7 * max_abs(at.linear_sensitivity->A[0]));
+  // (D's derivative is small beside the rest: the differences' rounding shows at 5e-7 of it)
+  CHECK(max_abs(at.linear_sensitivity->D[0] - at_d.linear_sensitivity->D[0]) <= 1e-6 * max_abs(at.linear_sensitivity->D[0]));
 }
 
 TEST_CASE("a case document parsed once builds the cases its overrides describe", "[io][sensitivity]") {

@@ -545,3 +545,56 @@ TEST_CASE("springs, dampers and the lag damper are AD inputs: exact partials at 
     }
   }
 }
+
+TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD inputs: exact partials",
+          "[sensitivity][model][ad]") {
+  // The model reads these at evaluation time (Model::seeded_value): the fuselage's gravity and
+  // d'Alembert loads are linear in its mass and principal moments, a surface's loads in its area,
+  // and nothing else depends on them, so every row of E and Y follows E(p + dp) - E(p) = dp dE/dp
+  // to round-off, and the seeded derivatives equal the Richardson differences of rebuilt models.
+  const std::string name = "uh60a";
+  const Case c = load_case(name);
+  const auto model = std::make_shared<const Model>(build_model(c));
+  const Layout& L = model->layout();
+  const Eigen::VectorXd X = test::random_state(*model, 11, 0.05);
+  const std::vector<std::string> keys{"fuselage.mass", "fuselage.inertia.ixx", "fuselage.inertia.iyy",
+                                      "fuselage.inertia.izz", "tail.surfaces[0].area", "tail.surfaces[2].area"};
+  std::vector<analysis::CaseParameter> params, differenced;
+  for (const auto& k : keys) {
+    params.push_back(case_parameter(name, {}, k, model));
+    INFO(k);
+    REQUIRE(params.back().coefficient);
+    REQUIRE(ad::can_seed(*model, *params.back().coefficient));
+    differenced.push_back(params.back());
+    differenced.back().coefficient.reset();
+  }
+  // a surface the model does not have is not a coefficient it carries
+  CHECK_FALSE(ad::can_seed(*model, ad::ModelCoefficient::kTailSurfaceArea4));
+  const auto m = analysis::model_sensitivity(*model, params, X, Representation{});
+  const auto d = analysis::model_sensitivity(*model, differenced, X, Representation{});
+  Eigen::VectorXd E0(L.size_e()), Y0(L.size_y());
+  evaluate<double>(*model, Representation{}, X, E0, Y0);
+  for (size_t k = 0; k < keys.size(); ++k) {
+    INFO(keys[k]);
+    CHECK(m.parameters[k].partials == "ad");
+    const Eigen::VectorXd dE = m.dE_dp.col(static_cast<Eigen::Index>(k)), dY = m.dY_dp.col(static_cast<Eigen::Index>(k));
+    const double scale = dE.cwiseAbs().maxCoeff();
+    REQUIRE(scale > 0.0);
+    CHECK((dE - d.dE_dp.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff() <= 1e-7 * scale);
+    // (Y holds the accelerations as inputs, so the fuselage's data do not reach it: dY = 0 where
+    // the differences leave their rounding)
+    const double y_scale = std::max(dY.cwiseAbs().maxCoeff(), scale);
+    CHECK((dY - d.dY_dp.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff() <= 1e-7 * y_scale);
+    const double dp = 0.5 * params[k].value;
+    Eigen::VectorXd E(L.size_e()), Y(L.size_y());
+    evaluate<double>(*params[k].rebuild(params[k].value + dp).model, Representation{}, X, E, Y);
+    CHECK(((E - E0) / dp - dE).cwiseAbs().maxCoeff() <= 1e-9 * scale);
+    CHECK(((Y - Y0) / dp - dY).cwiseAbs().maxCoeff() <= 1e-9 * y_scale);
+    // the coefficient's copy is the rebuilt model
+    Eigen::VectorXd Ec(L.size_e()), Yc(L.size_y());
+    evaluate<double>(ad::coefficient_copy(*model, *params[k].coefficient, params[k].value + dp), Representation{}, X, Ec, Yc);
+    CHECK((Ec - E).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + E.cwiseAbs().maxCoeff()));
+  }
+  // a seed on the wrong parameter fails: the mass's derivative is not the inertia's
+  CHECK((m.dE_dp.col(0) - m.dE_dp.col(1)).cwiseAbs().maxCoeff() > 1e-3 * m.dE_dp.col(0).cwiseAbs().maxCoeff());
+}
