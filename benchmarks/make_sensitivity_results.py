@@ -24,7 +24,7 @@ lines = ["# Sensitivity benchmarks", "",
          f"The issue's aim is a ratio of 0.2 or less; measured {ratio:.2f}. "
          + ("Met." if ratio <= 0.2 else "Not met: each parameter that is not a seeded coefficient costs four rebuilt "
             "models and four linearizations (the Richardson points) where the differences need two of each and two "
-            "warm-started re-trims; the seeded ones cost about the same in the second-order pass (below)."), ""]
+            "warm-started re-trims; the seeded ones take the second-order pass (below), without rebuilt models."), ""]
 if "accuracy" in r:
     lines += ["Accuracy against a reference (Richardson-extrapolated differences of re-trims at steps 1e-3 and "
               "5e-4 relative, trims converged to 1e-13): the largest error over the simple eigenvalues, relative to "
