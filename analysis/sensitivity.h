@@ -11,9 +11,13 @@
 // (AD); the partial derivatives in p are taken on the model rebuilt at p +- h and p +- h/2 and
 // combined by Richardson extrapolation (error O(h^4), no solver tolerance in it, since V is held),
 // or one-sided where the parameter sits at a bound of its range (ParameterStep::scheme). Where
-// the model carries p as an AD input (CaseParameter::coefficient), dF/dp, dE/dp and dY/dp are
-// exact instead (ParameterStep::partials "ad"); docs/sensitivity.md gives the accuracy measured against closed forms. Eigenvalue derivatives
-// follow from dA/dp (linear/eigenvalue_derivatives.h), for simple eigenvalues only.
+// the model carries p as an AD input (CaseParameter::coefficient: a component's coefficient or the
+// model's own datum, ad/parameter_seeding.h), dF/dp, dE/dp and dY/dp are exact instead
+// (ParameterStep::partials "ad"), and so is the linear model's total derivative, by second-order
+// AD along the tangent (ad/second_order.h; ParameterStep::linear "ad"); its reported outputs are
+// differenced along the tangent on copies of the model, not rebuilt cases. docs/sensitivity.md
+// gives the accuracy measured against closed forms. Eigenvalue derivatives follow from dA/dp
+// (linear/eigenvalue_derivatives.h), for simple eigenvalues only.
 #pragma once
 
 #include "ad/parameter_seeding.h"
