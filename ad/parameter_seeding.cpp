@@ -25,8 +25,8 @@ T seeded(double value, int direction) {
 }
 int direction(const Directions& d, ModelCoefficient c) { return d[static_cast<size_t>(c)]; }
 
-// The model's Greenberg section with its coefficients seeded: for SeedScalar flows each is a
-// SeedScalar; other scalars see `base`.
+// The model's Greenberg section with its coefficients seeded: for the seed-carrying scalars
+// (SeedScalar, SecondOrderScalar: core/scalar.h) each is seeded; other scalars see `base`.
 struct SeededGreenbergSection {
   GreenbergSection base;
   Directions directions;
