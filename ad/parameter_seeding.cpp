@@ -18,11 +18,6 @@ namespace {
 constexpr int kCoefficients = static_cast<int>(ModelCoefficient::kTailSurfaceArea4) + 1;
 using Directions = std::array<int, kCoefficients>;  // AD direction of each coefficient, -1: not seeded
 
-// value as T: a unit derivative in its direction, if it has one (core/scalar.h)
-template <typename T>
-T seeded(double value, int direction) {
-  return seed_input<T>(value, direction);
-}
 int direction(const Directions& d, ModelCoefficient c) { return d[static_cast<size_t>(c)]; }
 
 // The model's Greenberg section with its coefficients seeded: for the seed-carrying scalars
@@ -35,7 +30,7 @@ struct SeededGreenbergSection {
   SectionLoads<T> operator()(const SectionFlow<T>& flow) const {
     if constexpr (carries_seeds_v<T>) {
       const GreenbergCoefficients<double> k = base.coefficients();
-      const auto at = [&](double v, ModelCoefficient c) { return seeded<T>(v, direction(directions, c)); };
+      const auto at = [&](double v, ModelCoefficient c) { return seed_input<T>(v, direction(directions, c)); };
       const GreenbergCoefficients<T> s{
           at(k.lift_slope, ModelCoefficient::kSectionLiftSlope),
           {at(k.drag[0], ModelCoefficient::kSectionDrag0), at(k.drag[1], ModelCoefficient::kSectionDrag1),
@@ -62,8 +57,8 @@ struct SeededSprings {
     if constexpr (carries_seeds_v<T>) {
       Vec3<T> K, C;
       for (int i = 0; i < 3; ++i) {
-        K(i) = seeded<T>(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
-        C(i) = seeded<T>(damping_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringDampingX) + i]);
+        K(i) = seed_input<T>(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
+        C(i) = seed_input<T>(damping_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringDampingX) + i]);
       }
       if constexpr (std::is_same_v<Springs, NonorthogonalSprings>) {  // (flap, lag, torsion) = (y, z, x)
         const Vec3<T> K_fls(K(1), K(2), K(0)), C_fls(C(1), C(2), C(0));
@@ -84,10 +79,10 @@ struct SeededLagDamper {
   template <typename T>
   Vec3<T> operator()(const HingeState<T>& s) const {
     if constexpr (carries_seeds_v<T>) {
-      return LinearLagDamper::moments(s, seeded<T>(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
-                                      seeded<T>(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
-                                      seeded<T>(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
-                                      seeded<T>(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
+      return LinearLagDamper::moments(s, seed_input<T>(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
+                                      seed_input<T>(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
+                                      seed_input<T>(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
+                                      seed_input<T>(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
     } else {
       return base(s);
     }
@@ -278,7 +273,7 @@ Model coefficient_copy(const Model& model, ModelCoefficient c, double value) {
 
 VectorX<SeedScalar> to_seed_scalar(const Eigen::VectorXd& X) {
   VectorX<SeedScalar> x(X.size());
-  for (Eigen::Index i = 0; i < X.size(); ++i) x(i) = seeded<SeedScalar>(X(i), -1);
+  for (Eigen::Index i = 0; i < X.size(); ++i) x(i) = seed_input<SeedScalar>(X(i), -1);
   return x;
 }
 

@@ -193,7 +193,7 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
     for (size_t j = 0; j < cols.size(); ++j) h[j] = step * (1.0 + std::abs(X(cols[j])));
     ad::central_difference(*model_, rep, X, cols, h, dE, dY);
   }
-  return assemble(X, dE, dY, nullptr, nullptr, nullptr);
+  return assemble(X, cols, dE, dY, nullptr, nullptr, nullptr);
 }
 
 StateSpace Linearizer::linearize_with_tangents(const Eigen::VectorXd& X, const Eigen::MatrixXd& dX, const Model& evaluated,
@@ -203,16 +203,16 @@ StateSpace Linearizer::linearize_with_tangents(const Eigen::VectorXd& X, const E
   if (evaluated.layout().size_x() != L.size_x() || evaluated.layout().size_e() != L.size_e() ||
       evaluated.layout().size_y() != L.size_y())
     throw std::invalid_argument("linearize_with_tangents: the evaluated model is not a copy of this one");
-  const ad::JacobianTangents j = ad::jacobian_tangents(evaluated, representation(), X, dX, columns());
-  return assemble(X, j.dE, j.dY, &j.dE_t, &j.dY_t, &tangents);
+  const std::vector<int> cols = columns();
+  const ad::JacobianTangents j = ad::jacobian_tangents(evaluated, representation(), X, dX, cols);
+  return assemble(X, cols, j.dE, j.dY, &j.dE_t, &j.dY_t, &tangents);
 }
 
-StateSpace Linearizer::assemble(const Eigen::VectorXd& X, const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY,
-                                const std::vector<Eigen::MatrixXd>* dE_t, const std::vector<Eigen::MatrixXd>* dY_t,
-                                std::vector<StateSpaceTangent>* tangents) const {
+StateSpace Linearizer::assemble(const Eigen::VectorXd& X, const std::vector<int>& cols, const Eigen::MatrixXd& dE,
+                                const Eigen::MatrixXd& dY, const std::vector<Eigen::MatrixXd>* dE_t,
+                                const std::vector<Eigen::MatrixXd>* dY_t, std::vector<StateSpaceTangent>* tangents) const {
   const Layout& L = model_->layout();
   const Representation rep = representation();
-  const std::vector<int> cols = columns();
   if (!dE.allFinite() || !dY.allFinite()) throw_not_finite(L, rep, cols, dE, dY);
   if (dE_t)
     for (size_t t = 0; t < dE_t->size(); ++t)

@@ -77,7 +77,8 @@ class Linearizer {
   // The columns of X a linearization differentiates: q, v, x, u, then the accelerations a, x'.
   std::vector<int> columns() const;
   // A, B, C, D from the Jacobian at X (and their tangents from the Jacobian's, when given).
-  StateSpace assemble(const Eigen::VectorXd& X, const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY,
+  StateSpace assemble(const Eigen::VectorXd& X, const std::vector<int>& columns, const Eigen::MatrixXd& dE,
+                      const Eigen::MatrixXd& dY,
                       const std::vector<Eigen::MatrixXd>* dE_t, const std::vector<Eigen::MatrixXd>* dY_t,
                       std::vector<StateSpaceTangent>* tangents) const;
   // The nonrotating form of `input` with the multiblade transform at X_rotating's azimuth and

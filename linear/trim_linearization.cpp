@@ -37,54 +37,60 @@ StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::Harmo
   return lin.linearize_with_tangents(lin.from_rotating(XR), dX, evaluated, tangents);
 }
 
-StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
-                                        std::vector<StateSpaceTangent>& tangents) {
+namespace {
+
+// The Gauss-Legendre average of at(psi, tangents) over one fundamental period, and of the
+// tangents alongside when given (weights sum to 2 on [-1, 1]).
+template <class At>
+StateSpace average_over_period(const Linearizer& lin, const trim::HarmonicBalance& hb, int points, At at,
+                               std::vector<StateSpaceTangent>* tangents) {
   std::vector<double> nodes, weights;
   gauss_legendre(points, nodes, weights);
   const double period = fundamental_period(lin.frame(), hb.model().layout().nb);
   StateSpace avg;
-  std::vector<StateSpaceTangent> at;
+  std::vector<StateSpaceTangent> point_tangents;
   for (int k = 0; k < points; ++k) {
     const double psi = 0.5 * period * (nodes[k] + 1.0);
-    const StateSpace s = linearize_trim_with_tangents(lin, hb, V, dV, psi, evaluated, at);
-    const double w = 0.5 * weights[k];  // (as averaged_model)
+    const StateSpace s = at(psi, tangents ? &point_tangents : nullptr);
+    const double w = 0.5 * weights[k];
     if (k == 0) {
       avg = s;
       avg.A *= w, avg.B *= w, avg.C *= w, avg.D *= w;
-      tangents = at;
-      for (StateSpaceTangent& t : tangents) t.A *= w, t.B *= w, t.C *= w, t.D *= w;
+      if (tangents) {
+        *tangents = point_tangents;
+        for (StateSpaceTangent& t : *tangents) t.A *= w, t.B *= w, t.C *= w, t.D *= w;
+      }
     } else {
       avg.A += w * s.A, avg.B += w * s.B, avg.C += w * s.C, avg.D += w * s.D;
-      for (size_t t = 0; t < at.size(); ++t) {
-        tangents[t].A += w * at[t].A, tangents[t].B += w * at[t].B;
-        tangents[t].C += w * at[t].C, tangents[t].D += w * at[t].D;
-      }
+      if (tangents)
+        for (size_t t = 0; t < point_tangents.size(); ++t) {
+          (*tangents)[t].A += w * point_tangents[t].A, (*tangents)[t].B += w * point_tangents[t].B;
+          (*tangents)[t].C += w * point_tangents[t].C, (*tangents)[t].D += w * point_tangents[t].D;
+        }
     }
   }
   avg.azimuth = std::numeric_limits<double>::quiet_NaN();
   return avg;
 }
 
+}  // namespace
+
+StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
+                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
+                                        std::vector<StateSpaceTangent>& tangents) {
+  return average_over_period(
+      lin, hb, points,
+      [&](double psi, std::vector<StateSpaceTangent>* t) {
+        return linearize_trim_with_tangents(lin, hb, V, dV, psi, evaluated, *t);
+      },
+      &tangents);
+}
+
 StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
                           int points, Derivatives d, double step) {
-  std::vector<double> nodes, weights;
-  gauss_legendre(points, nodes, weights);
-  const double period = fundamental_period(lin.frame(), hb.model().layout().nb);
-  StateSpace avg;
-  for (int k = 0; k < points; ++k) {
-    const double psi = 0.5 * period * (nodes[k] + 1.0);
-    const StateSpace s = linearize_trim(lin, hb, V, psi, d, step);
-    const double w = 0.5 * weights[k];  // weights sum to 2 on [-1, 1]
-    if (k == 0) {
-      avg = s;
-      avg.A *= w, avg.B *= w, avg.C *= w, avg.D *= w;
-    } else {
-      avg.A += w * s.A, avg.B += w * s.B, avg.C += w * s.C, avg.D += w * s.D;
-    }
-  }
-  avg.azimuth = std::numeric_limits<double>::quiet_NaN();
-  return avg;
+  return average_over_period(
+      lin, hb, points, [&](double psi, std::vector<StateSpaceTangent>*) { return linearize_trim(lin, hb, V, psi, d, step); },
+      nullptr);
 }
 
 }  // namespace rotorad::linear

@@ -314,40 +314,35 @@ void HarmonicBalance::residual(const VectorX<T>& V, VectorX<T>& F, T* mean_shaft
   for (size_t i = 0; i < scale_augmented_.size(); ++i) F(n_rotor_eq + scale_fixed_.size() + i) *= scale_augmented_[i];
 }
 
-Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) const {
+template <typename T>
+VectorX<T> HarmonicBalance::state_in(const VectorX<T>& V, double psi) const {
   const Layout& L = model_->layout();
-  const int nh = settings_.harmonics;
   const int n_fixed = static_cast<int>(fixed_x_.size());
-  Eigen::VectorXd X = base_;
+  VectorX<T> X(L.size_x());
+  for (int i = 0; i < L.size_x(); ++i) X(i) = T(base_(i));  // (fixed-size T: zero derivatives)
   for (int i = 0; i < n_fixed; ++i) X(fixed_x_[i]) = V(i);
-  apply_schedules(X);
-  X(L.f() + kPsi) = psi;
-  const double omega = X(L.fd() + kPsi);
-  set_rotor_state<double>(L, rotor_types_, V, n_fixed, nh, psi, omega, X);
+  apply_schedules(X);  // (a schedule moves with the controls: X is not linear in V)
+  X(L.f() + kPsi) = T(psi);
+  const T omega = X(L.fd() + kPsi);
+  set_rotor_state<T>(L, rotor_types_, V, n_fixed, settings_.harmonics, psi, omega, X);
   return X;
 }
 
+Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) const { return state_in<double>(V, psi); }
+
 Eigen::MatrixXd HarmonicBalance::state_tangents_at(const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi) const {
   using S = TangentScalar;
-  const Layout& L = model_->layout();
   if (V.size() != unknowns() || dV.rows() != unknowns() || dV.cols() > kTangentDirections)
     throw std::invalid_argument("state_tangents_at: V or dV has the wrong size");
-  const int nh = settings_.harmonics;
-  const int n_fixed = static_cast<int>(fixed_x_.size());
   const int nt = static_cast<int>(dV.cols());
-  VectorX<S> Va(unknowns()), X(L.size_x());
+  VectorX<S> Va(unknowns());
   for (int i = 0; i < unknowns(); ++i) {
     Va(i) = S(V(i), S::DerType::Zero());
     Va(i).derivatives().head(nt) = dV.row(i).transpose();
   }
-  for (int i = 0; i < L.size_x(); ++i) X(i) = S(base_(i), S::DerType::Zero());
-  for (int i = 0; i < n_fixed; ++i) X(fixed_x_[i]) = Va(i);
-  apply_schedules(X);  // (a schedule moves with the controls: not linear in V)
-  X(L.f() + kPsi) = S(psi, S::DerType::Zero());
-  const S omega = X(L.fd() + kPsi);
-  set_rotor_state<S>(L, rotor_types_, Va, n_fixed, nh, psi, omega, X);
-  Eigen::MatrixXd dX(L.size_x(), nt);
-  for (int i = 0; i < L.size_x(); ++i) dX.row(i) = X(i).derivatives().head(nt).transpose();
+  const VectorX<S> X = state_in<S>(Va, psi);
+  Eigen::MatrixXd dX(X.size(), nt);
+  for (Eigen::Index i = 0; i < X.size(); ++i) dX.row(i) = X(i).derivatives().head(nt).transpose();
   return dX;
 }
 

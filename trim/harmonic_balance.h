@@ -106,6 +106,9 @@ class HarmonicBalance {
   std::vector<ScheduledSurface> scheduled_;
   template <typename T>
   void apply_schedules(VectorX<T>& X) const;
+  // The model input at blade-1 azimuth psi from the unknowns V (state_at; in T for its tangents).
+  template <typename T>
+  VectorX<T> state_in(const VectorX<T>& V, double psi) const;
   std::vector<std::string> unknown_names_, equation_names_;
   std::vector<EquationGroup> groups_;
 };
