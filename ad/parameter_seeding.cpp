@@ -36,8 +36,10 @@ struct SeededGreenbergSection {
           {at(k.drag[0], ModelCoefficient::kSectionDrag0), at(k.drag[1], ModelCoefficient::kSectionDrag1),
            at(k.drag[2], ModelCoefficient::kSectionDrag2)},
           {at(k.camber_moment[0], ModelCoefficient::kSectionCamberMoment0),
-           at(k.camber_moment[1], ModelCoefficient::kSectionCamberMoment1)}};
-      return greenberg_section_loads(flow, base.p, s, base.density, base.velocity_epsilon);
+           at(k.camber_moment[1], ModelCoefficient::kSectionCamberMoment1)},
+          at(k.semichord, ModelCoefficient::kSectionSemichord),
+          at(k.density, ModelCoefficient::kAirDensity)};
+      return greenberg_section_loads(flow, base.p, s, base.velocity_epsilon);
     } else {
       return base(flow);
     }
@@ -91,18 +93,26 @@ struct SeededLagDamper {
 
 enum class Component { kSection, kSprings, kLagDamper, kModelData };
 Component component_of(ModelCoefficient c) {
-  if (c <= ModelCoefficient::kSectionCamberMoment1) return Component::kSection;
+  if (c <= ModelCoefficient::kSectionSemichord) return Component::kSection;
   if (c <= ModelCoefficient::kSpringDampingZ) return Component::kSprings;
   if (c <= ModelCoefficient::kLagDamperZeroAngle) return Component::kLagDamper;
   return Component::kModelData;
 }
 // The model-level seed (core/model.h) of a kModelData coefficient.
-int model_seed_of(ModelCoefficient c) {
-  return static_cast<int>(ModelSeed::kFuselageMass) + (static_cast<int>(c) - static_cast<int>(ModelCoefficient::kFuselageMass));
+ModelSeed model_seed_of(ModelCoefficient c) {
+  return static_cast<ModelSeed>(static_cast<int>(ModelSeed::kFuselageMass) +
+                                (static_cast<int>(c) - static_cast<int>(ModelCoefficient::kFuselageMass)));
+}
+// The air density is model data that the section's component holds too.
+bool enters_section(ModelCoefficient c) {
+  return component_of(c) == Component::kSection || c == ModelCoefficient::kAirDensity;
 }
 static_assert(static_cast<int>(ModelCoefficient::kTailSurfaceArea4) - static_cast<int>(ModelCoefficient::kFuselageMass) + 1 ==
                   kModelSeeds,
               "one model coefficient per model seed, in the same order");
+static_assert(static_cast<int>(ModelCoefficient::kCgWaterline) - static_cast<int>(ModelCoefficient::kFuselageMass) ==
+                  static_cast<int>(ModelSeed::kCgWaterline) - static_cast<int>(ModelSeed::kFuselageMass),
+              "the model coefficients in the order of the model seeds");
 
 }  // namespace
 
@@ -112,6 +122,18 @@ std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key)
       {"fuselage.inertia.ixx", ModelCoefficient::kFuselageIxx},
       {"fuselage.inertia.iyy", ModelCoefficient::kFuselageIyy},
       {"fuselage.inertia.izz", ModelCoefficient::kFuselageIzz},
+      {"environment.air_density", ModelCoefficient::kAirDensity},
+      {"rotor.blade.mass", ModelCoefficient::kBladeMass},
+      {"rotor.blade.cg[0]", ModelCoefficient::kBladeCgX},
+      {"rotor.blade.cg[1]", ModelCoefficient::kBladeCgY},
+      {"rotor.blade.cg[2]", ModelCoefficient::kBladeCgZ},
+      {"rotor.first_offset", ModelCoefficient::kFirstOffset},
+      {"rotor.aero.twist_root", ModelCoefficient::kTwistRoot},
+      {"rotor.aero.twist_slope", ModelCoefficient::kTwistSlope},
+      {"fuselage.cg.station", ModelCoefficient::kCgStation},
+      {"fuselage.cg.buttline", ModelCoefficient::kCgButtline},
+      {"fuselage.cg.waterline", ModelCoefficient::kCgWaterline},
+      {"rotor.aero.semichord", ModelCoefficient::kSectionSemichord},
       {"tail.surfaces[0].area", ModelCoefficient::kTailSurfaceArea0},
       {"tail.surfaces[1].area", ModelCoefficient::kTailSurfaceArea1},
       {"tail.surfaces[2].area", ModelCoefficient::kTailSurfaceArea2},
@@ -152,6 +174,9 @@ bool can_seed(const Model& model, ModelCoefficient c) {
     case Component::kLagDamper:
       return s.type == SpringType::kUser && s.user_model == "linear-lag-damper" && spring == "linear-lag-damper";
     case Component::kModelData: {  // read by the evaluation itself; a tail surface the model has
+      if (c == ModelCoefficient::kAirDensity)  // also in the section, and the fuselage's loads by their linearity
+        return model.section_aero_model().name() == "greenberg" &&
+               (model.fuselage_aero_model().name() == "drag-area" || model.fuselage_aero_model().name() == "table");
       const int surface = static_cast<int>(c) - static_cast<int>(ModelCoefficient::kTailSurfaceArea0);
       return surface < 0 || surface < static_cast<int>(model.tail_surfaces().size());
     }
@@ -172,6 +197,7 @@ double& coefficient_in(HelicopterParameters& P, ModelCoefficient c) {
     case ModelCoefficient::kSectionDrag2: return a.drag[2];
     case ModelCoefficient::kSectionCamberMoment0: return a.camber_moment[0];
     case ModelCoefficient::kSectionCamberMoment1: return a.camber_moment[1];
+    case ModelCoefficient::kSectionSemichord: return a.semichord;
     case ModelCoefficient::kSpringStiffnessX: return s.stiffness(0);
     case ModelCoefficient::kSpringStiffnessY: return s.stiffness(1);
     case ModelCoefficient::kSpringStiffnessZ: return s.stiffness(2);
@@ -182,7 +208,7 @@ double& coefficient_in(HelicopterParameters& P, ModelCoefficient c) {
     case ModelCoefficient::kLagDamperDamping: return s.lag_damper_damping;
     case ModelCoefficient::kLagDamperArm: return s.lag_damper_arm;
     case ModelCoefficient::kLagDamperZeroAngle: return s.lag_damper_zero_angle;
-    default: break;  // the model's own data: Model::set_seed, not the parameters
+    default: break;  // the model's own data: Model::set_seeded_parameter
   }
   throw std::invalid_argument("coefficient_in: unknown coefficient");
 }
@@ -245,22 +271,26 @@ Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coeff
     if (d >= 0) throw std::invalid_argument("seeded_copy: a coefficient given twice");
     d = static_cast<int>(k);
     const Component component = component_of(coefficients[k]);
-    if (component == Component::kSection) section = true;
-    else if (component != Component::kModelData) springs = true;
+    if (enters_section(coefficients[k])) section = true;
+    if (component == Component::kSprings || component == Component::kLagDamper) springs = true;
   }
   Model copy = copy_with_seeded_components(model, model.parameters(), directions, section, springs);
   for (size_t k = 0; k < coefficients.size(); ++k)
     if (component_of(coefficients[k]) == Component::kModelData)
-      copy.set_seed(model_seed_of(coefficients[k]), static_cast<int>(k), std::numeric_limits<double>::quiet_NaN());
+      copy.set_seed_direction(model_seed_of(coefficients[k]), static_cast<int>(k));
   return copy;
 }
 
 Model coefficient_copy(const Model& model, ModelCoefficient c, double value) {
   if (!can_seed(model, c))
     throw std::invalid_argument("coefficient_copy: the model's component is not the built-in one its parameters describe");
-  if (component_of(c) == Component::kModelData) {  // the evaluation reads the copy's value instead
-    Model copy = model;
-    copy.set_seed(model_seed_of(c), -1, value);
+  if (component_of(c) == Component::kModelData) {  // the copy's parameters hold the value
+    HelicopterParameters P = model.parameters();
+    if (c == ModelCoefficient::kAirDensity) P.environment.air_density = value;
+    Directions none;
+    none.fill(-1);
+    Model copy = enters_section(c) ? copy_with_seeded_components(model, P, none, true, false) : model;
+    copy.set_seeded_parameter(model_seed_of(c), value);
     return copy;
   }
   HelicopterParameters P = model.parameters();

@@ -8,8 +8,11 @@
 // component's loads is the whole partial derivative. A model whose component was replaced
 // (Model::set_section_aero_model, set_spring_model) cannot be seeded there; callers difference.
 // And parameters of the model's own data that the evaluation reads directly, through
-// Model::seeded_value (core/model.h ModelSeed): the fuselage's mass and principal moments of
-// inertia and the tail surfaces' areas.
+// Model::seeded_value (core/model.h ModelSeed): the fuselage's mass, principal moments of inertia
+// and c.g., the air density, the blade's mass and c.g., the first hinge offset, the blade twist
+// and the tail surfaces' areas. The air density enters the section component too (it is seeded
+// there as well), and the fuselage's loads by their linearity in it: it is carried only with the
+// built-in section and fuselage models.
 #pragma once
 
 #include "core/helicopter.h"
@@ -29,6 +32,7 @@ enum class ModelCoefficient {
   kSectionDrag2,          // rotor.aero.drag[2], d2
   kSectionCamberMoment0,  // rotor.aero.camber_moment[0], m0
   kSectionCamberMoment1,  // rotor.aero.camber_moment[1], m1
+  kSectionSemichord,      // rotor.aero.semichord, b
   kSpringStiffnessX,      // rotor.springs.stiffness[0], K_x (torsion), nonorthogonal or orthogonal springs
   kSpringStiffnessY,      // rotor.springs.stiffness[1], K_y (flap)
   kSpringStiffnessZ,      // rotor.springs.stiffness[2], K_z (lag)
@@ -44,6 +48,17 @@ enum class ModelCoefficient {
   kFuselageIxx,           // fuselage.inertia.ixx
   kFuselageIyy,           // fuselage.inertia.iyy
   kFuselageIzz,           // fuselage.inertia.izz
+  kAirDensity,            // environment.air_density (also the section's)
+  kBladeMass,             // rotor.blade.mass
+  kBladeCgX,              // rotor.blade.cg[0..2]
+  kBladeCgY,
+  kBladeCgZ,
+  kFirstOffset,           // rotor.first_offset
+  kTwistRoot,             // rotor.aero.twist_root
+  kTwistSlope,            // rotor.aero.twist_slope
+  kCgStation,             // fuselage.cg.station, .buttline, .waterline
+  kCgButtline,
+  kCgWaterline,
   kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i, i < kMaxSeededTailSurfaces
   kTailSurfaceArea1,
   kTailSurfaceArea2,

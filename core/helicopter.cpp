@@ -152,7 +152,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const Vec3<T> g_F = C_FI * Vec3<T>(T(0.0), T(0.0), T(P.environment.gravity));
   const int iu = L.u();
   const Vec3<T> V_G_F = C_FI * Vec3<T>(X(iu + kGustX), X(iu + kGustY), X(iu + kGustZ));
+  // (the air density as the sensitivities may seed it: Model::seeded_value; the parameters of
+  // the model's own data below are read the same way)
   const double rho = P.environment.air_density;
+  const auto rho_seeded = model.seeded_value<T>(ModelSeed::kAirDensity);
 
   // ---- Rotor DOF and blade controls in rotating coordinates (eq. 194-196) -------------------
   BladeVector<T> r(L.nr), rd(L.nr), rdd(L.nr);
@@ -225,7 +228,12 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const auto& nodes = model.span_nodes();
   const auto& weights = model.span_weights();
   const Mat3<T> I_B = cast3<T>(rotor.blade_inertia);
-  const Vec3<T> p_fb_B = cast3<T>(rotor.blade_cg);
+  const Vec3<T> p_fb_B(T(model.seeded_value<T>(ModelSeed::kBladeCgX)), T(model.seeded_value<T>(ModelSeed::kBladeCgY)),
+                       T(model.seeded_value<T>(ModelSeed::kBladeCgZ)));
+  const auto blade_mass = model.seeded_value<T>(ModelSeed::kBladeMass);
+  const auto first_offset = model.seeded_value<T>(ModelSeed::kFirstOffset);
+  const auto twist_root = model.seeded_value<T>(ModelSeed::kTwistRoot);
+  const auto twist_slope = model.seeded_value<T>(ModelSeed::kTwistSlope);
   const SpringModel& springs = model.spring_model();
   const SectionAeroModel& section_model = model.section_aero_model();
 
@@ -249,7 +257,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     Mat3<T> C_HR;
     C_HR << -c, s, T(0.0), s, c, T(0.0), T(0.0), T(0.0), T(-1.0);
     const Mat3<T> C_FR = C_FH * C_HR;
-    const Vec3<T> p_he_F = rotor.first_offset * C_FR.col(0);
+    const Vec3<T> p_he_F = first_offset * C_FR.col(0);
     const PointMotion<T> e_motion = body_point(h_motion, w_R, dw_R, p_he_F);
 
     // Walk the hinge chain (Table 1): orientation, angular velocity and acceleration.
@@ -316,7 +324,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> p_fb_F = C_FB * p_fb_B;
     const PointMotion<T> b_motion = body_point(f_motion, w_B, dw_B, p_fb_F);
     const Mat3<T> I_B_F = C_FB * I_B * C_FB.transpose();
-    const Vec3<T> F_IG = rotor.blade_mass * (g_F - b_motion.a);
+    const Vec3<T> F_IG = blade_mass * (g_F - b_motion.a);
     const Vec3<T> M_IG = inertial_moment(I_B_F, w_B, dw_B) + cross3(p_fb_F, F_IG);
 
     // Blade-section aerodynamics integrated from x1 to x2 (eq. 92-104).
@@ -325,8 +333,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
       const double x = nodes[i];
       const Vec3<T> p_fx_F = x * C_FB.col(0);
       const PointMotion<T> x_motion = body_point(f_motion, w_B, dw_B, p_fx_F);
-      const double twist = rotor.aero.twist_slope * x + rotor.aero.twist_root;
-      const Mat3<T> C_FC = C_FB * rotation_about(Axis::kX, T(twist));
+      const T twist(twist_slope * x + twist_root);
+      const Mat3<T> C_FC = C_FB * rotation_about(Axis::kX, twist);
       const Vec3<T> V_c = V_G_F + inflow.induced_velocity_F(p_hf_F + p_fx_F) - x_motion.v;  // eq. 97
       const Vec3<T> A_c = -x_motion.a;                                                       // eq. 98
       SectionFlow<T> flow;
@@ -383,7 +391,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     F_aero_rotor += F_A;
     M_aero_rotor += M_A + cross3(p_hf_F, F_A);
     if (want_loads) {
-      const Vec3<T> W_B = rotor.blade_mass * g_F;
+      const Vec3<T> W_B = blade_mass * g_F;
       F_gravity_rotor += W_B;
       M_gravity_rotor += cross3(Vec3<T>(p_hf_F + p_fb_F), W_B);
       M_offset += cross3(p_he_F, F_T);
@@ -411,12 +419,13 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const T mu2 = mu_x * mu_x + mu_y * mu_y;
   const T lambda_fs = V_h_A(2) / omega_r;  // eq. 116, positive down through the disk
   const T lambda = lambda_fs + inflow.lambda0;  // eq. 117
-  const double norm_force = rho * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
+  const SeedableValue<T> norm_force = rho_seeded * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
+  const bool has_air = value_of(norm_force) > 0;
   const Vec3<T> F_aero_A = C_FA.transpose() * F_aero_rotor;
   const Vec3<T> M_aero_A = C_FA.transpose() * M_aero_rotor;
-  const T C_T = norm_force > 0 ? T(-F_aero_A(2) / norm_force) : T(0.0);
-  const T C_s = norm_force > 0 ? T(-M_aero_A(0) / (norm_force * rotor.radius)) : T(0.0);
-  const T C_c = norm_force > 0 ? T(-M_aero_A(1) / (norm_force * rotor.radius)) : T(0.0);
+  const T C_T = has_air ? T(-F_aero_A(2) / norm_force) : T(0.0);
+  const T C_s = has_air ? T(-M_aero_A(0) / (norm_force * rotor.radius)) : T(0.0);
+  const T C_c = has_air ? T(-M_aero_A(1) / (norm_force * rotor.radius)) : T(0.0);
   if (rotor.inflow.model == InflowModel::kPittPeters) {
     const Mat3<T> L_A = pitt_peters_L_disk(mu_x, mu_y, lambda, inflow.lambda0);
     const Vec3<T> lam(X(L.x()), X(L.x() + 1), X(L.x() + 2));
@@ -430,14 +439,16 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   }
 
   // ---- Fuselage (eq. 1-13, 28-39) -----------------------------------------------------------
-  const Vec3<T> p_mc_F = cast3<T>(model.p_mc_F());
+  Vec3<T> p_mc_F;
+  if constexpr (carries_seeds_v<T>) p_mc_F = model.seeded_p_mc_F<T>();
+  else p_mc_F = cast3<T>(model.p_mc_F());
   const PointMotion<T> c_motion = body_point(m_motion, w_F, dw_F, p_mc_F);
   // (the mass and the principal moments as the sensitivities may seed them: Model::seeded_value)
   Mat3<T> I_F = cast3<T>(model.fuselage_inertia_F());
-  I_F(0, 0) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIxx), model.fuselage_inertia_F()(0, 0));
-  I_F(1, 1) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIyy), model.fuselage_inertia_F()(1, 1));
-  I_F(2, 2) = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageIzz), model.fuselage_inertia_F()(2, 2));
-  const T fuselage_mass = model.seeded_value<T>(static_cast<int>(ModelSeed::kFuselageMass), P.fuselage.mass);
+  I_F(0, 0) = model.seeded_value<T>(ModelSeed::kFuselageIxx);
+  I_F(1, 1) = model.seeded_value<T>(ModelSeed::kFuselageIyy);
+  I_F(2, 2) = model.seeded_value<T>(ModelSeed::kFuselageIzz);
+  const auto fuselage_mass = model.seeded_value<T>(ModelSeed::kFuselageMass);
   const Vec3<T> Q_IG = fuselage_mass * (g_F - c_motion.a);
   const Vec3<T> L_IG = inertial_moment(I_F, w_F, dw_F) + cross3(p_mc_F, Q_IG);
 
@@ -455,8 +466,15 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const T v0 = omega_r * inflow.lambda0;
     V_wash_F = Vec3<T>(T(-ekx * v0), T(0.0 * v0), T(ekz * v0));  // air velocity: aft and down
   }
-  const FuselageAeroLoads<T> aero =
-      model.fuselage_aero_model().calc(Vec3<T>(V_G_F + V_wash_F - a_motion.v), rho);
+  // A seeded density: the built-in fuselage models' loads are rho times those at rho = 1 (the
+  // interface takes a double density; ad::can_seed refuses the density for any other model).
+  const bool density_seeded = carries_seeds_v<T> && model.seed_direction(ModelSeed::kAirDensity) >= 0;
+  FuselageAeroLoads<T> aero =
+      model.fuselage_aero_model().calc(Vec3<T>(V_G_F + V_wash_F - a_motion.v), density_seeded ? 1.0 : rho);
+  if (density_seeded) {
+    aero.force_F *= rho_seeded;
+    aero.moment_F *= rho_seeded;
+  }
   const Vec3<T> L_A = aero.moment_F + cross3(p_ma_F, aero.force_F);
 
   const auto& fu = P.fuselage;
@@ -530,8 +548,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> V_fd_F = g.fuselage_downwash ? V_fuselage_downwash_F : Vec3<T>(Vec3<T>::Zero());
     const Vec3<T> V_s_S = C_FS.transpose() * Vec3<T>(V_G_F + V_fd_F + d_TS * C_FS.col(2) - s_motion.v);  // eq. 136, 165
     const T q_ratio = tail_dynamic_pressure_ratio(sp, alpha_f, beta_f);
-    const T area = model.seeded_value<T>(static_cast<int>(ModelSeed::kTailSurfaceArea0) + static_cast<int>(j), sp.area);
-    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, area, rho, V_s_S, q_ratio);
+    const auto area = model.seeded_value<T>(Model::tail_surface_area_seed(j));
+    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, area, rho_seeded, V_s_S, q_ratio);
     Q_S += F_s_F;
     L_S += cross3(p_ms_F, F_s_F);  // eq. 7: no moment at the surface itself
     if (summary && j < static_cast<size_t>(kMaxTailSurfaces))
@@ -550,7 +568,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const T d_TR = downwash(model.tail_rotor_downwash());
     const Vec3<T> V_fd_F = fdw.enabled && fdw.tail_rotor ? V_fuselage_downwash_F : Vec3<T>(Vec3<T>::Zero());
     const Vec3<T> V_r_T = C_FT.transpose() * Vec3<T>(V_G_F + V_fd_F + d_TR * C_FT.col(2) - r_motion.v);  // eq. 142, 164
-    tail = tail_rotor_loads(P.tail_rotor.rotor, V_r_T, X(iu + kTailRotorCollective), rho);
+    tail = tail_rotor_loads(P.tail_rotor.rotor, V_r_T, X(iu + kTailRotorCollective), rho_seeded);
     tail_converged = tail.converged;
     tail_residual = tail.residual;
     Q_R = C_FT * tail.force_T;

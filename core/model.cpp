@@ -223,10 +223,50 @@ void Model::set_fuselage_aero_model(std::shared_ptr<const FuselageAeroLoadsModel
   fuselage_aero_ = std::move(m);
 }
 
-void Model::set_seed(int seed, int direction, double value) {
-  if (seed < 0 || seed >= kModelSeeds) throw std::out_of_range("Model::set_seed: no such seed");
-  seed_direction_[static_cast<size_t>(seed)] = direction;
-  seed_value_[static_cast<size_t>(seed)] = value;
+void Model::set_seed_direction(ModelSeed seed, int direction) {
+  const int i = static_cast<int>(seed);
+  if (i < 0 || i >= kModelSeeds) throw std::out_of_range("Model::set_seed_direction: no such seed");
+  seed_direction_[static_cast<size_t>(i)] = direction;
+}
+
+namespace {
+
+// The field of the parameters P (const or not) that a model seed names.
+template <class Parameters>
+auto& seeded_field(Parameters& P, ModelSeed seed) {
+  auto& r = P.rotor;
+  auto& f = P.fuselage;
+  switch (seed) {
+    case ModelSeed::kFuselageMass: return f.mass;
+    case ModelSeed::kFuselageIxx: return f.inertia(0, 0);
+    case ModelSeed::kFuselageIyy: return f.inertia(1, 1);
+    case ModelSeed::kFuselageIzz: return f.inertia(2, 2);
+    case ModelSeed::kAirDensity: return P.environment.air_density;
+    case ModelSeed::kBladeMass: return r.blade_mass;
+    case ModelSeed::kBladeCgX: return r.blade_cg(0);
+    case ModelSeed::kBladeCgY: return r.blade_cg(1);
+    case ModelSeed::kBladeCgZ: return r.blade_cg(2);
+    case ModelSeed::kFirstOffset: return r.first_offset;
+    case ModelSeed::kTwistRoot: return r.aero.twist_root;
+    case ModelSeed::kTwistSlope: return r.aero.twist_slope;
+    case ModelSeed::kCgStation: return f.cg.station;
+    case ModelSeed::kCgButtline: return f.cg.buttline;
+    case ModelSeed::kCgWaterline: return f.cg.waterline;
+    default: break;
+  }
+  const int surface = static_cast<int>(seed) - static_cast<int>(ModelSeed::kTailSurfaceArea0);
+  if (surface >= 0 && surface < static_cast<int>(P.tail_surfaces.size()))
+    return P.tail_surfaces[static_cast<size_t>(surface)].area;
+  throw std::out_of_range("Model: no such seeded parameter in this model");
+}
+
+}  // namespace
+
+double Model::seeded_parameter(ModelSeed seed) const { return seeded_field(p_, seed); }
+
+void Model::set_seeded_parameter(ModelSeed seed, double value) {
+  seeded_field(p_, seed) = value;
+  p_mc_F_ = station_to_F(p_.fuselage.cg);  // the one derived quantity of a seeded parameter
 }
 
 }  // namespace rotorad

@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace rotorad {
@@ -183,19 +184,36 @@ struct Representation {
 };
 
 // Parameters of the model's own data that a sensitivity can carry as AD inputs
-// (ad/parameter_seeding.h): evaluate reads them through Model::seeded_value, which gives them
-// their seed direction in the seed-carrying scalars (core/scalar.h) and, in a copy made for a
-// changed value, that value. Each enters the evaluation only where it is read this way (tested
-// against rebuilt models, tests/test_sensitivity.cpp).
+// (ad/parameter_seeding.h): evaluate reads each through Model::seeded_value, which gives it its
+// seed direction in the seed-carrying scalars (core/scalar.h). Each enters the evaluation only
+// where it is read this way (nothing derived from it is stored, or what is, Model re-derives when
+// the value changes: set_seeded_parameter), which the tests check against rebuilt models
+// (tests/test_sensitivity.cpp).
 enum class ModelSeed {
   kFuselageMass,          // fuselage.mass
   kFuselageIxx,           // fuselage.inertia.ixx
   kFuselageIyy,           // fuselage.inertia.iyy
   kFuselageIzz,           // fuselage.inertia.izz
+  kAirDensity,            // environment.air_density (the section's, by its component: ad/)
+  kBladeMass,             // rotor.blade.mass
+  kBladeCgX,              // rotor.blade.cg[0..2]
+  kBladeCgY,
+  kBladeCgZ,
+  kFirstOffset,           // rotor.first_offset
+  kTwistRoot,             // rotor.aero.twist_root
+  kTwistSlope,            // rotor.aero.twist_slope
+  kCgStation,             // fuselage.cg.station, .buttline, .waterline
+  kCgButtline,
+  kCgWaterline,
   kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i
 };
 inline constexpr int kMaxSeededTailSurfaces = 5;  // (= kMaxTailSurfaces, core/helicopter.h)
 inline constexpr int kModelSeeds = static_cast<int>(ModelSeed::kTailSurfaceArea0) + kMaxSeededTailSurfaces;
+
+// A seeded parameter as the evaluation reads it: T in the seed-carrying scalars, double in the
+// others (so their arithmetic is that of a plain parameter).
+template <typename T>
+using SeedableValue = std::conditional_t<carries_seeds_v<T>, T, double>;
 
 class Model {
  public:
@@ -253,20 +271,36 @@ class Model {
   // A point given in station/buttline/waterline, expressed in F relative to m.
   Vec3d station_to_F(const StationPoint& s) const;
 
-  // Model-level seeds (ModelSeed): the AD direction of parameter `seed` (-1: none) and a value
-  // that replaces the parameters' own (NaN: none). Set only by ad/parameter_seeding.h's copies.
-  int seed_direction(int seed) const { return seed_direction_[static_cast<size_t>(seed)]; }
-  void set_seed(int seed, int direction, double value);
-  // A parameter read at evaluation time: `value` (the parameters' own) or the copy's, as T with
-  // the seed's direction where T carries seeds.
+  // Model-level seeds (ModelSeed). The AD direction of parameter `seed` (-1: none), set only by
+  // ad/parameter_seeding.h's seeded copies.
+  int seed_direction(ModelSeed seed) const { return seed_direction_[static_cast<size_t>(seed)]; }
+  void set_seed_direction(ModelSeed seed, int direction);
+  // The parameter's value (in parameters()), and a copy's change of it: the parameters and what
+  // the model derives from them (the c.g.'s position) become those of a model built with it.
+  double seeded_parameter(ModelSeed seed) const;
+  void set_seeded_parameter(ModelSeed seed, double value);
+  // The parameter as the evaluation reads it: with its seed's direction where T carries seeds.
   template <typename T>
-  T seeded_value(int seed, double value) const {
-    const double v = std::isnan(seed_value_[static_cast<size_t>(seed)]) ? value : seed_value_[static_cast<size_t>(seed)];
+  SeedableValue<T> seeded_value(ModelSeed seed) const {
+    const double v = seeded_parameter(seed);
     if constexpr (carries_seeds_v<T>) {
-      const int d = seed_direction_[static_cast<size_t>(seed)];
-      if (d >= 0) return seed_input<T>(v, d);
+      const int d = seed_direction(seed);
+      return d >= 0 ? seed_input<T>(v, d) : T(v);
+    } else {
+      return v;
     }
-    return T(v);
+  }
+  static ModelSeed tail_surface_area_seed(size_t surface) {
+    return static_cast<ModelSeed>(static_cast<int>(ModelSeed::kTailSurfaceArea0) + static_cast<int>(surface));
+  }
+  // The c.g. from m in F (p_mc_F) with its station, buttline and waterline seeded, for the
+  // seed-carrying scalars (the others read p_mc_F).
+  template <typename T>
+  Vec3<T> seeded_p_mc_F() const {
+    static_assert(carries_seeds_v<T>, "seeded_p_mc_F: a seed-carrying scalar");
+    const StationPoint& m = p_.fuselage.reference;  // as station_to_F
+    return Vec3<T>(T(m.station - seeded_value<T>(ModelSeed::kCgStation)), T(seeded_value<T>(ModelSeed::kCgButtline) - m.buttline),
+                   T(m.waterline - seeded_value<T>(ModelSeed::kCgWaterline)));
   }
 
  private:
@@ -289,7 +323,6 @@ class Model {
   std::shared_ptr<const SectionAeroModel> section_aero_;
   std::shared_ptr<const FuselageAeroLoadsModel> fuselage_aero_;
   std::array<int, kModelSeeds> seed_direction_ = filled<int, kModelSeeds>(-1);
-  std::array<double, kModelSeeds> seed_value_ = filled<double, kModelSeeds>(std::numeric_limits<double>::quiet_NaN());
   template <typename V, int N>
   static std::array<V, N> filled(V v) {
     std::array<V, N> a;

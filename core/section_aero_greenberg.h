@@ -26,22 +26,25 @@
 
 namespace rotorad {
 
-// The section's aerodynamic coefficients, of type C: double in the model, an AD scalar where a
-// sensitivity carries them as AD inputs (ad/parameter_seeding.h).
+// The section's aerodynamic coefficients and the data the loads scale with, of type C: double in
+// the model, an AD scalar where a sensitivity carries them as AD inputs (ad/parameter_seeding.h).
 template <typename C>
 struct GreenbergCoefficients {
   C lift_slope;                    // a
   std::array<C, 3> drag;           // d0, d1, d2
   std::array<C, 2> camber_moment;  // m0, m1
+  C semichord;                     // b
+  C density;                       // rho_A
 };
 
 // Eq. 99-104 with the coefficients k and the rest of the section's data from p.
 template <typename T, typename C>
 SectionLoads<T> greenberg_section_loads(const SectionFlow<T>& flow, const SectionAeroParameters& p,
-                                        const GreenbergCoefficients<C>& k, double rho, double eps) {
+                                        const GreenbergCoefficients<C>& k, double eps) {
   using std::sqrt;
   const C& a = k.lift_slope;
-  const double b = p.semichord;
+  const C& b = k.semichord;
+  const C& rho = k.density;
   const T& ut = flow.u_tangential;
   const T& uz = flow.u_normal;
   const double sigma_flow = sign_of(ut);
@@ -82,11 +85,11 @@ struct GreenbergSection {
   double velocity_epsilon = 1e-9;  // regularises |U_T| and |U| at exactly zero
 
   GreenbergCoefficients<double> coefficients() const {
-    return {p.lift_slope, {p.drag[0], p.drag[1], p.drag[2]}, {p.camber_moment[0], p.camber_moment[1]}};
+    return {p.lift_slope, {p.drag[0], p.drag[1], p.drag[2]}, {p.camber_moment[0], p.camber_moment[1]}, p.semichord, density};
   }
   template <typename T>
   SectionLoads<T> operator()(const SectionFlow<T>& flow) const {
-    return greenberg_section_loads(flow, p, coefficients(), density, velocity_epsilon);
+    return greenberg_section_loads(flow, p, coefficients(), velocity_epsilon);
   }
 };
 

@@ -261,11 +261,11 @@ struct Sums {
   S ct, fx, fy, cq, e0, ec, es, mx, my;
 };
 
-template <typename S>
+// (half_lock = lock / 2: k's, or of type S where a sensitivity seeds the density)
+template <typename S, typename HalfLock = double>
 Sums<S> blade_element_sums(const Constants& k, const S& mu_x, const S& mu_y, const S& theta0,
-                           const S& lambda, const S& a0, const S& A1, const S& B1) {
+                           const S& lambda, const S& a0, const S& A1, const S& B1, const HalfLock& half_lock) {
   Sums<S> sum{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
-  const double half_lock = 0.5 * k.lock;
   for (int j = 0; j < kAzimuths; ++j) {
     const double c = k.cos_psi[j], s = k.sin_psi[j];
     const S w = mu_x * s + mu_y * c;    // u_T = x + w
@@ -342,17 +342,19 @@ TailRotorResult<T> failed_result(const T& zero) {
 
 // Loads of the tail rotor on its hub. air_velocity_T: velocity of the air relative to the hub,
 // in T (downwash included, eq. 142); collective: theta_0 (rad, at the shaft axis); density:
-// air density. Never throws; check `converged`. Invalid parameters, non-finite inputs or a
-// negative density give NaN loads (not converged), never zero loads.
-template <typename T>
+// air density (double, or T where a sensitivity seeds it). Never throws; check `converged`.
+// Invalid parameters, non-finite inputs or a negative density give NaN loads (not converged),
+// never zero loads.
+template <typename T, typename Density = double>
 TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>& air_velocity_T,
-                                    const T& collective, double air_density) {
+                                    const T& collective, const Density& density) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   namespace d = tail_rotor_detail;
   using AD4 = AutoDiffN<4>;
   using Mat4 = Eigen::Matrix<double, 4, 4>;
+  const double air_density = value_of(density);
 
   const bool inputs_finite = std::isfinite(value_of(air_velocity_T.x())) &&
                              std::isfinite(value_of(air_velocity_T.y())) &&
@@ -380,6 +382,10 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   }
 
   const d::Constants k = d::make_constants(p, air_density);
+  // The Lock number and the loads' scale are linear in the density: as T, a seeded density's
+  // derivative enters both (density / air_density is 1 with the seed's derivative).
+  const Density density_ratio = density / air_density;
+  const Density half_lock = (0.5 * k.lock) * density_ratio;
   const double ct_factor = 0.5 * k.sigma * k.a;  // C_T = ct_factor * Sums::ct
   const double mux_v = value_of(mu_x), muy_v = value_of(mu_y), muz_v = value_of(mu_z);
   const double mu2_v = mux_v * mux_v + muy_v * muy_v;
@@ -389,7 +395,7 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   // 1. The affine maps x -> flap residuals and x -> C_T, exactly, from one evaluation at x = 0.
   const d::Sums<AD4> s4 = d::blade_element_sums<AD4>(
       k, AD4(mux_v), AD4(muy_v), AD4(theta_v), AD4(0.0, 4, 0), AD4(0.0, 4, 1), AD4(0.0, 4, 2),
-      AD4(0.0, 4, 3));
+      AD4(0.0, 4, 3), 0.5 * k.lock);
   Eigen::Matrix3d K;
   Eigen::Vector3d k_lambda, r_flap0;
   const AD4* rows[3] = {&s4.e0, &s4.ec, &s4.es};
@@ -464,7 +470,7 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
     // Jacobian are second derivatives; a chord step's error is the product of the last two).
     constexpr int kChordSteps = is_second_order_v<T> ? 2 : 1;
     for (int step = 0; step < kChordSteps; ++step) {
-      const d::Sums<T> sr = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3]);
+      const d::Sums<T> sr = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3], half_lock);
       const T ct_r = ct_factor * sr.ct;
       const std::array<T, 4> R{x[0] - mu_z - ct_r / (2.0 * sqrt(mu2 + x[0] * x[0] + floor2)), sr.e0,
                                sr.ec, sr.es};
@@ -479,8 +485,8 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   out.converged = converged;
 
   // 4. Loads at the solution.
-  const d::Sums<T> sl = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3]);
-  const double qA = air_density * d::kPi * p.radius * p.radius * tip_speed * tip_speed;
+  const d::Sums<T> sl = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3], half_lock);
+  const Density qA = (air_density * d::kPi * p.radius * p.radius * tip_speed * tip_speed) * density_ratio;
   const double hub_moment_scale = p.blade_count * p.blade_flap_inertia * p.omega * p.omega;
   out.thrust_coefficient = ct_factor * sl.ct;
   out.thrust = qA * out.thrust_coefficient;

@@ -73,9 +73,9 @@ T tail_dynamic_pressure_ratio(const TailSurfaceParameters& p, const T& alpha_f, 
 }
 
 // Force on the surface in S, from the air velocity relative to the surface in S (eq. 136).
-// (area: double, or T where a sensitivity seeds it)
-template <typename T, typename Area = double>
-Vec3<T> tail_surface_force_S(const TailSurfaceCoefficients& c, const Area& area, double density,
+// (area and density: double, or T where a sensitivity seeds them)
+template <typename T, typename Area = double, typename Density = double>
+Vec3<T> tail_surface_force_S(const TailSurfaceCoefficients& c, const Area& area, const Density& density,
                              const Vec3<T>& air_velocity_S, const T& q_ratio) {
   using std::cos;
   using std::sin;

@@ -367,7 +367,14 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
                                              case_parameter(name, {}, "fuselage.mass", t.model),
                                              case_parameter(name, {}, "tail.surfaces[0].area", t.model),
                                              case_parameter(name, {}, "fuselage.inertia.iyy", t.model),
-                                             case_parameter(name, {}, "fuselage.cg.station", t.model)};
+                                             case_parameter(name, {}, "environment.air_density", t.model),
+                                             case_parameter(name, {}, "rotor.blade.mass", t.model),
+                                             case_parameter(name, {}, "rotor.first_offset", t.model),
+                                             case_parameter(name, {}, "rotor.blade.cg[0]", t.model),
+                                             case_parameter(name, {}, "rotor.aero.twist_slope", t.model),
+                                             case_parameter(name, {}, "fuselage.cg.station", t.model),
+                                             case_parameter(name, {}, "rotor.aero.semichord", t.model),
+                                             case_parameter(name, {}, "fuselage.shaft_tilt.pitch", t.model)};
   std::vector<analysis::CaseParameter> differenced = exact;
   for (auto& p : differenced) p.coefficient.reset();
   analysis::SensitivityOptions o;
@@ -381,10 +388,15 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
     for (const auto& p : a.parameters) CHECK(p.linear == "difference");
     return;
   }
-  for (size_t k = 0; k < 5; ++k) CHECK(a.parameters[k].linear == "ad");  // five seeded: two passes of four
-  CHECK(a.parameters[5].linear == "difference");  // the c.g. station moves the model's geometry: differenced
+  const size_t n_seeded = exact.size() - 1;  // twelve seeded: three passes of four
+  for (size_t k = 0; k < n_seeded; ++k) {
+    INFO(exact[k].name);
+    CHECK(a.parameters[k].linear == "ad");
+  }
+  // the shaft tilt moves the geometry the downwash tables are built from: rebuilt and differenced
+  CHECK(a.parameters[n_seeded].linear == "difference");
   CHECK(d.parameters[0].linear == "difference");
-  CHECK(a.model_rebuilds == 4);  // the c.g. station's four; the coefficients' copies are not rebuilt cases
+  CHECK(a.model_rebuilds == 4);  // the shaft tilt's four; the coefficients' copies are not rebuilt cases
   for (size_t k = 0; k < exact.size(); ++k) {
     INFO(exact[k].name);
     const Eigen::MatrixXd& A = a.linear_sensitivity->A[k];

@@ -2,7 +2,9 @@
 // with known eigenvalues, closed forms through the whole chain (hover flap damping against air
 // density, vacuum lag frequency against the lag spring, momentum inflow against weight), and the
 // total derivatives against central differences of whole re-trims and re-linearizations.
+#include "ad/second_order.h"
 #include "analysis/sensitivity.h"
+#include "core/fuselage_aero.h"
 #include "core/section_aero_greenberg.h"
 #include "io/case_parameter.h"
 #include "io/matrix_export.h"
@@ -129,6 +131,19 @@ TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)"
   }
   // the trim does not move: the flap stays zero at any density
   CHECK(s.trim_sensitivity.d_dp.cwiseAbs().maxCoeff() < 1e-12);
+  // the density as an AD input: the same closed form, without the differences' truncation
+  auto seeded = p;
+  seeded.coefficient = ad::ModelCoefficient::kAirDensity;
+  REQUIRE(ad::can_seed(model, *seeded.coefficient));
+  const analysis::SensitivityResult a = analysis::sensitivity(c, model, {seeded}, o);
+  CHECK(a.parameters[0].partials == "ad");
+  CHECK(a.parameters[0].linear == (ad::has_second_order() ? "ad" : "difference"));
+  CHECK(a.model_rebuilds == 0);
+  const auto& ea = *a.eigenvalue_sensitivity;
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    INFO("eigenvalue " << ea.decomposition.eigenvalues(i));
+    CHECK(ea.d_dp(i, 0).real() / r.omega == Approx(-gamma / (16.0 * rho)).epsilon(ad::has_second_order() ? 1e-11 : 1e-8));
+  }
 }
 
 TEST_CASE("vacuum lag frequency: d(nu^2)/dK = 1/(I Omega^2)", "[sensitivity][physics]") {
@@ -360,6 +375,7 @@ TEST_CASE("--of model: the UH-60A's blade loads at its 100 kt trim state are lin
   const auto density = case_parameter("uh60a", {}, "environment.air_density", model);
   const auto s = analysis::sensitivity(c, *model, {density}, o);
   REQUIRE(s.model_partials);
+  CHECK(s.parameters[0].partials == "ad");  // the density is seeded (Model::seeded_value)
   const auto& mp = *s.model_partials;
   CHECK(mp.azimuth_deg == 30.0);
   CHECK(mp.equations.size() == static_cast<size_t>(mp.dE_dp.rows()));
@@ -597,4 +613,65 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
   }
   // a seed on the wrong parameter fails: the mass's derivative is not the inertia's
   CHECK((m.dE_dp.col(0) - m.dE_dp.col(1)).cwiseAbs().maxCoeff() > 1e-3 * m.dE_dp.col(0).cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("the air density, the blade's mass, c.g., offset and twist, the semichord and the c.g. are AD inputs",
+          "[sensitivity][model][ad]") {
+  // These enter the loads nonlinearly (the tail rotor's Lock number and the inflow's C_T in the
+  // density, the kinematics in the offsets and positions, the section in the semichord), so the
+  // seeded partials are checked against Richardson differences of rebuilt models, and each
+  // coefficient's copy against the rebuilt model it stands for.
+  const std::string name = "uh60a";
+  const Case c = load_case(name);
+  const auto model = std::make_shared<const Model>(build_model(c));
+  const Layout& L = model->layout();
+  const Eigen::VectorXd X = test::random_state(*model, 12, 0.05);
+  const std::vector<std::string> keys{"environment.air_density", "rotor.blade.mass",    "rotor.blade.cg[0]",
+                                      "rotor.first_offset",      "rotor.aero.twist_root", "rotor.aero.twist_slope",
+                                      "rotor.aero.semichord",    "fuselage.cg.station", "fuselage.cg.buttline",
+                                      "fuselage.cg.waterline"};
+  std::vector<analysis::CaseParameter> params, differenced;
+  for (const auto& k : keys) {
+    params.push_back(case_parameter(name, {}, k, model));
+    INFO(k);
+    REQUIRE(params.back().coefficient);
+    REQUIRE(ad::can_seed(*model, *params.back().coefficient));
+    differenced.push_back(params.back());
+    differenced.back().coefficient.reset();
+  }
+  const auto m = analysis::model_sensitivity(*model, params, X, Representation{});
+  const auto d = analysis::model_sensitivity(*model, differenced, X, Representation{});
+  for (size_t k = 0; k < keys.size(); ++k) {
+    INFO(keys[k]);
+    CHECK(m.parameters[k].partials == "ad");
+    CHECK(d.parameters[k].partials == "difference");
+    const Eigen::Index col = static_cast<Eigen::Index>(k);
+    const Eigen::VectorXd dE = m.dE_dp.col(col), dY = m.dY_dp.col(col);
+    const double scale = dE.cwiseAbs().maxCoeff();
+    REQUIRE(scale > 0.0);
+    CHECK((dE - d.dE_dp.col(col)).cwiseAbs().maxCoeff() <= 1e-7 * scale);
+    const double y_scale = std::max(dY.cwiseAbs().maxCoeff(), scale);
+    CHECK((dY - d.dY_dp.col(col)).cwiseAbs().maxCoeff() <= 1e-7 * y_scale);
+    // and the fixed-DOF rows on their own scale, where the blades' rows do not hide the tail's
+    const Eigen::VectorXd dE_f = dE.segment(L.nr, L.nf), dE_f_d = d.dE_dp.col(col).segment(L.nr, L.nf);
+    CHECK((dE_f - dE_f_d).cwiseAbs().maxCoeff() <= 1e-7 * std::max(dE_f.cwiseAbs().maxCoeff(), 1e-6 * scale));
+    // the coefficient's copy is the rebuilt model (also for a parameter at 0, the buttline)
+    const double value = params[k].value + (params[k].value != 0.0 ? 0.3 * params[k].value : 0.1);
+    Eigen::VectorXd E(L.size_e()), Y(L.size_y()), Ec(L.size_e()), Yc(L.size_y());
+    evaluate<double>(*params[k].rebuild(value).model, Representation{}, X, E, Y);
+    evaluate<double>(ad::coefficient_copy(*model, *params[k].coefficient, value), Representation{}, X, Ec, Yc);
+    CHECK((Ec - E).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + E.cwiseAbs().maxCoeff()));
+    CHECK((Yc - Y).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Y.cwiseAbs().maxCoeff()));
+    CHECK(ad::coefficient_copy(*model, *params[k].coefficient, value).parameters().environment.air_density ==
+          (keys[k] == "environment.air_density" ? value : model->parameters().environment.air_density));
+  }
+  // a seed on the wrong parameter fails: the first offset's derivative is not the blade c.g.'s
+  CHECK((m.dE_dp.col(3) - m.dE_dp.col(2)).cwiseAbs().maxCoeff() > 1e-3 * m.dE_dp.col(3).cwiseAbs().maxCoeff());
+  // a model with its own fuselage aerodynamics cannot carry the density (its loads need not be
+  // linear in it); its section coefficients it still carries
+  Model custom = *model;
+  custom.set_fuselage_aero_model(
+      std::make_shared<FuselageAeroLoadsModelAdapter<DragAreaFuselageAero>>(DragAreaFuselageAero{10.0}, "user"));
+  CHECK_FALSE(ad::can_seed(custom, ad::ModelCoefficient::kAirDensity));
+  CHECK(ad::can_seed(custom, ad::ModelCoefficient::kSectionSemichord));
 }

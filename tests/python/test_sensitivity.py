@@ -66,8 +66,8 @@ def test_model_partials(uh60a):
 
 
 def test_section_coefficients_have_exact_partials(uh60a):
-    # the model carries the section's lift slope as an AD input; the c.g. station is differenced
-    s = rotorad.sensitivity(uh60a, ["rotor.aero.lift_slope", "fuselage.cg.station"], speed=100, of="trim")
+    # the model carries the section's lift slope as an AD input; the shaft tilt is differenced
+    s = rotorad.sensitivity(uh60a, ["rotor.aero.lift_slope", "fuselage.shaft_tilt.pitch"], speed=100, of="trim")
     assert s.partials == ["ad", "difference"]
     assert [p["partials"] for p in s.to_dict()["parameters"]] == ["ad", "difference"]
     i = s.outputs.index("main_rotor_power")
@@ -92,8 +92,8 @@ def test_errors(uh60a):
 
 
 def test_seeded_coefficients_have_exact_linear_tangents(uh60a):
-    # the lift slope's dA/dp by second-order AD, the c.g. station's by differences along the tangent
-    keys = ["rotor.aero.lift_slope", "fuselage.cg.station"]
+    # the lift slope's dA/dp by second-order AD, the shaft tilt's by differences along the tangent
+    keys = ["rotor.aero.lift_slope", "fuselage.shaft_tilt.pitch"]
     s = rotorad.sensitivity(uh60a, keys, speed=100, reduce="body8")
     assert s.linear_derivatives == ["ad", "difference"]
     assert [p["linear"] for p in s.to_dict()["parameters"]] == ["ad", "difference"]
