@@ -32,28 +32,6 @@ const char* to_string(SensitivityOf of) {
   return "trim";
 }
 
-std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary& s) {
-  std::vector<std::pair<std::string, double>> out;
-  for (const auto& st : s.pilot_controls) out.emplace_back(st.name + "_percent", st.percent);
-  out.emplace_back("roll_deg", s.attitude.roll_deg);
-  out.emplace_back("pitch_deg", s.attitude.pitch_deg);
-  out.emplace_back("yaw_deg", s.attitude.yaw_deg);
-  out.emplace_back("angle_of_attack_deg", s.air_data.angle_of_attack_deg);
-  out.emplace_back("sideslip_deg", s.air_data.sideslip_deg);
-  out.emplace_back("main_rotor_thrust", s.power.main_rotor_thrust);
-  out.emplace_back("main_rotor_power", s.power.main_rotor);
-  out.emplace_back("tail_rotor_thrust", s.power.tail_rotor_thrust);
-  out.emplace_back("tail_rotor_power", s.power.tail_rotor);
-  out.emplace_back("total_power", s.power.total);
-  out.emplace_back("thrust_coefficient", s.power.thrust_coefficient);
-  if (s.inflow) {
-    out.emplace_back("lambda_0", s.inflow->lambda_0);
-    out.emplace_back("lambda_1s", s.inflow->lambda_1s);
-    out.emplace_back("lambda_1c", s.inflow->lambda_1c);
-  }
-  return out;
-}
-
 namespace {
 
 // A difference stencil in units of the step h: f'(0) ~ sum_i weight_i f(offset_i h) / h.
@@ -202,6 +180,27 @@ ModelSensitivity model_sensitivity(const Model& base, const std::vector<CasePara
   return m;
 }
 
+namespace {
+
+// Parameter col's linear-model derivatives, and its eigenvalues' from dA/dp.
+void add_linear_derivatives(SensitivityResult& r, Eigen::Index col, const linear::StateSpaceTangent& d) {
+  LinearSensitivity& ls = *r.linear_sensitivity;
+  ls.A.push_back(d.A);
+  ls.B.push_back(d.B);
+  ls.C.push_back(d.C);
+  ls.D.push_back(d.D);
+  if (!r.eigenvalue_sensitivity) return;
+  EigenvalueSensitivity& es = *r.eigenvalue_sensitivity;
+  es.d_dp.col(col) = linear::eigenvalue_derivatives(es.decomposition, d.A);
+  for (Eigen::Index i = 0; i < es.d_dp.rows(); ++i) {
+    const std::complex<double> l = es.decomposition.eigenvalues(i), dl = es.d_dp(i, col);
+    es.frequency_d_dp(i, col) = linear::frequency_derivative(l, dl);
+    es.damping_d_dp(i, col) = linear::damping_derivative(l, dl);
+  }
+}
+
+}  // namespace
+
 SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
                               const SensitivityOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -240,17 +239,18 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   ts.unknowns = hb.unknown_names();
   ts.values = V;
   ts.d_dp.resize(nv, static_cast<Eigen::Index>(np));
-  const auto base_outputs = trim_outputs(r.trim.summary);
+  const auto base_outputs = trim::reported_outputs(hb, V);
   for (const auto& [name, value] : base_outputs) ts.outputs.push_back(name);
   ts.output_values = values_of(base_outputs);
   ts.outputs_d_dp.resize(ts.output_values.size(), static_cast<Eigen::Index>(np));
 
   // the exact partials of the residual (and of E, Y for kModel) in the parameters the model
-  // carries as AD inputs, from one evaluation of a seeded copy at the held trim
+  // carries as AD inputs, from one evaluation of a seeded copy at the held trim, and the reported
+  // outputs' total derivatives along the trim's tangent (V* + s dV*/dp, p + s), exactly, from one
+  // revolution of the same copy
   const SeededParameters seeded = seeded_parameters(model, parameters);
-  Eigen::MatrixXd dF_ad;
   const Eigen::Index n_seeded = static_cast<Eigen::Index>(seeded.index.size());
-  dF_ad.resize(hb.equations(), n_seeded);
+  Eigen::MatrixXd dF_ad(hb.equations(), n_seeded), outputs_ad(ts.output_values.size(), n_seeded);
   for (Eigen::Index first = 0; first < n_seeded; first += ad::kSeedDirections) {  // passes of kSeedDirections
     const Eigen::Index count = std::min<Eigen::Index>(ad::kSeedDirections, n_seeded - first);
     const Model seeded_model = ad::seeded_copy(
@@ -260,8 +260,13 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     VectorX<ad::SeedScalar> F_ad;
     seeded_balance->residual<ad::SeedScalar>(ad::to_seed_scalar(V), F_ad);
     dF_ad.middleCols(first, count) = ad::seed_derivatives(F_ad, static_cast<int>(count));
+    if (!dF_ad.middleCols(first, count).allFinite())
+      throw OperationFailed("the trim residual's parameter partials are not finite; no sensitivities");
+    const Eigen::MatrixXd dV_pass = -lu.solve(dF_ad.middleCols(first, count));
+    std::vector<std::string> names;
+    outputs_ad.middleCols(first, count) = trim::reported_output_tangents(*seeded_balance, V, dV_pass, &names);
+    if (names != ts.outputs) throw std::logic_error("sensitivity: the output tangents are not the reported outputs");
   }
-  if (!dF_ad.allFinite()) throw OperationFailed("the trim residual's parameter partials are not finite; no sensitivities");
 
   const bool want_linear = o.of == SensitivityOf::kLinear || o.of == SensitivityOf::kEigenvalues;
   if (o.of == SensitivityOf::kModel) {
@@ -340,6 +345,18 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     const Eigen::Index col = static_cast<Eigen::Index>(k);
     const double h = parameter_step(p, o.relative_step);
     const int direction = seeded.direction_of(k);
+    const bool linear_exact = exact_linear[k].has_value();
+    if (direction >= 0 && (linear_exact || !want_linear)) {  // all exact: nothing to difference
+      r.parameters.push_back({p.name, p.value, h, kCentral.name, "ad", linear_exact ? "ad" : ""});
+      ts.d_dp.col(col) = -lu.solve(dF_ad.col(direction));
+      ts.outputs_d_dp.col(col) = outputs_ad.col(direction);
+      if (r.model_partials) {
+        r.model_partials->dE_dp.col(col) = dE_ad.col(direction);
+        r.model_partials->dY_dp.col(col) = dY_ad.col(direction);
+      }
+      if (want_linear) add_linear_derivatives(r, col, *exact_linear[k]);
+      continue;
+    }
     // the model at the stencil's points: a seeded coefficient's copies of the model itself (no
     // case rebuilt, no bound: the central stencil), otherwise the rebuilt cases
     Rebuilt rb;
@@ -352,7 +369,6 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       rb = rebuild_around(p, h, r.model_rebuilds);
     }
     const Stencil& st = *rb.stencil;
-    const bool linear_exact = exact_linear[k].has_value();
     r.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference",
                             linear_exact ? "ad" : want_linear ? "difference" : ""});
     const size_t n = st.offsets.size();
@@ -411,10 +427,12 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       }
       trim::TrimResult moved = r.trim.result;
       moved.V = V + st.offsets[s] * h * dV;
-      const auto named = trim_outputs(trim::summarize_outputs(*balances[s], moved));
-      if (named.size() != base_outputs.size())
-        throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
-      outputs[s] = values_of(named);
+      if (direction < 0) {  // (a seeded parameter's are exact)
+        const auto named = trim::reported_outputs(*balances[s], moved.V);
+        if (named.size() != base_outputs.size())
+          throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
+        outputs[s] = values_of(named);
+      }
       if (want_linear && !linear_exact) {
         TrimSolution at = r.trim;
         at.balance = balances[s];
@@ -427,33 +445,19 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
           throw OptionError("param", p.name + " changes the linear model's states, inputs or outputs");
       }
     }
-    ts.outputs_d_dp.col(col) = apply(st, outputs, h);
+    ts.outputs_d_dp.col(col) = direction >= 0 ? Eigen::VectorXd(outputs_ad.col(direction)) : apply(st, outputs, h);
     if (!want_linear) continue;
     const auto matrices = [&](Eigen::MatrixXd linear::StateSpace::*member) {
       std::vector<Eigen::MatrixXd> m(n);
       for (size_t s = 0; s < n; ++s) m[s] = models[s].*member;
       return apply(st, m, h);
     };
-    LinearSensitivity& ls = *r.linear_sensitivity;
     if (linear_exact) {
-      ls.A.push_back(exact_linear[k]->A);
-      ls.B.push_back(exact_linear[k]->B);
-      ls.C.push_back(exact_linear[k]->C);
-      ls.D.push_back(exact_linear[k]->D);
+      add_linear_derivatives(r, col, *exact_linear[k]);
     } else {
-      ls.A.push_back(matrices(&linear::StateSpace::A));
-      ls.B.push_back(matrices(&linear::StateSpace::B));
-      ls.C.push_back(matrices(&linear::StateSpace::C));
-      ls.D.push_back(matrices(&linear::StateSpace::D));
-    }
-    if (r.eigenvalue_sensitivity) {
-      EigenvalueSensitivity& es = *r.eigenvalue_sensitivity;
-      es.d_dp.col(col) = linear::eigenvalue_derivatives(es.decomposition, ls.A.back());
-      for (Eigen::Index i = 0; i < es.d_dp.rows(); ++i) {
-        const std::complex<double> l = es.decomposition.eigenvalues(i), dl = es.d_dp(i, col);
-        es.frequency_d_dp(i, col) = linear::frequency_derivative(l, dl);
-        es.damping_d_dp(i, col) = linear::damping_derivative(l, dl);
-      }
+      add_linear_derivatives(r, col,
+                             linear::StateSpaceTangent{matrices(&linear::StateSpace::A), matrices(&linear::StateSpace::B),
+                                                       matrices(&linear::StateSpace::C), matrices(&linear::StateSpace::D)});
     }
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

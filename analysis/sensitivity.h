@@ -71,9 +71,9 @@ struct ParameterStep {
   // side, "forward" or "backward" (one-sided cubic, error O(h^3)).
   std::string scheme = "central";
   // How the partials in p at the held state (dF/dp of the trim, dE/dp and dY/dp) are formed:
-  // "ad", exact, where the model carries p as an AD input (ad/parameter_seeding.h; the scheme then
-  // serves only what moves along the trim's tangent: outputs and linear models), else "difference"
-  // by the scheme.
+  // "ad", exact, where the model carries p as an AD input (ad/parameter_seeding.h; the reported
+  // outputs' derivatives are then exact too, and the scheme serves only a linear model differenced
+  // along the trim's tangent, `linear` = "difference"), else "difference" by the scheme.
   std::string partials = "difference";
   // How the linear model's total derivatives (dA/dp, ..., and so the eigenvalues') are formed, for
   // --of linear and eigenvalues (else empty): "ad", exact by second-order AD along the trim's
@@ -146,7 +146,5 @@ ModelSensitivity model_sensitivity(const Model& base, const std::vector<CasePara
                                    const Eigen::VectorXd& X, const Representation& representation,
                                    double relative_step = 1e-3);
 
-// The reported outputs of a trim, by name (TrimSensitivity::outputs).
-std::vector<std::pair<std::string, double>> trim_outputs(const trim::TrimSummary& s);
 
 }  // namespace rotorad::analysis

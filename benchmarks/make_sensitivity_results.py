@@ -10,21 +10,29 @@ r = json.load(open(sys.argv[1]))
 out = sys.argv[2]
 profile = open(sys.argv[3]).read().strip() if len(sys.argv) > 3 else ""
 ratio = r["time_ratio"]
+so = r.get("second_order")
+n_seeded = so["parameters"] if so else None
+n_params = len(r["parameters"])
+per = {p["tangents"]: p["seconds"] for p in so["linear_model_seconds"]} if so else {}
+pass_cost = per[1] / per[0] if 0 in per and 1 in per else float("nan")  # in plain linear models
 lines = ["# Sensitivity benchmarks", "",
          f"Measured by `scripts/run_benchmarks.sh` on {platform.node()} ({platform.machine()}), {date.today()}; "
          f"Release build; median of {r['repeats']} runs. All derivatives of the {r['case']} {r['speed_kt']:.0f} kt "
          f"{r['reduce']} eigenvalues with respect to {len(r['parameters'])} case parameters "
          "(benchmarks/sensitivity.cpp), in one run:", "",
          "| method | wall time (s) | ratio |", "|---|---|---|",
-         f"| `analysis::sensitivity` (implicit function theorem; tangent derivatives: exact by AD for the seeded "
-         f"coefficients, Richardson in p for the others, {r['model_rebuilds']} model rebuilds) | "
+         f"| `analysis::sensitivity` (implicit function theorem; exact by AD for the "
+         + (f"{n_seeded} of {n_params} parameters the model carries as AD inputs" if so else "seeded parameters")
+         + f", Richardson in p for the others, {r['model_rebuilds']} model rebuilds) | "
          f"{r['sensitivity_seconds']:.3f} | {ratio:.2f} |",
          f"| central differences of re-trims (warm-started) and re-linearizations, step 1e-4 relative | "
          f"{r['differences_seconds']:.3f} | 1 |", "",
          f"The issue's aim is a ratio of 0.2 or less; measured {ratio:.2f}. "
-         + ("Met." if ratio <= 0.2 else "Not met: each parameter that is not a seeded coefficient costs four rebuilt "
-            "models and four linearizations (the Richardson points) where the differences need two of each and two "
-            "warm-started re-trims; the seeded ones take the second-order pass (below), without rebuilt models."), ""]
+         + ("Met." if ratio <= 0.2 else "Not met. Most of the time is the second-order passes (below): one per four "
+            "seeded parameters, each costing about "
+            f"{pass_cost:.0f} plain linear models (evaluations in the second-order scalar); "
+            "the differences need two warm-started re-trims and two linear models per parameter. Each parameter that "
+            "is not seeded costs four rebuilt models and four linear models (the Richardson points)."), ""]
 if "accuracy" in r:
     lines += ["Accuracy against a reference (Richardson-extrapolated differences of re-trims at steps 1e-3 and "
               "5e-4 relative, trims converged to 1e-13): the largest error over the simple eigenvalues, relative to "
@@ -42,9 +50,7 @@ if "accuracy" in r:
         lines += ["", f"Sensitivities: {min(a['error_sensitivity'] for a in good):.0e} to "
                   f"{max(a['error_sensitivity'] for a in good):.0e}; re-trim differences: "
                   f"{min(a['error_differences'] for a in good):.0e} to {max(a['error_differences'] for a in good):.0e}."]
-so = r.get("second_order")
 if so:
-    per = {p["tangents"]: p["seconds"] for p in so["linear_model_seconds"]}
     lines += ["", "## Second order: forward over forward against Richardson along the tangent", "",
               f"The {so['parameters']} seeded coefficients among the parameters, `--of linear` (body8): their "
               "dA/dp exact by second-order AD (`ad/second_order.h`) and, with the coefficient unmarked, by "
@@ -55,7 +61,10 @@ if so:
               f"| Richardson along the tangent | {so['linear_difference_seconds']:.4f} |", "",
               "| parameter | max abs dA/dp | relative difference of the two |", "|---|---|---|"]
     for a in so["agreement"]:
-        lines.append(f"| `{a['parameter']}` | {a['max_abs_dA_dp']:.3g} | {a['relative_difference']:.1e} |")
+        if a["max_abs_dA_dp"] < 1e-10:  # moves nothing: the relative difference is of rounding
+            lines.append(f"| `{a['parameter']}` | {a['max_abs_dA_dp']:.1e} (no effect) | - |")
+        else:
+            lines.append(f"| `{a['parameter']}` | {a['max_abs_dA_dp']:.3g} | {a['relative_difference']:.1e} |")
     base = per.get(0, float("nan"))
     lines += ["", "One averaged body8 linear model with t tangents:", "",
               "| tangents | wall time (s) | ratio to none |", "|---|---|---|"]
@@ -79,7 +88,11 @@ if so:
                   f"{k['jet_8x4'] / k['autodiff_8']:.1f} |", "",
                   "Both carry the same 45 numbers per value; the jet writes the product and chain rules out on plain "
                   "arrays instead of nesting expression templates. On the whole UH-60A model a linear model with "
-                  "tangents took 0.0348 s with the nested type and 0.0176 s with the jet (this machine, 2026-12-23)."]
+                  "tangents took 0.0348 s with the nested type and 0.0176 s with the jet as first written (this "
+                  "machine, 2026-12-23); with the mixed products formed column by column and results not zeroed "
+                  f"before they are written, {per.get(1, float('nan')):.4f} s in this run. Forcing the jet's arithmetic "
+                  "inline (always_inline) made it slower, 0.0226 s: the model's evaluation grows past what the "
+                  "caches hold."]
 if profile:
     lines += ["", "Profile of the sensitivity run (`perf report --no-children`, top entries):", "", "```", profile, "```"]
 open(out, "w").write("\n".join(lines) + "\n")

@@ -32,6 +32,9 @@ struct SecondOrderJet {
   Mixed jt = Mixed::Zero();
 
   SecondOrderJet() = default;
+  // a result whose every part the caller writes (no zeroing first)
+  struct Unset {};
+  explicit SecondOrderJet(Unset) : t(), j(), jt() {}
   SecondOrderJet(double value) : v(value) {}  // NOLINT: a constant converts implicitly, as in AutoDiffScalar
 
   SecondOrderJet& operator+=(const SecondOrderJet& b) {
@@ -60,16 +63,16 @@ struct SecondOrderJet {
 
   // f(a) from f(a.v), f'(a.v), f''(a.v)
   SecondOrderJet chain(double f0, double f1, double f2) const {
-    SecondOrderJet r;
+    SecondOrderJet r{Unset{}};
     r.v = f0;
     r.t = f1 * t;
     r.j = f1 * j;
-    r.jt = f1 * jt + f2 * j * t.transpose();
+    for (int k = 0; k < K; ++k) r.jt.col(k) = f1 * jt.col(k) + (f2 * t(k)) * j;
     return r;
   }
 
   friend SecondOrderJet operator-(const SecondOrderJet& a) {
-    SecondOrderJet r;
+    SecondOrderJet r{Unset{}};
     r.v = -a.v, r.t = -a.t, r.j = -a.j, r.jt = -a.jt;
     return r;
   }
@@ -84,11 +87,11 @@ struct SecondOrderJet {
   friend SecondOrderJet operator*(double a, SecondOrderJet b) { return b *= a; }
   friend SecondOrderJet operator/(SecondOrderJet a, double b) { return a /= b; }
   friend SecondOrderJet operator*(const SecondOrderJet& a, const SecondOrderJet& b) {
-    SecondOrderJet r;
+    SecondOrderJet r{Unset{}};
     r.v = a.v * b.v;
     r.t = a.v * b.t + b.v * a.t;
     r.j = a.v * b.j + b.v * a.j;
-    r.jt = a.v * b.jt + b.v * a.jt + a.j * b.t.transpose() + b.j * a.t.transpose();
+    for (int k = 0; k < K; ++k) r.jt.col(k) = a.v * b.jt.col(k) + b.v * a.jt.col(k) + b.t(k) * a.j + a.t(k) * b.j;
     return r;
   }
   friend SecondOrderJet operator/(const SecondOrderJet& a, const SecondOrderJet& b) {
@@ -171,8 +174,9 @@ struct SecondOrderJet {
     const double gyy = -2.0 * x.v * y.v / r4, gxx = 2.0 * x.v * y.v / r4, gxy = (y.v * y.v - x.v * x.v) / r4;
     r.t = gy * y.t + gx * x.t;
     r.j = gy * y.j + gx * x.j;
-    r.jt = gy * y.jt + gx * x.jt + gyy * y.j * y.t.transpose() + gxx * x.j * x.t.transpose() +
-           gxy * (y.j * x.t.transpose() + x.j * y.t.transpose());
+    for (int k = 0; k < K; ++k)
+      r.jt.col(k) = gy * y.jt.col(k) + gx * x.jt.col(k) + (gyy * y.t(k) + gxy * x.t(k)) * y.j +
+                    (gxx * x.t(k) + gxy * y.t(k)) * x.j;
     return r;
   }
 };

@@ -47,6 +47,8 @@ const TrimPoint& uh60a_100kt() {
 }
 
 double max_abs(const Eigen::MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
+// The largest output derivative of any parameter (a scale for rounding).
+double ts_scale(const analysis::TrimSensitivity& ts) { return max_abs(ts.outputs_d_dp); }
 
 }  // namespace
 
@@ -403,9 +405,19 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
     CHECK(max_abs(A - d.linear_sensitivity->A[k]) <= 1e-7 * max_abs(A));
     CHECK(max_abs(a.linear_sensitivity->B[k] - d.linear_sensitivity->B[k]) <=
           1e-7 * max_abs(a.linear_sensitivity->B[k]));
+    // the outputs' derivatives: exact for the seeded, against the differences along the tangent
+    // (whose rounding shows at 1e-7 of the lag damper's small ones)
     const Eigen::VectorXd oa = a.trim_sensitivity.outputs_d_dp.col(static_cast<Eigen::Index>(k));
     const Eigen::VectorXd od = d.trim_sensitivity.outputs_d_dp.col(static_cast<Eigen::Index>(k));
-    CHECK((oa - od).cwiseAbs().maxCoeff() <= 1e-7 * oa.cwiseAbs().maxCoeff());
+    if (exact[k].name == "fuselage.inertia.iyy") {
+      // a steady trim without angular rates does not see the fuselage's inertia: exactly zero by
+      // AD, the differences' rounding otherwise
+      CHECK(a.trim_sensitivity.d_dp.col(static_cast<Eigen::Index>(k)).cwiseAbs().maxCoeff() == 0.0);
+      CHECK(oa.cwiseAbs().maxCoeff() == 0.0);
+      CHECK(od.cwiseAbs().maxCoeff() <= 1e-9 * ts_scale(d.trim_sensitivity));
+    } else {
+      CHECK((oa - od).cwiseAbs().maxCoeff() <= 1e-6 * oa.cwiseAbs().maxCoeff());
+    }
   }
   // averaged over the period in nonrotating coordinates without reduction too
   o.of = analysis::SensitivityOf::kLinear;

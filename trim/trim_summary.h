@@ -68,10 +68,19 @@ struct TrimSummary {
 };
 
 TrimSummary summarize(const HarmonicBalance& hb, const TrimResult& result, double tolerance);
-// Only the reported quantities (controls, attitude, air data, inflow, power) of the unknowns in
-// `result`, without the residual's revolution of evaluations: for points that are not trims (a
-// sensitivity's steps along the trim's tangent). converged is false, residual_norms empty.
-TrimSummary summarize_outputs(const HarmonicBalance& hb, const TrimResult& result);
+
+// The reported outputs of the unknowns V by name, the summary's numbers in one list: stick
+// positions (<input>_percent), roll_deg, pitch_deg, yaw_deg, angle_of_attack_deg, sideslip_deg,
+// main_rotor_thrust, main_rotor_power, tail_rotor_thrust, tail_rotor_power, total_power,
+// thrust_coefficient and, with the three-state inflow, lambda_0, lambda_1s, lambda_1c. No
+// residual is evaluated (V need not be a trim).
+std::vector<std::pair<std::string, double>> reported_outputs(const HarmonicBalance& hb, const Eigen::VectorXd& V);
+// Their derivatives along tangents, exactly, in the same order (one column per tangent; names:
+// the list's names): tangent k moves V by dV.col(k) and, when hb's model is a seeded copy
+// (ad/parameter_seeding.h), coefficient k by 1. At most kSeedDirections tangents: one revolution
+// of evaluations in SeedScalar.
+Eigen::MatrixXd reported_output_tangents(const HarmonicBalance& hb, const Eigen::VectorXd& V, const Eigen::MatrixXd& dV,
+                                         std::vector<std::string>* names = nullptr);
 
 // Stick positions (percent of travel) for the given unknowns, or empty without a mixer.
 std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V);
