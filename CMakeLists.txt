@@ -133,7 +133,7 @@ add_library(rotorad_ad STATIC
   ad/second_order.cpp
   ad/sparse_jacobian.cpp
 )
-target_link_libraries(rotorad_ad PUBLIC rotorad_core rotorad_dep::ColPack rotorad_dep::UMFPACK)
+target_link_libraries(rotorad_ad PUBLIC rotorad_core rotorad_dep::UMFPACK)
 
 add_library(rotorad_trim STATIC
   trim/flight_condition.cpp
@@ -233,6 +233,11 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(rotorad_ipopt PRIVATE OpenMP::OpenMP_CXX)
 endif()
 add_dependencies(rotorad_trim rotorad_ipopt)
+# librotorad_colpack.so: ColPack (and the libgomp it links) for the column colouring of sparse
+# Jacobians (ad/colpack_plugin.h)
+rotorad_plugin(rotorad_colpack ad/colpack_plugin.cpp)
+target_link_libraries(rotorad_colpack PRIVATE rotorad_dep::ColPack)
+add_dependencies(rotorad_ad rotorad_colpack)
 
 add_executable(rotorad
   cli/main.cpp
@@ -251,7 +256,7 @@ add_executable(rotorad
   cli/linear_model_options.cpp
 )
 target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS})
-add_dependencies(rotorad rotorad_matio rotorad_ipopt)
+add_dependencies(rotorad rotorad_matio rotorad_ipopt rotorad_colpack)
 # `rotorad sweep` under mpirun (OpenMPI from Debian) through the plugin librotorad_mpi.so, which
 # only such a sweep opens; without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)  # CXX: no C compiler is enabled; the plugin calls the C API only
@@ -354,6 +359,8 @@ install(TARGETS rotorad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ro
 # targets carry a RUNPATH to them).
 install(TARGETS rotorad_ipopt LIBRARY DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Runtime)
 install(FILES $<TARGET_FILE:rotorad_ipopt> DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Development)
+install(TARGETS rotorad_colpack LIBRARY DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Runtime)
+install(FILES $<TARGET_FILE:rotorad_colpack> DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Development)
 install(TARGETS rotorad_matio LIBRARY DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Runtime)
 install(FILES $<TARGET_FILE:rotorad_matio> DESTINATION ${ROTORAD_PLUGIN_INSTALL_LIBDIR} COMPONENT rotorad_Development)
 if(TARGET rotorad_mpi)

@@ -1,13 +1,34 @@
 #include "ad/sparse_jacobian.h"
 
-#include <ColPack/ColPackHeaders.h>
+#include "ad/colpack_plugin.h"
+#include "core/plugin_loader.h"
+
+#include <dlfcn.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 #include <stdexcept>
 
 namespace rotorad::ad {
+
+namespace {
+
+// librotorad_colpack.so (ad/colpack_plugin.h), opened on the first colouring of the process and
+// kept; PluginUnavailable naming the plugin and every place tried when it cannot be opened.
+rotorad_colpack_colour_fn colpack_colour() {
+  static const rotorad_colpack_colour_fn f = [] {
+    const Plugin p = open_plugin("librotorad_colpack.so", "the column colouring of sparse Jacobians, with ColPack",
+                                 RTLD_NOW | RTLD_LOCAL);
+    return reinterpret_cast<rotorad_colpack_colour_fn>(plugin_symbol(p, "rotorad_colpack_colour_columns"));
+  }();
+  return f;
+}
+
+}  // namespace
+
+void load_colouring() { colpack_colour(); }
 
 int SparsityPattern::nonzeros() const {
   int n = 0;
@@ -53,16 +74,11 @@ std::vector<int> colour_columns(const SparsityPattern& p) {
     for (int j : p.columns_of_row[i]) storage[i].push_back(static_cast<unsigned int>(j));
     rows[i] = storage[i].data();
   }
-  ColPack::BipartiteGraphPartialColoringInterface g(SRC_MEM_ADOLC, rows.data(), p.rows, p.cols);
-  // The serial colouring, not PartialDistanceTwoColoring's OpenMP one: these graphs have tens of
-  // columns, and the OpenMP version's thread pool then spun on the other core after every
-  // colouring (38 % of a trim benchmark's samples), taking the CPU of a parallel sweep's other
-  // worker; the serial result is also the same on every machine.
-  g.OrderVertices("LARGEST_FIRST", "COLUMN_PARTIAL_DISTANCE_TWO");
-  g.PartialDistanceTwoColumnColoring_serial();
-  std::vector<int> raw;
-  g.GetRightVertexColors(raw);
-  if (static_cast<int>(raw.size()) != p.cols) throw std::runtime_error("ColPack returned a wrong colour count");
+  // (serial, largest first: ad/colpack_plugin.cpp)
+  std::vector<int> raw(static_cast<size_t>(p.cols), -1);
+  std::array<char, 512> error{};
+  if (colpack_colour()(p.rows, p.cols, rows.data(), raw.data(), error.data(), error.size()) != 0)
+    throw std::runtime_error(error.data());
   // renumber to 0..k-1 in order of first appearance
   std::vector<int> map;
   const int max_colour = *std::max_element(raw.begin(), raw.end());

@@ -28,8 +28,12 @@ struct SparsityPattern {
 SparsityPattern detect_sparsity(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
                                 const std::vector<int>& columns, int probes = 3, unsigned seed = 1);
 
-// Colour per column (0-based, contiguous): no two columns of one colour share a row.
+// Colour per column (0-based, contiguous): no two columns of one colour share a row. ColPack's
+// colouring, through librotorad_colpack.so (ad/colpack_plugin.h), opened on the first call:
+// PluginUnavailable (core/plugin_loader.h) naming it and every place tried when it cannot be opened.
 std::vector<int> colour_columns(const SparsityPattern& pattern);
+// Opens that plugin now (e.g. before a sweep forks its workers).
+void load_colouring();
 bool colouring_is_valid(const SparsityPattern& pattern, const std::vector<int>& colours);
 
 class SparseJacobian {

@@ -165,7 +165,9 @@ lines.append("Before the plugins (main at 331e1b1, on an earlier machine, best o
              "`rotorad info` no longer reads the downwash cache (nothing it prints depends on the tables). "
              "Since the seventh session Ipopt too (with MUMPS, gfortran, BLAS/LAPACK and Scotch: 13 of the 26 "
              "libraries that were left) is in `librotorad_ipopt.so`, opened by the first `--solver ipopt` trim; "
-             "the default solver never opens it. `--before` gives the ratio against a build of an earlier "
+             "the default solver never opens it. Since the tenth session ColPack (and the OpenMP runtime it "
+             "links, about 0.9 ms of the start-up) is in `librotorad_colpack.so`, opened by the first column "
+             "colouring (the Ipopt trim's sparse Jacobian). `--before` gives the ratio against a build of an earlier "
              "commit, measured in the same rounds.")
 lines.append("")
 lines.append("What is left: the dynamic loader's symbol lookups and relocations for the libraries every "

@@ -1,7 +1,7 @@
-// Start-up: `rotorad --help` and `rotorad info` load neither MPI nor Ipopt (with MUMPS) nor libmatio
-// nor HDF5 (they live in plugins opened on first use, core/plugin_loader.h), `info` reads no
-// downwash cache, and the plugins still do their work when asked: an Ipopt trim runs through
-// librotorad_ipopt.so, a .mat file is written through librotorad_matio.so, a sweep under mpirun
+// Start-up: `rotorad --help` and `rotorad info` load neither MPI nor Ipopt (with MUMPS) nor ColPack
+// nor libmatio nor HDF5 (they live in plugins opened on first use, core/plugin_loader.h), `info`
+// reads no downwash cache, and the plugins still do their work when asked: an Ipopt trim runs
+// through librotorad_ipopt.so (its Jacobian coloured through librotorad_colpack.so), a .mat file is written through librotorad_matio.so, a sweep under mpirun
 // runs through librotorad_mpi.so, and a plugin that cannot be found is an error that names it (and
 // the output file). What is loaded is read from the dynamic loader's own report
 // (LD_DEBUG=files), which lists every object it maps, dlopen'ed ones included.
@@ -69,7 +69,7 @@ std::string fresh_dir(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("rotorad --help loads no MPI, Ipopt, libmatio or HDF5", "[startup]") {
+TEST_CASE("rotorad --help loads no MPI, Ipopt, ColPack, libmatio or HDF5", "[startup]") {
   const auto r = run_traced("", "--help");
   INFO(r.output.substr(0, 4000));
   REQUIRE(r.exit_code == 0);
@@ -77,7 +77,7 @@ TEST_CASE("rotorad --help loads no MPI, Ipopt, libmatio or HDF5", "[startup]") {
   REQUIRE(loaded(r.output, "libc.so"));
   REQUIRE(r.output.find("Subcommands") != std::string::npos);
   for (const char* lib : {"libmpi", "libopen-pal", "libipopt", "libdmumps", "libmatio", "libhdf5",
-                          "libcurl", "libgnutls", "libldap", "librotorad_"})
+                          "libcurl", "libgnutls", "libldap", "libColPack", "libgomp", "librotorad_"})
     CHECK_FALSE(loaded(r.output, lib));
 }
 
@@ -101,6 +101,9 @@ TEST_CASE("an Ipopt trim runs through the Ipopt plugin, loaded only then", "[sta
   CHECK(ipopt.output.find("CONVERGED") != std::string::npos);
   CHECK(loaded(ipopt.output, "librotorad_ipopt.so"));
   CHECK(loaded(ipopt.output, "libipopt"));
+  // its sparse Jacobian's columns are coloured through the ColPack plugin
+  CHECK(loaded(ipopt.output, "librotorad_colpack.so"));
+  CHECK(loaded(ipopt.output, "libColPack"));
   CHECK_FALSE(loaded(ipopt.output, "libmatio"));
   // the default solver (Powell hybrid) needs none of it
   const auto hybrid = run_traced("", "trim uh60a --speed 100");
@@ -109,6 +112,7 @@ TEST_CASE("an Ipopt trim runs through the Ipopt plugin, loaded only then", "[sta
   REQUIRE(loaded(hybrid.output, "libc.so"));
   CHECK_FALSE(loaded(hybrid.output, "librotorad_ipopt.so"));
   CHECK_FALSE(loaded(hybrid.output, "libipopt"));
+  CHECK_FALSE(loaded(hybrid.output, "libColPack"));
 }
 
 TEST_CASE("an Ipopt trim without its plugin is an error naming the plugin and where it was looked for",
@@ -120,6 +124,22 @@ TEST_CASE("an Ipopt trim without its plugin is an error naming the plugin and wh
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Contains("rotorad: error:") && Contains("librotorad_ipopt.so") && Contains("Ipopt") &&
                            Contains(empty));
+  CHECK_FALSE(r.output.find("internal error") != std::string::npos);
+}
+
+TEST_CASE("an Ipopt trim without the colouring plugin is an error naming that plugin", "[startup]") {
+  // the Ipopt plugin there, the ColPack one not: the sparse Jacobian's colouring cannot run
+  namespace fs = std::filesystem;
+  const std::string dir = fresh_dir("startup-no-colpack");
+  const fs::path ipopt = fs::path(ROTORAD_CLI).parent_path() / "librotorad_ipopt.so";
+  REQUIRE(fs::exists(ipopt));
+  fs::create_symlink(ipopt, fs::path(dir) / "librotorad_ipopt.so");
+  const auto r = run_shell("env ROTORAD_PLUGIN_DIR=" + dir + " " + std::string(ROTORAD_CLI) +
+                           " trim uh60a --speed 100 --solver ipopt");
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Contains("rotorad: error:") && Contains("librotorad_colpack.so") && Contains("ColPack") &&
+                           Contains(dir));
   CHECK_FALSE(r.output.find("internal error") != std::string::npos);
 }
 

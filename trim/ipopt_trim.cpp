@@ -299,7 +299,10 @@ class TrimProblem {
 
 }  // namespace
 
-void load_ipopt() { ipopt_plugin(); }
+void load_ipopt() {
+  ipopt_plugin();
+  ad::load_colouring();  // (the problem's sparse Jacobian is coloured through its plugin)
+}
 
 int free_unknowns(const HarmonicBalance& hb, const IpoptTrimOptions& options) {
   int fixed = 0;
@@ -347,6 +350,7 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
                 std::to_string(hb.equations()) + "): choose an objective (power or control-deviation)";
     return r;
   }
+  ipopt_plugin();  // the solver first: a missing plugin is reported before the problem is set up
   TrimProblem problem(hb, options, start);
   const rotorad_nlp nlp = problem.nlp();
   rotorad_ipopt_options io{};

@@ -61,8 +61,9 @@ struct IpoptTrimOptions {
 // it and every place tried when it cannot be opened; std::runtime_error when Ipopt throws.
 TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& options, const Eigen::VectorXd* V0 = nullptr);
 
-// Opens librotorad_ipopt.so now (solve_ipopt otherwise opens it on its first call), e.g. before a
-// sweep forks its workers, so that they inherit one mapping instead of each opening it.
+// Opens librotorad_ipopt.so (and librotorad_colpack.so, ad/colpack_plugin.h) now (solve_ipopt
+// otherwise opens them on its first call), e.g. before a sweep forks its workers, so that they
+// inherit one mapping instead of each opening it.
 // PluginUnavailable when it cannot be opened.
 void load_ipopt();
 
