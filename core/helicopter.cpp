@@ -152,10 +152,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const Vec3<T> g_F = C_FI * Vec3<T>(T(0.0), T(0.0), T(P.environment.gravity));
   const int iu = L.u();
   const Vec3<T> V_G_F = C_FI * Vec3<T>(X(iu + kGustX), X(iu + kGustY), X(iu + kGustZ));
-  // (the air density as the sensitivities may seed it: Model::seeded_value; the parameters of
-  // the model's own data below are read the same way)
+  // The air density: rho its value, `density` as the sensitivities may seed it (Model::seeded_value:
+  // T in the seed-carrying scalars); the model's own data below are read the same way.
   const double rho = P.environment.air_density;
-  const auto rho_seeded = model.seeded_value<T>(ModelSeed::kAirDensity);
+  const auto density = model.seeded_value<T>(ModelSeed::kAirDensity);
 
   // ---- Rotor DOF and blade controls in rotating coordinates (eq. 194-196) -------------------
   BladeVector<T> r(L.nr), rd(L.nr), rdd(L.nr);
@@ -419,7 +419,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const T mu2 = mu_x * mu_x + mu_y * mu_y;
   const T lambda_fs = V_h_A(2) / omega_r;  // eq. 116, positive down through the disk
   const T lambda = lambda_fs + inflow.lambda0;  // eq. 117
-  const SeedableValue<T> norm_force = rho_seeded * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
+  const SeedableValue<T> norm_force = density * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
   const bool has_air = value_of(norm_force) > 0;
   const Vec3<T> F_aero_A = C_FA.transpose() * F_aero_rotor;
   const Vec3<T> M_aero_A = C_FA.transpose() * M_aero_rotor;
@@ -472,8 +472,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   FuselageAeroLoads<T> aero =
       model.fuselage_aero_model().calc(Vec3<T>(V_G_F + V_wash_F - a_motion.v), density_seeded ? 1.0 : rho);
   if (density_seeded) {
-    aero.force_F *= rho_seeded;
-    aero.moment_F *= rho_seeded;
+    aero.force_F *= density;
+    aero.moment_F *= density;
   }
   const Vec3<T> L_A = aero.moment_F + cross3(p_ma_F, aero.force_F);
 
@@ -549,7 +549,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const Vec3<T> V_s_S = C_FS.transpose() * Vec3<T>(V_G_F + V_fd_F + d_TS * C_FS.col(2) - s_motion.v);  // eq. 136, 165
     const T q_ratio = tail_dynamic_pressure_ratio(sp, alpha_f, beta_f);
     const auto area = model.seeded_value<T>(Model::tail_surface_area_seed(j));
-    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, area, rho_seeded, V_s_S, q_ratio);
+    const Vec3<T> F_s_F = C_FS * tail_surface_force_S(g.coefficients, area, density, V_s_S, q_ratio);
     Q_S += F_s_F;
     L_S += cross3(p_ms_F, F_s_F);  // eq. 7: no moment at the surface itself
     if (summary && j < static_cast<size_t>(kMaxTailSurfaces))
@@ -568,7 +568,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     const T d_TR = downwash(model.tail_rotor_downwash());
     const Vec3<T> V_fd_F = fdw.enabled && fdw.tail_rotor ? V_fuselage_downwash_F : Vec3<T>(Vec3<T>::Zero());
     const Vec3<T> V_r_T = C_FT.transpose() * Vec3<T>(V_G_F + V_fd_F + d_TR * C_FT.col(2) - r_motion.v);  // eq. 142, 164
-    tail = tail_rotor_loads(P.tail_rotor.rotor, V_r_T, X(iu + kTailRotorCollective), rho_seeded);
+    tail = tail_rotor_loads(P.tail_rotor.rotor, V_r_T, X(iu + kTailRotorCollective), density);
     tail_converged = tail.converged;
     tail_residual = tail.residual;
     Q_R = C_FT * tail.force_T;
