@@ -177,6 +177,13 @@ bool can_seed(const Model& model, ModelCoefficient c) {
       if (c == ModelCoefficient::kAirDensity)  // also in the section, and the fuselage's loads by their linearity
         return model.section_aero_model().name() == "greenberg" &&
                (model.fuselage_aero_model().name() == "drag-area" || model.fuselage_aero_model().name() == "table");
+      if (c == ModelCoefficient::kFirstOffset) {
+        // The loader's default aerodynamic span ends at the tip, x2 = R - e - f, and so moves with
+        // e in a rebuilt case; a seeded e would hold it. Where x2 is that default (or given equal
+        // to it, which the model cannot tell apart), e is differenced.
+        const RotorParameters& r = model.parameters().rotor;
+        return r.aero.x2 != r.radius - r.first_offset - r.second_offset;
+      }
       const int surface = static_cast<int>(c) - static_cast<int>(ModelCoefficient::kTailSurfaceArea0);
       return surface < 0 || surface < static_cast<int>(model.tail_surfaces().size());
     }

@@ -674,4 +674,11 @@ TEST_CASE("the air density, the blade's mass, c.g., offset and twist, the semich
       std::make_shared<FuselageAeroLoadsModelAdapter<DragAreaFuselageAero>>(DragAreaFuselageAero{10.0}, "user"));
   CHECK_FALSE(ad::can_seed(custom, ad::ModelCoefficient::kAirDensity));
   CHECK(ad::can_seed(custom, ad::ModelCoefficient::kSectionSemichord));
+  // a case whose aerodynamic span ends at the tip (x2 defaults to R - e - f, which moves with the
+  // offset when the case is rebuilt) cannot carry the first offset: it is differenced
+  const auto at_tip = std::make_shared<const Model>(build_model(load_case(name, {"rotor.aero.x2=25.58"})));
+  REQUIRE(at_tip->parameters().rotor.aero.x2 ==
+          at_tip->parameters().rotor.radius - at_tip->parameters().rotor.first_offset - at_tip->parameters().rotor.second_offset);
+  CHECK_FALSE(ad::can_seed(*at_tip, ad::ModelCoefficient::kFirstOffset));
+  CHECK(ad::can_seed(*at_tip, ad::ModelCoefficient::kBladeMass));
 }
