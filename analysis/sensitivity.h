@@ -68,7 +68,9 @@ struct ParameterStep {
   double step = 0.0;
   // The difference scheme of the partial derivatives in p: "central" (Richardson-extrapolated,
   // error O(h^4)), or at a bound of the parameter's range, where the case refuses values on one
-  // side, "forward" or "backward" (one-sided cubic, error O(h^3)).
+  // side, "forward" or "backward" (one-sided cubic, error O(h^3)). A parameter whose every
+  // derivative is exact (partials "ad" and linear "ad" or none) is differenced nowhere; its scheme
+  // says "central", the stencil it would take.
   std::string scheme = "central";
   // How the partials in p at the held state (dF/dp of the trim, dE/dp and dY/dp) are formed:
   // "ad", exact, where the model carries p as an AD input (ad/parameter_seeding.h; the reported
