@@ -222,7 +222,9 @@ TEST_CASE("hover inflow follows momentum theory: d lambda_0 = d C_T / (4 lambda_
   REQUIRE(l0 == Approx(std::sqrt(ct / 2.0)).epsilon(1e-6));
   const double dl0 = ts.outputs_d_dp(at("lambda_0"), 0), dct = ts.outputs_d_dp(at("thrust_coefficient"), 0);
   CHECK(dct > 0.0);
-  CHECK(dl0 == Approx(dct / (4.0 * l0)).epsilon(1e-6));
+  // (the outputs of a seeded parameter are exact: 1e-12 in the run that set this bound, where the
+  // differences along the tangent needed 1e-6)
+  CHECK(dl0 == Approx(dct / (4.0 * l0)).epsilon(1e-10));
 }
 
 TEST_CASE("total derivatives agree with central differences of re-trims and re-linearizations", "[sensitivity]") {
