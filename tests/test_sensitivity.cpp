@@ -56,6 +56,22 @@ Case isolated_rotor(int blades, int dof) {
   return c;
 }
 
+// The case keys as parameters the model carries as AD inputs (required), and the same with their
+// coefficient unmarked, so that the sensitivities difference them.
+std::pair<std::vector<analysis::CaseParameter>, std::vector<analysis::CaseParameter>> seeded_and_differenced(
+    const std::string& name, const std::shared_ptr<const Model>& model, const std::vector<std::string>& keys) {
+  std::vector<analysis::CaseParameter> params, differenced;
+  for (const auto& k : keys) {
+    params.push_back(case_parameter(name, {}, k, model));
+    INFO(k);
+    REQUIRE(params.back().coefficient);
+    REQUIRE(ad::can_seed(*model, *params.back().coefficient));
+    differenced.push_back(params.back());
+    differenced.back().coefficient.reset();
+  }
+  return {params, differenced};
+}
+
 cd nearest(const Eigen::VectorXcd& v, cd z) {
   cd best = v(0);
   for (Eigen::Index i = 1; i < v.size(); ++i)
@@ -577,15 +593,7 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
   const Eigen::VectorXd X = test::random_state(*model, 11, 0.05);
   const std::vector<std::string> keys{"fuselage.mass", "fuselage.inertia.ixx", "fuselage.inertia.iyy",
                                       "fuselage.inertia.izz", "tail.surfaces[0].area", "tail.surfaces[2].area"};
-  std::vector<analysis::CaseParameter> params, differenced;
-  for (const auto& k : keys) {
-    params.push_back(case_parameter(name, {}, k, model));
-    INFO(k);
-    REQUIRE(params.back().coefficient);
-    REQUIRE(ad::can_seed(*model, *params.back().coefficient));
-    differenced.push_back(params.back());
-    differenced.back().coefficient.reset();
-  }
+  const auto [params, differenced] = seeded_and_differenced(name, model, keys);
   // a surface the model does not have is not a coefficient it carries
   CHECK_FALSE(ad::can_seed(*model, ad::ModelCoefficient::kTailSurfaceArea4));
   const auto m = analysis::model_sensitivity(*model, params, X, Representation{});
@@ -632,15 +640,7 @@ TEST_CASE("the air density, the blade's mass, c.g., offset and twist, the semich
                                       "rotor.first_offset",      "rotor.aero.twist_root", "rotor.aero.twist_slope",
                                       "rotor.aero.semichord",    "fuselage.cg.station", "fuselage.cg.buttline",
                                       "fuselage.cg.waterline"};
-  std::vector<analysis::CaseParameter> params, differenced;
-  for (const auto& k : keys) {
-    params.push_back(case_parameter(name, {}, k, model));
-    INFO(k);
-    REQUIRE(params.back().coefficient);
-    REQUIRE(ad::can_seed(*model, *params.back().coefficient));
-    differenced.push_back(params.back());
-    differenced.back().coefficient.reset();
-  }
+  const auto [params, differenced] = seeded_and_differenced(name, model, keys);
   const auto m = analysis::model_sensitivity(*model, params, X, Representation{});
   const auto d = analysis::model_sensitivity(*model, differenced, X, Representation{});
   for (size_t k = 0; k < keys.size(); ++k) {
