@@ -194,7 +194,7 @@ enum class ModelSeed {
   kFuselageIxx,           // fuselage.inertia.ixx
   kFuselageIyy,           // fuselage.inertia.iyy
   kFuselageIzz,           // fuselage.inertia.izz
-  kAirDensity,            // environment.air_density (the section's, by its component: ad/)
+  kAirDensity,            // environment.air_density (the section holds its own, seeded in its component)
   kBladeMass,             // rotor.blade.mass
   kBladeCgX,              // rotor.blade.cg[0..2]
   kBladeCgY,
