@@ -48,6 +48,9 @@ enum class ModelCoefficient {
   kFuselageIxx,           // fuselage.inertia.ixx
   kFuselageIyy,           // fuselage.inertia.iyy
   kFuselageIzz,           // fuselage.inertia.izz
+  kFuselageIxy,           // fuselage.inertia.ixy, .ixz, .iyz
+  kFuselageIxz,
+  kFuselageIyz,
   kAirDensity,            // environment.air_density (also the section's)
   kBladeMass,             // rotor.blade.mass
   kBladeCgX,              // rotor.blade.cg[0..2]

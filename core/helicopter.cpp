@@ -448,6 +448,9 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   I_F(0, 0) = model.seeded_value<T>(ModelSeed::kFuselageIxx);
   I_F(1, 1) = model.seeded_value<T>(ModelSeed::kFuselageIyy);
   I_F(2, 2) = model.seeded_value<T>(ModelSeed::kFuselageIzz);
+  I_F(0, 1) = I_F(1, 0) = -model.seeded_value<T>(ModelSeed::kFuselageIxy);  // (the tensor holds -ixy)
+  I_F(0, 2) = I_F(2, 0) = -model.seeded_value<T>(ModelSeed::kFuselageIxz);
+  I_F(1, 2) = I_F(2, 1) = -model.seeded_value<T>(ModelSeed::kFuselageIyz);
   const auto fuselage_mass = model.seeded_value<T>(ModelSeed::kFuselageMass);
   const Vec3<T> Q_IG = fuselage_mass * (g_F - c_motion.a);
   const Vec3<T> L_IG = inertial_moment(I_F, w_F, dw_F) + cross3(p_mc_F, Q_IG);

@@ -241,6 +241,9 @@ auto& seeded_field(Parameters& P, ModelSeed seed) {
     case ModelSeed::kFuselageIxx: return f.inertia(0, 0);
     case ModelSeed::kFuselageIyy: return f.inertia(1, 1);
     case ModelSeed::kFuselageIzz: return f.inertia(2, 2);
+    case ModelSeed::kFuselageIxy: return f.inertia(0, 1);  // (as -ixy: seeded_parameter, set_seeded_parameter)
+    case ModelSeed::kFuselageIxz: return f.inertia(0, 2);
+    case ModelSeed::kFuselageIyz: return f.inertia(1, 2);
     case ModelSeed::kAirDensity: return P.environment.air_density;
     case ModelSeed::kBladeMass: return r.blade_mass;
     case ModelSeed::kBladeCgX: return r.blade_cg(0);
@@ -262,10 +265,28 @@ auto& seeded_field(Parameters& P, ModelSeed seed) {
 
 }  // namespace
 
-double Model::seeded_parameter(ModelSeed seed) const { return seeded_field(p_, seed); }
+namespace {
+
+// A product of inertia: the tensor holds its negative, in two entries.
+bool is_product_of_inertia(ModelSeed seed) {
+  return seed == ModelSeed::kFuselageIxy || seed == ModelSeed::kFuselageIxz || seed == ModelSeed::kFuselageIyz;
+}
+
+}  // namespace
+
+double Model::seeded_parameter(ModelSeed seed) const {
+  const double v = seeded_field(p_, seed);
+  return is_product_of_inertia(seed) ? -v : v;
+}
 
 void Model::set_seeded_parameter(ModelSeed seed, double value) {
-  seeded_field(p_, seed) = value;
+  if (is_product_of_inertia(seed)) {
+    Mat3d& I = p_.fuselage.inertia;
+    const int i = seed == ModelSeed::kFuselageIyz ? 1 : 0, j = seed == ModelSeed::kFuselageIxy ? 1 : 2;
+    I(i, j) = I(j, i) = -value;
+  } else {
+    seeded_field(p_, seed) = value;
+  }
   p_mc_F_ = station_to_F(p_.fuselage.cg);  // the one derived quantity of a seeded parameter
 }
 

@@ -194,6 +194,9 @@ enum class ModelSeed {
   kFuselageIxx,           // fuselage.inertia.ixx
   kFuselageIyy,           // fuselage.inertia.iyy
   kFuselageIzz,           // fuselage.inertia.izz
+  kFuselageIxy,           // fuselage.inertia.ixy, ixz, iyz: products of inertia (the tensor holds
+  kFuselageIxz,           // their negatives, both entries)
+  kFuselageIyz,
   kAirDensity,            // environment.air_density (the section holds its own, seeded in its component)
   kBladeMass,             // rotor.blade.mass
   kBladeCgX,              // rotor.blade.cg[0..2]

@@ -583,7 +583,8 @@ TEST_CASE("springs, dampers and the lag damper are AD inputs: exact partials at 
 TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD inputs: exact partials",
           "[sensitivity][model][ad]") {
   // The model reads these at evaluation time (Model::seeded_value): the fuselage's gravity and
-  // d'Alembert loads are linear in its mass and principal moments, a surface's loads in its area,
+  // d'Alembert loads are linear in its mass, principal moments and products of inertia (ixz: the
+  // tensor's two entries, negated), a surface's loads in its area,
   // and nothing else depends on them, so every row of E and Y follows E(p + dp) - E(p) = dp dE/dp
   // to round-off, and the seeded derivatives equal the Richardson differences of rebuilt models.
   const std::string name = "uh60a";
@@ -591,8 +592,9 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
   const auto model = std::make_shared<const Model>(build_model(c));
   const Layout& L = model->layout();
   const Eigen::VectorXd X = test::random_state(*model, 11, 0.05);
-  const std::vector<std::string> keys{"fuselage.mass", "fuselage.inertia.ixx", "fuselage.inertia.iyy",
-                                      "fuselage.inertia.izz", "tail.surfaces[0].area", "tail.surfaces[2].area"};
+  const std::vector<std::string> keys{"fuselage.mass",         "fuselage.inertia.ixx",  "fuselage.inertia.iyy",
+                                      "fuselage.inertia.izz",  "fuselage.inertia.ixz",  "tail.surfaces[0].area",
+                                      "tail.surfaces[2].area"};
   const auto [params, differenced] = seeded_and_differenced(name, model, keys);
   // a surface the model does not have is not a coefficient it carries
   CHECK_FALSE(ad::can_seed(*model, ad::ModelCoefficient::kTailSurfaceArea4));
