@@ -76,8 +76,10 @@ TEST_CASE("rotorad --help loads no MPI, Ipopt, ColPack, libmatio or HDF5", "[sta
   // the report is there (so that the checks below can fail): libc is always opened
   REQUIRE(loaded(r.output, "libc.so"));
   REQUIRE(r.output.find("Subcommands") != std::string::npos);
+  // (not libgomp: ColPack's OpenMP runtime went with it, but UMFPACK links it too, and a build
+  // without --as-needed, the sanitizers', keeps UMFPACK)
   for (const char* lib : {"libmpi", "libopen-pal", "libipopt", "libdmumps", "libmatio", "libhdf5",
-                          "libcurl", "libgnutls", "libldap", "libColPack", "libgomp", "librotorad_"})
+                          "libcurl", "libgnutls", "libldap", "libColPack", "librotorad_"})
     CHECK_FALSE(loaded(r.output, lib));
 }
 
