@@ -250,7 +250,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   // revolution of the same copy
   const SeededParameters seeded = seeded_parameters(model, parameters);
   const Eigen::Index n_seeded = static_cast<Eigen::Index>(seeded.index.size());
-  Eigen::MatrixXd dF_ad(hb.equations(), n_seeded), outputs_ad(ts.output_values.size(), n_seeded);
+  Eigen::MatrixXd dF_ad(hb.equations(), n_seeded), dV_ad(nv, n_seeded), outputs_ad(ts.output_values.size(), n_seeded);
   for (Eigen::Index first = 0; first < n_seeded; first += ad::kSeedDirections) {  // passes of kSeedDirections
     const Eigen::Index count = std::min<Eigen::Index>(ad::kSeedDirections, n_seeded - first);
     const Model seeded_model = ad::seeded_copy(
@@ -262,9 +262,10 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     dF_ad.middleCols(first, count) = ad::seed_derivatives(F_ad, static_cast<int>(count));
     if (!dF_ad.middleCols(first, count).allFinite())
       throw OperationFailed("the trim residual's parameter partials are not finite; no sensitivities");
-    const Eigen::MatrixXd dV_pass = -lu.solve(dF_ad.middleCols(first, count));
+    dV_ad.middleCols(first, count) = -lu.solve(dF_ad.middleCols(first, count));  // dV*/dp, exactly
     std::vector<std::string> names;
-    outputs_ad.middleCols(first, count) = trim::reported_output_tangents(*seeded_balance, V, dV_pass, &names);
+    outputs_ad.middleCols(first, count) =
+        trim::reported_output_tangents(*seeded_balance, V, dV_ad.middleCols(first, count), &names);
     if (names != ts.outputs) throw std::logic_error("sensitivity: the output tangents are not the reported outputs");
   }
 
@@ -332,8 +333,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       const Model evaluated = ad::seeded_copy(
           model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + static_cast<std::ptrdiff_t>(first),
                                                    seeded.coefficients.begin() + static_cast<std::ptrdiff_t>(first + count)));
-      Eigen::MatrixXd dV(nv, static_cast<Eigen::Index>(count));
-      for (size_t j = 0; j < count; ++j) dV.col(static_cast<Eigen::Index>(j)) = -lu.solve(dF_ad.col(static_cast<Eigen::Index>(first + j)));
+      const Eigen::MatrixXd dV = dV_ad.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count));
       std::vector<linear::StateSpaceTangent> tangents;
       linearize_at_with_tangents(c, model, r.trim, lo, evaluated, dV, tangents);
       for (size_t j = 0; j < count; ++j) exact_linear[seeded.index[first + j]] = std::move(tangents[j]);
@@ -348,7 +348,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     const bool linear_exact = exact_linear[k].has_value();
     if (direction >= 0 && (linear_exact || !want_linear)) {  // all exact: nothing to difference
       r.parameters.push_back({p.name, p.value, h, kCentral.name, "ad", linear_exact ? "ad" : ""});
-      ts.d_dp.col(col) = -lu.solve(dF_ad.col(direction));
+      ts.d_dp.col(col) = dV_ad.col(direction);
       ts.outputs_d_dp.col(col) = outputs_ad.col(direction);
       if (r.model_partials) {
         r.model_partials->dE_dp.col(col) = dE_ad.col(direction);
@@ -391,8 +391,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
         throw OperationFailed(p.name + " = " + std::to_string(p.value + st.offsets[s] * h) +
                               ": the trim residual is not finite there; no sensitivities");
     }
-    const Eigen::VectorXd dF = direction >= 0 ? Eigen::VectorXd(dF_ad.col(direction)) : apply(st, F, h);
-    const Eigen::VectorXd dV = -lu.solve(dF);
+    const Eigen::VectorXd dV = direction >= 0 ? Eigen::VectorXd(dV_ad.col(direction)) : Eigen::VectorXd(-lu.solve(apply(st, F, h)));
     ts.d_dp.col(col) = dV;
     if (r.model_partials && direction >= 0) {  // exact
       r.model_partials->dE_dp.col(col) = dE_ad.col(direction);

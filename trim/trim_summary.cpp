@@ -20,18 +20,6 @@ constexpr double kDeg = 180.0 / kPi;
 
 }  // namespace
 
-std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V) {
-  const MixerParameters& mx = hb.model().parameters().mixer;
-  std::vector<std::pair<std::string, double>> out;
-  if (mx.empty()) return out;
-  const Eigen::VectorXd X = hb.state_at(V, 0.0);
-  Eigen::VectorXd c(mx.controls.size());
-  for (size_t k = 0; k < mx.controls.size(); ++k) c(k) = X(input_index(hb.model().layout(), mx.controls[k]));
-  const Eigen::VectorXd p = mixer_percent(mx, c);
-  for (size_t i = 0; i < mx.inputs.size(); ++i) out.emplace_back(mx.inputs[i], p(i));
-  return out;
-}
-
 namespace {
 
 // The trim's reported quantities from the model inputs state(psi) over one revolution, in T:

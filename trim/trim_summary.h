@@ -82,7 +82,4 @@ std::vector<std::pair<std::string, double>> reported_outputs(const HarmonicBalan
 Eigen::MatrixXd reported_output_tangents(const HarmonicBalance& hb, const Eigen::VectorXd& V, const Eigen::MatrixXd& dV,
                                          std::vector<std::string>* names = nullptr);
 
-// Stick positions (percent of travel) for the given unknowns, or empty without a mixer.
-std::vector<std::pair<std::string, double>> stick_percent(const HarmonicBalance& hb, const Eigen::VectorXd& V);
-
 }  // namespace rotorad::trim
