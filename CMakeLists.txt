@@ -88,7 +88,6 @@ add_custom_command(
 
 add_library(rotorad_core STATIC
   core/flat_wake.cpp
-  core/parameters.cpp
   core/quadrature.cpp
   core/layout.cpp
   core/input_units.cpp
@@ -105,7 +104,7 @@ add_library(rotorad_core STATIC
 # (perf: call_dense_assignment_loop<Matrix<double,8,1>> at 36 % self time; benchmarks/RESULTS.md).
 # Raised for this one file; clang (the fuzz build) inlines it by default. Not in a sanitizer build,
 # where speed does not matter and the raised limits made this one file's -O1 ASan compile take
-# over 40 CPU minutes and 10 GB (sixth session).
+# over 40 CPU minutes and 10 GB.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTORAD_SANITIZE)
   set_source_files_properties(core/helicopter.cpp PROPERTIES COMPILE_OPTIONS
     "--param=inline-unit-growth=1000;--param=large-function-growth=1000;--param=max-inline-insns-single=2000")
@@ -261,6 +260,7 @@ add_executable(rotorad
 )
 target_link_libraries(rotorad PRIVATE rotorad_io rotorad_analysis CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS})
 add_dependencies(rotorad rotorad_matio rotorad_ipopt rotorad_colpack rotorad_sundials)
+set_source_files_properties(cli/main.cpp PROPERTIES COMPILE_DEFINITIONS "ROTORAD_VERSION=\"${PROJECT_VERSION}\"")
 # `rotorad sweep` under mpirun (OpenMPI from Debian) through the plugin librotorad_mpi.so, which
 # only such a sweep opens; without MPI it runs forked --jobs only.
 find_package(MPI COMPONENTS CXX QUIET)  # CXX: no C compiler is enabled; the plugin calls the C API only

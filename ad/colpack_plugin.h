@@ -2,8 +2,8 @@
 // libgomp, which ColPack links), opened by ad/sparse_jacobian.cpp on the first column colouring of
 // the process (core/plugin_loader.h): a sparse Jacobian's structure (the Ipopt trim's, ad's
 // SparseJacobian). A process that never colours (`rotorad --help`, `info`, a Powell-hybrid trim)
-// does not map those libraries at start, which cost about 0.9 ms of each start-up (issue 15,
-// benchmarks/RESULTS.md "Start-up"). Plain C types only, and no exception crosses it.
+// does not map those libraries at start, which cost about 0.9 ms of each start-up
+// (benchmarks/RESULTS.md "Start-up"). Plain C types only, and no exception crosses it.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Model coefficients as AD inputs (issue 17): exact partial derivatives of E, Y and of a trim's
+// Model coefficients as AD inputs: exact partial derivatives of E, Y and of a trim's
 // residual with respect to coefficients of the model's built-in components, by seeding them into
 // a copy of the model, instead of differencing rebuilt models.
 //

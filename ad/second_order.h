@@ -1,4 +1,4 @@
-// Second derivatives by forward-over-forward AD (issue 17): the model's Jacobian together with its
+// Second derivatives by forward-over-forward AD: the model's Jacobian together with its
 // directional derivatives along tangents, exactly, from one evaluation per chunk of columns.
 //
 // A tangent t moves the model input X by dX.col(t) and, when the model evaluated is a seeded copy

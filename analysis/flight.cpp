@@ -1,5 +1,6 @@
 #include "analysis/flight.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "core/input_units.h"
 
@@ -9,7 +10,7 @@
 namespace rotorad::analysis {
 
 namespace {
-constexpr double kRad = 3.14159265358979323846 / 180.0;
+using units::kRadPerDeg;
 }
 
 double knots_to_case(const HelicopterParameters& P, double kt) {
@@ -31,40 +32,30 @@ double ft_min_to_case(const HelicopterParameters& P, double fpm) {
 }
 
 trim::FlightCondition flight_condition(const FlightSpec& o, const HelicopterParameters& P) {
-  // every number finite, named as the command line names it
+  // every number finite, named as the options name it
   const auto finite = [](double v, const char* option) {
     if (!std::isfinite(v)) throw OptionError(option, "must be a finite number");
   };
-  finite(o.speed_kt, o.ground_speed ? "ground-speed" : "speed");
+  finite(o.speed_kt, o.ground_speed ? "ground_speed" : "speed");
   finite(o.climb_ft_per_min, "climb");
   finite(o.track_deg, "track");
   if (o.wind) finite(o.wind->speed_kt, "wind"), finite(o.wind->from_deg, "wind");
   finite(o.heading_offset_deg, "heading");
   if (o.sideslip_deg) finite(*o.sideslip_deg, "sideslip");
-  finite(o.turn_rate_deg_per_s, "turn-rate");
+  finite(o.turn_rate_deg_per_s, "turn_rate");
   trim::FlightCondition f;
   f.speed_kind = o.ground_speed ? trim::FlightCondition::Speed::kGroundSpeed : trim::FlightCondition::Speed::kAirspeed;
   f.speed = knots_to_case(P, o.speed_kt);
   f.climb_rate = ft_min_to_case(P, o.climb_ft_per_min);
-  f.track = o.track_deg * kRad;
+  f.track = o.track_deg * kRadPerDeg;
   if (o.wind) {
     f.wind_speed = knots_to_case(P, o.wind->speed_kt);
-    f.wind_from = o.wind->from_deg * kRad;
+    f.wind_from = o.wind->from_deg * kRadPerDeg;
   }
-  f.heading_offset = o.heading_offset_deg * kRad;
-  if (o.sideslip_deg) f.sideslip = *o.sideslip_deg * kRad;
-  f.turn_rate = o.turn_rate_deg_per_s * kRad;
-  try {
-    trim::validate(f);
-  } catch (const std::invalid_argument& e) {
-    const std::string why = e.what();
-    const char* option = why.rfind("climb", 0) == 0      ? "climb"
-                         : why.rfind("wind", 0) == 0     ? "wind"
-                         : why.rfind("side-slip", 0) == 0 || why.find("side-slip") != std::string::npos ? "sideslip"
-                         : o.ground_speed                ? "ground-speed"
-                                                         : "speed";
-    throw OptionError(option, why);
-  }
+  f.heading_offset = o.heading_offset_deg * kRadPerDeg;
+  if (o.sideslip_deg) f.sideslip = *o.sideslip_deg * kRadPerDeg;
+  f.turn_rate = o.turn_rate_deg_per_s * kRadPerDeg;
+  trim::validate(f);  // OptionError naming the option
   return f;
 }
 
@@ -75,7 +66,7 @@ void apply_holds(const FlightSpec& spec, trim::HarmonicBalance& hb) {
     if (xi < 0) throw OptionError("hold", "\"" + h.name + "\" is not a model input");
     if (!std::isfinite(h.value)) throw OptionError("hold", h.name + ": the value is not finite");
     try {
-      hb.hold(xi, input_quantity(L, xi) == InputQuantity::kAngle ? h.value * kRad : h.value);
+      hb.hold(xi, input_quantity(L, xi) == InputQuantity::kAngle ? h.value * kRadPerDeg : h.value);
     } catch (const std::invalid_argument& e) {
       throw OptionError("hold", h.name + ": " + e.what());
     }

@@ -1,5 +1,6 @@
 #include "analysis/linearize.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "linear/reduced_models.h"
 #include "linear/trim_linearization.h"
@@ -14,26 +15,21 @@
 namespace rotorad::analysis {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 }
 
-Reduction reduction_from_name(const std::string& name) {
-  if (name == "none") return Reduction::kNone;
-  if (name == "quasi-static") return Reduction::kQuasiStatic;
-  if (name == "body8") return Reduction::kBody8;
-  throw OptionError("reduce", "unknown reduction \"" + name + "\"; expected none, quasi-static or body8");
-}
-
-const char* to_string(Reduction r) {
-  switch (r) {
-    case Reduction::kNone: return "none";
-    case Reduction::kQuasiStatic: return "quasi-static";
-    case Reduction::kBody8: return "body8";
-  }
-  return "none";
+void LinearizeOptions::validate() const {
+  trim.validate();
+  if (azimuth_deg && !std::isfinite(*azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
+  if (closed_loop && (reduce != Reduction::kNone || inputs == LinearInputs::kPilot))
+    throw OptionError("closed_loop", "works on the full model (reduce none, inputs controls)");
+  if (!bode.empty() && !(bode_low > 0.0 && bode_high > bode_low && std::isfinite(bode_high)))
+    throw OptionError("bode_range", "expected LO HI with 0 < LO < HI (rad/s)");
+  if (!bode.empty() && bode_points < 2) throw OptionError("bode_points", "must be >= 2");
 }
 
 LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions& o) {
+  o.validate();
   TrimSolution t = trim(c, model, o.trim);
   require_converged(t, c.source, "no linear model");
   return linearize_at(c, model, t, o);
@@ -43,7 +39,7 @@ namespace {
 
 // What tangents of a linear model need: the open loop, the AD derivatives, a finite azimuth.
 void require_tangent_options(const LinearizeOptions& o) {
-  if (o.closed_loop) throw OptionError("closed-loop", "the tangents are of the open-loop model");
+  if (o.closed_loop) throw OptionError("closed_loop", "the tangents are of the open-loop model");
   if (o.derivatives != linear::Derivatives::kAD) throw OptionError("derivatives", "the tangents need the AD derivatives");
   if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
 }
@@ -55,16 +51,11 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   require_converged(t, c.source, "no linear model");
   if (tangents) require_tangent_options(o);
   const auto& P = c.helicopter;
-  if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
-  if (o.closed_loop && (o.reduce != Reduction::kNone || o.inputs == LinearInputs::kPilot))
-    throw OptionError("closed-loop", "works on the full model (no --reduce, no --inputs pilot)");
+  o.validate();
   if (o.closed_loop && c.blocks.empty())
-    throw CaseError(c.source, "blocks", "--closed-loop needs [[blocks]] in the case or --blocks FILE");
+    throw CaseError(c.source, "blocks", "the closed-loop model needs [[blocks]] in the case or a blocks file");
   if (o.inputs == LinearInputs::kPilot && P.mixer.empty())
-    throw CaseError(c.source, "mixer", "--inputs pilot needs a [mixer] in the case");
-  if (!o.bode.empty() && !(o.bode_low > 0.0 && o.bode_high > o.bode_low && std::isfinite(o.bode_high)))
-    throw OptionError("bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
-  if (!o.bode.empty() && o.bode_points < 2) throw OptionError("bode-points", "must be >= 2");
+    throw CaseError(c.source, "mixer", "pilot inputs need a [mixer] in the case");
 
   LinearModel r;
   r.trim = t;
@@ -123,7 +114,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
     try {
       ss = linear::with_pilot_inputs(ss, P.mixer, tangents);
     } catch (const std::invalid_argument& e) {
-      throw CaseError(c.source, "linearization", std::string(e.what()) + " (use --inputs controls)");
+      throw CaseError(c.source, "linearization", std::string(e.what()) + " (use the inputs controls)");
     }
   }
   if (o.reduce != Reduction::kNone) ss = linear::quasi_static(ss, tangents);

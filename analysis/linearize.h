@@ -4,6 +4,7 @@
 // body model, closed with the case's blocks, with its modes and frequency responses.
 #pragma once
 
+#include "core/enum_names.h"
 #include "analysis/trim.h"
 #include "linear/eigenvalue_derivatives.h"
 #include "linear/frequency_response.h"
@@ -20,8 +21,6 @@
 namespace rotorad::analysis {
 
 enum class Reduction { kNone, kQuasiStatic, kBody8 };
-Reduction reduction_from_name(const std::string& name);  // none, quasi-static, body8
-const char* to_string(Reduction r);
 
 enum class LinearInputs {
   kAuto,      // pilot inputs for body8 with a mixer, else controls
@@ -42,6 +41,9 @@ struct LinearizeOptions {
   std::vector<std::pair<std::string, std::string>> bode;
   double bode_low = 0.1, bode_high = 100.0;
   int bode_points = 200;
+
+  // The checks that need no case, the trim's included: OptionError naming the option.
+  void validate() const;
 };
 
 struct ClosedLoopInfo {
@@ -116,3 +118,25 @@ class EigenvalueForms {
 };
 
 }  // namespace rotorad::analysis
+
+namespace rotorad {
+
+template <>
+struct EnumNames<analysis::Reduction> {
+  static constexpr const char* option = "reduce";
+  static constexpr std::array<EnumName<analysis::Reduction>, 3> names{{
+      {analysis::Reduction::kNone, "none"},
+      {analysis::Reduction::kQuasiStatic, "quasi-static"},
+      {analysis::Reduction::kBody8, "body8"}}};
+};
+
+template <>
+struct EnumNames<analysis::LinearInputs> {
+  static constexpr const char* option = "inputs";
+  static constexpr std::array<EnumName<analysis::LinearInputs>, 3> names{{
+      {analysis::LinearInputs::kAuto, "auto"},
+      {analysis::LinearInputs::kControls, "controls"},
+      {analysis::LinearInputs::kPilot, "pilot"}}};
+};
+
+}  // namespace rotorad

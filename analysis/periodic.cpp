@@ -9,19 +9,24 @@
 
 namespace rotorad::analysis {
 
+void PeriodicOptions::validate() const {
+  trim.validate();
+  if (harmonics < 0) throw OptionError("harmonics", "must be >= 0");
+  if (points < 0) throw OptionError("points", "must be > 0 (or 0: the case's azimuth_points)");
+  if (floquet_steps != 0 && (floquet_steps < 2 || floquet_steps % 2 != 0))
+    throw OptionError("floquet_steps", "must be even and at least 2 (or 0: adaptive)");
+  if (!(floquet_tolerance > 0.0) || !std::isfinite(floquet_tolerance))
+    throw OptionError("floquet_tolerance", "must be a finite number > 0");
+}
+
 PeriodicModel periodic_model(const Case& c, const Model& model, const PeriodicOptions& o) {
   const auto& P = c.helicopter;
-  if (o.harmonics < 0) throw OptionError("harmonics", "must be >= 0");
-  if (o.points < 0) throw OptionError("points", "must be > 0 (or 0: the case's azimuth_points)");
+  o.validate();
   const int points = o.points > 0 ? o.points : c.linearization.azimuth_points;
   if (points < 2 * o.harmonics + 1)
     throw OptionError("points", std::to_string(points) + " azimuths cannot resolve " + std::to_string(o.harmonics) +
                                     " harmonics (at least 2 N + 1 = " + std::to_string(2 * o.harmonics + 1) +
                                     " are needed)");
-  if (o.floquet_steps != 0 && (o.floquet_steps < 2 || o.floquet_steps % 2 != 0))
-    throw OptionError("floquet-steps", "must be even and at least 2 (or 0: adaptive)");
-  if (!(o.floquet_tolerance > 0.0) || !std::isfinite(o.floquet_tolerance))
-    throw OptionError("floquet-tolerance", "must be a finite number > 0");
   const double step = c.linearization.perturbation;
   std::unique_ptr<linear::Linearizer> lin;
   try {

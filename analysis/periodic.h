@@ -23,6 +23,9 @@ struct PeriodicOptions {
   bool floquet = false;
   int floquet_steps = 0;            // uniform steps (even), 0: adaptive
   double floquet_tolerance = 1e-10; // adaptive steps' error target
+
+  // The checks that need no case, the trim's included: OptionError naming the option.
+  void validate() const;
 };
 
 struct PeriodicModel {

@@ -1,5 +1,6 @@
 #include "analysis/sensitivity.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "core/layout.h"
 #include "ad/second_order.h"
@@ -13,24 +14,6 @@
 #include <cmath>
 
 namespace rotorad::analysis {
-
-SensitivityOf sensitivity_of_from_name(const std::string& name) {
-  if (name == "trim") return SensitivityOf::kTrim;
-  if (name == "linear") return SensitivityOf::kLinear;
-  if (name == "eigenvalues") return SensitivityOf::kEigenvalues;
-  if (name == "model") return SensitivityOf::kModel;
-  throw OptionError("of", "unknown quantity \"" + name + "\"; expected trim, linear, eigenvalues or model");
-}
-
-const char* to_string(SensitivityOf of) {
-  switch (of) {
-    case SensitivityOf::kTrim: return "trim";
-    case SensitivityOf::kLinear: return "linear";
-    case SensitivityOf::kEigenvalues: return "eigenvalues";
-    case SensitivityOf::kModel: return "model";
-  }
-  return "trim";
-}
 
 namespace {
 
@@ -105,7 +88,7 @@ bool same_signals(const std::vector<linear::Signal>& a, const std::vector<linear
 // The step in p (relative, absolute where p = 0); OptionError for a bad step or parameter.
 double parameter_step(const CaseParameter& p, double relative_step) {
   if (!(std::isfinite(relative_step) && relative_step > 0.0 && relative_step <= 0.1))
-    throw OptionError("relative-step", "must be a finite number in (0, 0.1]");
+    throw OptionError("relative_step", "must be a finite number in (0, 0.1]");
   if (!std::isfinite(p.value) || !p.rebuild)
     throw OptionError("param", p.name + ": no finite value to differentiate about");
   return p.value != 0.0 ? relative_step * std::abs(p.value) : relative_step;
@@ -213,12 +196,12 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   const auto t0 = std::chrono::steady_clock::now();
   if (parameters.empty()) throw OptionError("param", "give at least one parameter");
   if (!(std::isfinite(o.relative_step) && o.relative_step > 0.0 && o.relative_step <= 0.1))
-    throw OptionError("relative-step", "must be a finite number in (0, 0.1]");
+    throw OptionError("relative_step", "must be a finite number in (0, 0.1]");
   if (o.linearize.trim.objective != trim::TrimObjective::kNone)
     throw OptionError("objective",
                       "sensitivities differentiate the trim equations F(V, p) = 0; an optimised trim (an objective) "
-                      "would need its optimality conditions: trim without --objective");
-  if (o.linearize.closed_loop) throw OptionError("closed-loop", "sensitivities are of the open-loop model");
+                      "would need its optimality conditions: trim without an objective");
+  if (o.linearize.closed_loop) throw OptionError("closed_loop", "sensitivities are of the open-loop model");
   for (size_t k = 0; k < parameters.size(); ++k) {
     parameter_step(parameters[k], o.relative_step);
     for (size_t j = 0; j < k; ++j)
@@ -281,7 +264,7 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     ModelPartials mp;
     mp.azimuth_deg = o.linearize.azimuth_deg.value_or(0.0);
     if (!std::isfinite(mp.azimuth_deg)) throw OptionError("azimuth", "must be finite");
-    mp.X = hb.state_at(V, mp.azimuth_deg * 3.14159265358979323846 / 180.0);
+    mp.X = hb.state_at(V, units::deg_to_rad(mp.azimuth_deg));
     const Layout& L = model.layout();
     mp.E.resize(L.size_e());
     mp.Y.resize(L.size_y());

@@ -1,4 +1,4 @@
-// Parameter sensitivities (issue 17): derivatives of a trim, of the linear model about it and of
+// Parameter sensitivities: derivatives of a trim, of the linear model about it and of
 // its eigenvalues with respect to case parameters, through the whole chain.
 //
 // With F(V, p) = 0 the harmonic balance (trim/harmonic_balance.h), the trim moves as
@@ -21,6 +21,7 @@
 // bilinear forms without dA (EigenvalueForms, analysis/linearize.h), kLinear gives dA itself.
 #pragma once
 
+#include "core/enum_names.h"
 #include "ad/parameter_seeding.h"
 #include "analysis/linearize.h"
 #include "linear/eigenvalue_derivatives.h"
@@ -53,8 +54,6 @@ struct CaseParameter {
 
 // kModel: the model's partial derivatives dE/dp, dY/dp at the trim state (X held), with the trim's.
 enum class SensitivityOf { kTrim, kLinear, kEigenvalues, kModel };
-SensitivityOf sensitivity_of_from_name(const std::string& name);  // trim, linear, eigenvalues, model
-const char* to_string(SensitivityOf of);
 
 struct SensitivityOptions {
   LinearizeOptions linearize;  // the trim (linearize.trim), frame, azimuth, reduction, inputs
@@ -153,3 +152,17 @@ ModelSensitivity model_sensitivity(const Model& base, const std::vector<CasePara
 
 
 }  // namespace rotorad::analysis
+
+namespace rotorad {
+
+template <>
+struct EnumNames<analysis::SensitivityOf> {
+  static constexpr const char* option = "of";
+  static constexpr std::array<EnumName<analysis::SensitivityOf>, 4> names{{
+      {analysis::SensitivityOf::kTrim, "trim"},
+      {analysis::SensitivityOf::kLinear, "linear"},
+      {analysis::SensitivityOf::kEigenvalues, "eigenvalues"},
+      {analysis::SensitivityOf::kModel, "model"}}};
+};
+
+}  // namespace rotorad

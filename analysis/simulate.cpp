@@ -1,5 +1,6 @@
 #include "analysis/simulate.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "core/input_units.h"
 #include "core/layout.h"
@@ -23,8 +24,8 @@ namespace rotorad::analysis {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
+using units::kPi;
+using units::kDegPerRad;
 constexpr double kMaxRevolutions = 1e4;    // a UH-60A: 40 minutes; as integration.final_time at load
 constexpr double kMinTolerance = 1e-12;
 constexpr int kMaxOutputPoints = 100000;  // as integration.output_points at load
@@ -37,24 +38,6 @@ Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& v, int cols) {
 }
 
 }  // namespace
-
-Integrator integrator_from_name(const std::string& name) {
-  if (name == "dopri54") return Integrator::kDormandPrince54;
-  if (name == "dverk" || name == "verner65") return Integrator::kVerner65;
-  if (name == "cvode") return Integrator::kCvode;
-  if (name == "ida") return Integrator::kIda;
-  throw OptionError("integrator", "unknown integrator \"" + name + "\"; expected dopri54, dverk, cvode or ida");
-}
-
-const char* to_string(Integrator i) {
-  switch (i) {
-    case Integrator::kDormandPrince54: return sim::to_string(sim::RkMethod::kDormandPrince54);
-    case Integrator::kVerner65: return sim::to_string(sim::RkMethod::kVerner65);
-    case Integrator::kCvode: return "cvode-bdf";
-    case Integrator::kIda: return "ida-bdf";
-  }
-  return "dormand-prince54";
-}
 
 Simulation simulate(const Case& case_in, const Model& model, const SimulateOptions& o) {
   Case c = case_in;
@@ -215,7 +198,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
     }
   }
   r.t = sol.t;
-  for (int k = 0; k < nt; ++k) r.azimuth_deg.push_back(s.azimuth(sol.t[k], sol.z[k]) * kDeg);
+  for (int k = 0; k < nt; ++k) r.azimuth_deg.push_back(s.azimuth(sol.t[k], sol.z[k]) * kDegPerRad);
   r.control_names = s.input_names();
   r.control_deltas = rows_of(du_G, s.inputs());
   if (closed) {
@@ -288,7 +271,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
     if (largest > 0.5 * kPi)
       r.warnings.push_back(fmt::format("{} moved {:.0f} deg from its trim value; the response is outside the "
                                        "range the model is built for (no blade stops, no control limits): check the inputs and blocks",
-                                       name, largest * kDeg));
+                                       name, largest * kDegPerRad));
   };
   for (int i = 0; i < s.inputs(); ++i) {
     if (!is_angle_input(s.input_names()[i])) continue;
@@ -316,7 +299,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
     for (sim::BlockRole role : {sim::BlockRole::kPrecompensator, sim::BlockRole::kActuator, sim::BlockRole::kSensor,
                                 sim::BlockRole::kFeedback}) {
       const sim::Block& b = w.block(role);
-      r.blocks.push_back({sim::to_string(role), b.name(), b.states(), b.inputs(), b.outputs()});
+      r.blocks.push_back({rotorad::to_string(role), b.name(), b.states(), b.inputs(), b.outputs()});
     }
     r.initial_commands = ic.u_P;
     r.initial_block_states = ic.x_blocks;

@@ -4,6 +4,7 @@
 // and optionally the linearized model's response to the same inputs.
 #pragma once
 
+#include "core/enum_names.h"
 #include "analysis/trim.h"
 
 #include <Eigen/Core>
@@ -20,8 +21,6 @@ enum class Integrator {
   kCvode,            // SUNDIALS CVODE BDF (stiff)
   kIda,              // SUNDIALS IDA BDF on the implicit form E = 0
 };
-Integrator integrator_from_name(const std::string& name);  // dopri54, dverk (verner65), cvode, ida
-const char* to_string(Integrator i);                       // dormand-prince54, verner65, cvode-bdf, ida-bdf
 
 struct SimulateOptions {
   TrimOptions trim;  // trim.rotor_speed_dof also adds the rotor-speed DOF to the integration
@@ -83,3 +82,19 @@ struct Simulation {
 Simulation simulate(const Case& c, const Model& model, const SimulateOptions& options);
 
 }  // namespace rotorad::analysis
+
+namespace rotorad {
+
+template <>
+struct EnumNames<analysis::Integrator> {
+  static constexpr const char* option = "integrator";
+  static constexpr std::array<EnumName<analysis::Integrator>, 4> names{{
+      {analysis::Integrator::kDormandPrince54, "dopri54"},
+      {analysis::Integrator::kVerner65, "verner65"},
+      {analysis::Integrator::kCvode, "cvode"},
+      {analysis::Integrator::kIda, "ida"}}};
+  static constexpr std::array<EnumName<analysis::Integrator>, 1> aliases{{
+      {analysis::Integrator::kVerner65, "dverk"}}};
+};
+
+}  // namespace rotorad

@@ -63,13 +63,22 @@ SpeedRange parse_speed_range(const std::string& text) {
 
 std::vector<double> speed_grid(const SpeedRange& r) { return grid_of(r, range_text(r)); }
 
+std::vector<double> sweep_speeds(const SweepOptions& o) {
+  if (o.speed_list.empty()) return speed_grid(o.speeds);
+  if (o.speed_list.size() > static_cast<size_t>(kMaxSweepPoints))
+    throw OptionError("speeds", "more than " + std::to_string(kMaxSweepPoints) + " points");
+  for (const double v : o.speed_list)
+    if (!std::isfinite(v)) throw OptionError("speeds", "every speed must be a finite number of knots");
+  return o.speed_list;
+}
+
 namespace {
 
 std::vector<double> grid_of(const SpeedRange& r, const std::string& text) {
   const double start = r.start_kt, step = r.step_kt, end = r.end_kt;
   if (!std::isfinite(start) || !std::isfinite(step) || !std::isfinite(end))
     throw speed_error("the numbers must be finite", text);
-  if (start < 0.0) throw speed_error("START must be >= 0 (fly backwards with --track)", text);
+  if (start < 0.0) throw speed_error("START must be >= 0 (fly backwards with the track angle)", text);
   if (!(step > 0.0)) throw speed_error("STEP must be > 0", text);
   if (end < start) throw speed_error("END must be >= START", text);
   if (step < 1e-8 * std::max(1.0, end)) throw speed_error("STEP is too small for these speeds", text);
@@ -100,7 +109,7 @@ const SweepStart* nearest_start(const std::vector<SweepStart>& starts, double sp
 }
 
 Sweep::Sweep(const Case& c, const Model& model, SweepOptions options)
-    : case_(&c), model_(&model), options_(std::move(options)), speeds_(speed_grid(options_.speeds)) {
+    : case_(&c), model_(&model), options_(std::move(options)), speeds_(sweep_speeds(options_)) {
   // Every point trims the same model with the same selection: Ipopt probes the Jacobian's
   // structure once for the sweep (per worker process), not at every point.
   if (!options_.base.structure_cache) options_.base.structure_cache = std::make_shared<trim::TrimStructureCache>();

@@ -28,6 +28,9 @@ constexpr int kMaxSweepPoints = 10000;
 struct SweepOptions {
   TrimOptions base;  // every point's trim; its flight.speed_kt and initial_unknowns are set per point
   SpeedRange speeds;
+  // The speeds in knots as a list, in this order, instead of the range (the Python module's
+  // sweep(case, [40, 60, ...])): each finite, at most kMaxSweepPoints (OptionError("speeds")).
+  std::vector<double> speed_list;
 };
 
 // "START:STEP:END" as the command line gives it; OptionError("speed", reason).
@@ -37,6 +40,9 @@ SpeedRange parse_speed_range(const std::string& text);
 // vanishingly small and at most kMaxSweepPoints points. Values within 1e-6 STEP of a 12-digit
 // decimal are rounded to it (0:0.1:0.3 gives 0.3, not 0.30000000000000004).
 std::vector<double> speed_grid(const SpeedRange& range);
+
+// The speeds of a sweep's options: the list when given, else the range's grid.
+std::vector<double> sweep_speeds(const SweepOptions& options);
 
 // Two grid speeds are the same point (resumed rows are matched to the grid with this).
 bool same_speed(double a, double b);

@@ -1,5 +1,6 @@
 #include "analysis/trim.h"
 
+#include "core/units.h"
 #include "trim/trim_jacobian.h"
 
 #include "core/case_error.h"
@@ -14,7 +15,7 @@ namespace rotorad::analysis {
 
 namespace {
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
+using units::kRadPerDeg;
 
 void require_unknown(const trim::HarmonicBalance& hb, const std::string& name, const std::string& option) {
   const auto& names = hb.unknown_names();
@@ -26,7 +27,7 @@ void require_unknown(const trim::HarmonicBalance& hb, const std::string& name, c
 }
 
 double to_model_units(const trim::HarmonicBalance& hb, const std::string& name, double value) {
-  return is_angle_input(name) ? value * kRad : value;
+  return is_angle_input(name) ? value * kRadPerDeg : value;
 }
 
 void add_once(std::vector<int>& v, int i) {
@@ -37,64 +38,57 @@ void add_once(std::vector<int>& v, int i) {
 // selection fits the solver.
 }  // namespace
 
+void TrimOptions::validate() const {
+  trim::TrimLimits{tolerance, max_iterations}.validate();
+  if (ipopt_print_level < 0 || ipopt_print_level > 12) throw OptionError("ipopt_print_level", "must be 0 to 12");
+  for (const NamedValue& ref : references)
+    if (!std::isfinite(ref.value)) throw OptionError("reference", ref.name + ": the value is not finite");
+  for (const NamedRange& b : bounds) {
+    if (std::isnan(b.lower) || std::isnan(b.upper)) throw OptionError("bound", b.name + ": the bounds are not numbers");
+    if (!(b.lower <= b.upper)) throw OptionError("bound", "lower bound above upper for " + b.name);
+  }
+  if (solver != TrimSolver::kIpopt && (objective != trim::TrimObjective::kNone || !bounds.empty()))
+    throw OptionError("objective/bound", "objectives and bounds need the solver ipopt");
+}
+
 trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalance& hb, const std::string& source) {
-  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) throw OptionError("tolerance", "must be a finite number > 0");
-  if (o.max_iterations < 1) throw OptionError("max-iterations", "must be >= 1");
+  o.validate();
   trim::IpoptTrimOptions r;
   r.objective = o.objective;
   r.stick_travel_bounds = o.stick_travel_bounds;
   r.print_level = o.ipopt_print_level;
-  r.tolerance = o.tolerance;
-  r.max_iterations = o.max_iterations;
+  r.limits = {o.tolerance, o.max_iterations};
   // one of its own when the caller shares none: a first probe that finds the Jacobian dense gives
   // Ipopt's first Jacobian as well (trim/trim_jacobian.h)
   r.structure_cache = o.structure_cache ? o.structure_cache : std::make_shared<trim::TrimStructureCache>();
   for (const NamedValue& ref : o.references) {
     require_unknown(hb, ref.name, "reference");
-    if (!std::isfinite(ref.value)) throw OptionError("reference", ref.name + ": the value is not finite");
     r.reference.emplace_back(ref.name, to_model_units(hb, ref.name, ref.value));
   }
   for (const NamedRange& b : o.bounds) {
     require_unknown(hb, b.name, "bound");
-    if (std::isnan(b.lower) || std::isnan(b.upper)) throw OptionError("bound", b.name + ": the bounds are not numbers");
-    if (!(b.lower <= b.upper)) throw OptionError("bound", "lower bound above upper for " + b.name);
     r.bounds.push_back({b.name, to_model_units(hb, b.name, b.lower), to_model_units(hb, b.name, b.upper)});
   }
   const bool ipopt = o.solver == TrimSolver::kIpopt;
-  if (!ipopt && (o.objective != trim::TrimObjective::kNone || !o.bounds.empty()))
-    throw OptionError("objective/bound", "objectives and bounds need --solver ipopt");
   const int free = trim::free_unknowns(hb, r);
   if (!ipopt && free != hb.equations())
     throw CaseError(source, "trim",
                     "the trim selection has " + std::to_string(free) + " free unknowns and " +
                         std::to_string(hb.equations()) +
-                        " equations; the hybrid method needs a square system (use --solver ipopt with an objective)");
+                        " equations; the hybrid method needs a square system (use the solver ipopt with an objective)");
   if (free > hb.equations() && o.objective == trim::TrimObjective::kNone)
     throw OptionError("objective", "the trim selection has more free unknowns (" + std::to_string(free) +
                                        ") than equations (" + std::to_string(hb.equations()) +
-                                       "): choose --objective power or control-deviation");
+                                       "): choose the objective power or control-deviation");
   if (free < hb.equations())
     throw CaseError(source, "trim",
                     "more equations (" + std::to_string(hb.equations()) + ") than free unknowns (" +
                         std::to_string(free) + ")");
   trim::TrimRunOptions run;
   run.solver = o.solver;
-  run.tolerance = o.tolerance;
-  run.max_iterations = o.max_iterations;
+  run.limits = r.limits;
   run.ipopt = r;
   return run;
-}
-
-const char* to_string(TrimStatus s) {
-  switch (s) {
-    case TrimStatus::kConverged: return "converged";
-    case TrimStatus::kIterationLimit: return "iteration limit";
-    case TrimStatus::kNotConverged: return "not converged";
-    case TrimStatus::kTailRotorNotConverged: return "tail rotor not converged";
-    case TrimStatus::kNonFinite: return "residual not finite";
-    case TrimStatus::kNoPoint: return "no point";
-  }
-  return "not converged";
 }
 
 void require_point(const TrimSolution& t, const std::string& source) {

@@ -4,6 +4,7 @@
 // simulate), every sweep point and the Python module call this.
 #pragma once
 
+#include "core/enum_names.h"
 #include "analysis/case.h"
 #include "analysis/flight.h"
 #include "trim/harmonic_balance.h"
@@ -33,9 +34,9 @@ struct TrimOptions {
   std::vector<NamedValue> references;  // control-deviation reference, deg for angles
   std::vector<NamedRange> bounds;      // bounds on trim unknowns, deg for angles (Ipopt only)
   bool stick_travel_bounds = true;     // Ipopt: sticks within 0-100 % of travel
-  double tolerance = 1e-9;             // max |F| (scaled residuals)
-  int max_iterations = 400;            // Ipopt iterations; hybrid: residual evaluations
-  int ipopt_print_level = 0;
+  double tolerance = trim::TrimLimits::kDefaultTolerance;     // max |F| (scaled residuals)
+  int max_iterations = trim::TrimLimits::kDefaultMaxIterations;  // Ipopt iterations; hybrid: residual evaluations
+  int ipopt_print_level = 0;           // 0 (none) to 12
   // A starting point (the unknowns in the harmonic balance's order); default its initial guess.
   std::optional<Eigen::VectorXd> initial_unknowns;
   // Adds the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a
@@ -44,6 +45,11 @@ struct TrimOptions {
   // Ipopt: the Jacobian structure by selection (trim/trim_jacobian.h), shared by the trims of one
   // model so that only the first probes it (a sweep sets one for its points); null: every trim probes.
   std::shared_ptr<trim::TrimStructureCache> structure_cache;
+
+  // The checks that need no case (Ceres' Options::IsValid): OptionError naming the option as the
+  // Python module's keyword spells it (tolerance, max_iterations, ipopt_print_level, reference,
+  // bound, objective). The flight condition is checked against the case (flight_condition).
+  void validate() const;
 };
 
 enum class TrimStatus {
@@ -54,7 +60,6 @@ enum class TrimStatus {
   kNonFinite,              // the residual is not finite at the solver's point
   kNoPoint,                // the solver could not start (message says why)
 };
-const char* to_string(TrimStatus s);
 
 struct TrimSolution {
   TrimStatus status = TrimStatus::kNoPoint;
@@ -120,3 +125,20 @@ void add_rotor_speed_dof(TrimSettings& trim_settings);
 void add_rotor_speed_dof(Selection& selection);
 
 }  // namespace rotorad::analysis
+
+namespace rotorad {
+
+// The status as reports print it (never read back as an option).
+template <>
+struct EnumNames<analysis::TrimStatus> {
+  static constexpr const char* option = "status";
+  static constexpr std::array<EnumName<analysis::TrimStatus>, 6> names{{
+      {analysis::TrimStatus::kConverged, "converged"},
+      {analysis::TrimStatus::kIterationLimit, "iteration limit"},
+      {analysis::TrimStatus::kNotConverged, "not converged"},
+      {analysis::TrimStatus::kTailRotorNotConverged, "tail rotor not converged"},
+      {analysis::TrimStatus::kNonFinite, "residual not finite"},
+      {analysis::TrimStatus::kNoPoint, "no point"}}};
+};
+
+}  // namespace rotorad

@@ -1,4 +1,4 @@
-// Derivative benchmarks (issue 4): one residual evaluation, and full Jacobians of (E, Y) with
+// Derivative benchmarks: one residual evaluation, and full Jacobians of (E, Y) with
 // respect to every entry of X by AD (8- and 16-wide fixed chunks, dynamic AutoDiffScalar,
 // column colouring), ADOL-C, central and forward differences, for the UH-60A (flap-lag-torsion
 // blade DOF, tail surfaces, tail rotor and downwash) and the Bousman case. Before timing, it

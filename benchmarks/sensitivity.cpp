@@ -1,4 +1,4 @@
-// Sensitivity benchmark (issue 17): every derivative of the UH-60A 100 kt body8 eigenvalues with
+// Sensitivity benchmark: every derivative of the UH-60A 100 kt body8 eigenvalues with
 // respect to 20 case parameters, by analysis::sensitivity (implicit function theorem, total
 // derivatives along the trim tangent) and by central differences of whole re-trims and
 // re-linearizations (the way engineers do it today, each re-trim warm-started from the nominal

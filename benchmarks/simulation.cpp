@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
         Xk(columns[k]) = 0.0;
       }
     };
-    const int prev_left = n_cols % 8 <= 3 && n_cols > 8 ? n_cols % 8 : 0;  // session 3's scheme: passes of 8
+    const int prev_left = n_cols % 8 <= 3 && n_cols > 8 ? n_cols % 8 : 0;  // the earlier scheme: passes of 8
     const int w16_left = n_cols % 16 <= 3 && n_cols > 16 ? n_cols % 16 : 0;
     const std::vector<int> prev_cols(columns.begin(), columns.end() - prev_left);
     const std::vector<int> w16_cols(columns.begin(), columns.end() - w16_left);

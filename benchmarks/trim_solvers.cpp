@@ -9,7 +9,7 @@
 //
 //   --repeats=N           solves per solver and point (default 9)
 //   --only=CASE/POINT/SOLVER   that one (e.g. "uh60a/100 kt/ipopt"), for perf record
-//   --no-cache, --lbfgs   Ipopt as before issue 15 (probe at every solve; L-BFGS Hessian)
+//   --no-cache, --lbfgs   Ipopt as it was before its structure cache (probe at every solve; L-BFGS Hessian)
 //   --sizes=MAX           the size study instead: flt-rotor at mu 0.25 with more harmonics (and
 //                         azimuth points), from 22 unknowns up to MAX (default 320: 304 unknowns)
 #include "io/model_from_case.h"
@@ -46,8 +46,8 @@ double median(std::vector<double> v) {
 // One solver on one harmonic balance, `repeats` times after a first solve (Ipopt: the one that
 // probes the structure into the shared cache).
 struct Variant {
-  bool cache = true;   // false: every Ipopt solve probes the structure (before issue 15)
-  bool lbfgs = false;  // the feasibility problem with the L-BFGS Hessian (before issue 15)
+  bool cache = true;   // false: every Ipopt solve probes the structure (the earlier behaviour)
+  bool lbfgs = false;  // the feasibility problem with the L-BFGS Hessian (the earlier behaviour)
 };
 
 nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int repeats, const Variant& v = {}) {
@@ -78,7 +78,7 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   double w0 = 0.0, c0 = 0.0;
   const trim::TrimRun first = cold(w0, c0);  // also warms the shared cache's code paths
   timed(w0, c0);                              // fills the shared cache
-  // Ipopt as before issue 15 (probe at every solve, L-BFGS), interleaved with the others so that
+  // Ipopt as it was before its structure cache (probe at every solve, L-BFGS), interleaved with the others so that
   // the machine's load changes alike
   trim::TrimRunOptions ob = o;
   ob.ipopt.structure_cache.reset();
@@ -101,7 +101,7 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   if (first_walls.empty()) first_walls = walls, first_cpus = cpus, before_cpus = cpus;  // the hybrid method: no probe
   if (s != trim::TrimSolver::kIpopt) before_run = run;
   const double first_wall = median(first_walls), first_cpu = median(first_cpus);
-  return {{"solver", trim::to_string(s)}, {"converged", run.converged && first.converged},
+  return {{"solver", rotorad::to_string(s)}, {"converged", run.converged && first.converged},
           {"residual_norm", run.result.residual_norm}, {"iterations", run.result.iterations},
           {"model_evaluations", run.result.model_evaluations},
           {"first_model_evaluations", first.result.model_evaluations},
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
         row["case"] = "flt-rotor";
         row["point"] = "mu 0.25";
         add_structure(row, hb);
-        std::cerr << "size " << hb.unknowns() << " " << trim::to_string(s) << " " << row["median_seconds"] << " s\n";
+        std::cerr << "size " << hb.unknowns() << " " << rotorad::to_string(s) << " " << row["median_seconds"] << " s\n";
         out.push_back(row);
       }
     }
@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
     f.speed = p.speed;
     const trim::HarmonicBalance hb(model, c.trim, f);
     for (const trim::TrimSolver s : solvers) {
-      if (!only.empty() && only != std::string(p.name) + "/" + p.label + "/" + trim::to_string(s)) continue;
+      if (!only.empty() && only != std::string(p.name) + "/" + p.label + "/" + rotorad::to_string(s)) continue;
       nlohmann::json row = measure(hb, s, repeats, variant);
       row["case"] = p.name;
       row["point"] = p.label;

@@ -46,7 +46,7 @@ int run(const LinearizeOptions& o) {
   analysis::LinearizeOptions lo;
   lo.trim = trim_options(o.flight, o.solver);
   apply_linear_model_options(o.linear, lo);
-  lo.derivatives = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
+  lo.derivatives = from_name<linear::Derivatives>(o.derivatives);
   lo.closed_loop = o.closed_loop;
   for (const std::string& pair : o.bode) {
     const auto colon = pair.find(':');
@@ -90,7 +90,7 @@ Runner register_linearize(CLI::App& app) {
   add_solver_options(cmd, o->solver);
   add_linear_model_options(cmd, o->linear);
   cmd->add_option("--derivatives", o->derivatives, "ad (exact, default) or fd (the seed's central differences)")
-      ->check(CLI::IsMember({"ad", "fd"}));
+      ->check(CLI::IsMember(accepted_names<linear::Derivatives>()));
   cmd->add_option("--bode", o->bode, "frequency response of INPUT:OUTPUT (names as in the model), repeatable");
   cmd->add_option("--bode-range", o->bode_range, "frequency range LO HI in rad per time unit (default 0.1 100)")
       ->expected(2);

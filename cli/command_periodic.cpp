@@ -5,6 +5,7 @@
 // the multipliers and characteristic exponents beside the constant-coefficient eigenvalues
 // (periodic/harmonics.h, periodic/floquet.h, docs/periodic.md).
 #include "analysis/periodic.h"
+#include "core/units.h"
 #include "cli/commands.h"
 #include "cli/trim_options.h"
 #include "io/model_from_case.h"
@@ -52,11 +53,11 @@ int run(const PeriodicOptions& o) {
     throw CaseError(out, "--out", "the output file must end in .json, .mat or .csv");
   analysis::PeriodicOptions po;
   po.trim = trim_options(o.flight, o.solver);
-  po.frame = o.frame == "rotating" ? linear::Frame::kRotating : linear::Frame::kNonrotating;
+  po.frame = from_name<linear::Frame>(o.frame);
   po.harmonics = o.harmonics;
   po.points = o.points;
-  po.method = o.harmonic_method == "quadrature" ? periodic::HarmonicMethod::kQuadrature : periodic::HarmonicMethod::kGalerkin;
-  po.derivatives = o.derivatives == "fd" ? linear::Derivatives::kCentralDifference : linear::Derivatives::kAD;
+  po.method = from_name<periodic::HarmonicMethod>(o.harmonic_method);
+  po.derivatives = from_name<linear::Derivatives>(o.derivatives);
   po.floquet = o.floquet;
   po.floquet_steps = o.floquet_steps;
   po.floquet_tolerance = o.floquet_tolerance;
@@ -95,11 +96,11 @@ int run(const PeriodicOptions& o) {
     return 0;
   }
   fmt::print("periodic model of {} at {} kt, climb {} ft/min, {} coordinates ({} derivatives)\n", P.name,
-             option_speed_kt(o.flight), o.flight.climb_ft_min, linear::to_string(frame), o.derivatives);
+             option_speed_kt(o.flight), o.flight.climb_ft_min, rotorad::to_string(frame), o.derivatives);
   fmt::print("  trim converged: max |residual| {:.3e}, {} iterations\n", run.result.residual_norm,
              run.result.iterations);
   fmt::print("  fundamental period {:.6g} rad of azimuth = {:.6g} {} (w_f = {:.6g} rad/{})\n", period, period / omega,
-             tu, omega * 2.0 * M_PI / period, tu);
+             tu, omega * 2.0 * units::kPi / period, tu);
   fmt::print("  {} states, {} inputs, {} outputs; {} harmonics from {} Gauss-Legendre azimuths\n", h.states.size(),
              h.inputs.size(), h.outputs.size(), o.harmonics, points);
   fmt::print("  {:>4} {:>12} {:>12} {:>12} {:>12}   (max |entry|; n > 0: cos / sin)\n", "n", "A", "B", "C", "D");
@@ -142,7 +143,7 @@ Runner register_periodic(CLI::App& app) {
   add_flight_options(cmd, o->flight, true);
   add_solver_options(cmd, o->solver);
   cmd->add_option("--frame", o->frame, "rotor coordinates: nonrotating (multiblade, default) or rotating")
-      ->check(CLI::IsMember({"nonrotating", "rotating"}));
+      ->check(CLI::IsMember(accepted_names<linear::Frame>()));
   cmd->add_option("--harmonics", o->harmonics, "harmonic order N of the decomposition (default 2)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--points", o->points,
@@ -151,7 +152,7 @@ Runner register_periodic(CLI::App& app) {
   cmd->add_option("--harmonic-method", o->harmonic_method,
                   "galerkin (default: Gauss-weighted least-squares fit, exact for a trigonometric polynomial of "
                   "order N) or quadrature (the seed's eq. 227-229 with the Gauss rule literally)")
-      ->check(CLI::IsMember({"galerkin", "quadrature"}));
+      ->check(CLI::IsMember(accepted_names<periodic::HarmonicMethod>()));
   cmd->add_flag("--floquet", o->floquet, "Floquet analysis: monodromy matrix, multipliers and exponents");
   cmd->add_option("--floquet-steps", o->floquet_steps,
                   "uniform integration steps over one period (even; default 0: adaptive bisection to "
@@ -161,7 +162,7 @@ Runner register_periodic(CLI::App& app) {
                   "error estimate of the monodromy matrix to reach with adaptive steps (default 1e-10)")
       ->check(positive_number());
   cmd->add_option("--derivatives", o->derivatives, "ad (exact, default) or fd (central differences, the seed's)")
-      ->check(CLI::IsMember({"ad", "fd"}));
+      ->check(CLI::IsMember(accepted_names<linear::Derivatives>()));
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the result to FILE.json, FILE.mat or FILE.csv (atomically)");
   return [o] { return run(*o); };

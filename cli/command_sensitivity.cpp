@@ -118,7 +118,7 @@ int run(const SensitivityCliOptions& o) {
   for (const auto& name : o.parameters)
     parameters.push_back(case_parameter(o.c.name_or_path, o.c.overrides, name, model));
   analysis::SensitivityOptions so;
-  so.of = analysis::sensitivity_of_from_name(o.of);
+  so.of = from_name<analysis::SensitivityOf>(o.of);
   so.relative_step = o.relative_step;
   so.linearize.trim = trim_options(o.flight, o.solver);
   apply_linear_model_options(o.linear, so.linearize);
@@ -161,7 +161,7 @@ Runner register_sensitivity(CLI::App& app) {
   cmd->add_option("--of", o->of,
                   "trim, linear, eigenvalues (default) or model (dE/dp, dY/dp at the trim state, at --azimuth or 0 "
                   "deg); each includes the trim's")
-      ->check(CLI::IsMember({"trim", "linear", "eigenvalues", "model"}));
+      ->check(CLI::IsMember(accepted_names<analysis::SensitivityOf>()));
   add_linear_model_options(cmd, o->linear);
   cmd->add_option("--relative-step", o->relative_step,
                   "step in each parameter relative to its value (absolute where it is 0), default 1e-3")

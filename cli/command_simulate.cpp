@@ -52,7 +52,7 @@ int run(const SimulateOptions& o) {
   so.final_time = o.final_time;
   so.tolerance = o.tolerance;
   so.output_points = o.points;
-  so.integrator = analysis::integrator_from_name(o.integrator);
+  so.integrator = from_name<analysis::Integrator>(o.integrator);
   so.linear = o.linear;
   so.open_loop = o.open_loop;
   // a progress line on stderr for runs longer than half a second
@@ -97,7 +97,7 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)")->check(positive_number());
   cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS CVODE BDF, "
                   "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0, the exact AD iteration matrix in open loop)")
-      ->check(CLI::IsMember({"dopri54", "dverk", "verner65", "cvode", "ida"}));
+      ->check(CLI::IsMember(accepted_names<analysis::Integrator>()));
   cmd->add_flag("--linear", o->linear,
                 "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");
   cmd->add_flag("--open-loop", o->open_loop, "ignore the case's [[blocks]] (P, A identity; S, C zero)");

@@ -3,6 +3,7 @@
 // Jacobian (hybrid-ad, default) or the seed's central differences (hybrid-fd). A trim that does
 // not converge is reported with the unsatisfied equations and exit status 1, never as converged.
 #include "cli/commands.h"
+#include "core/units.h"
 #include "cli/trim_options.h"
 #include "io/budget_json.h"
 #include "io/model_from_case.h"
@@ -48,9 +49,8 @@ int run(const TrimOptions& o) {
              t.result.iterations, t.result.model_evaluations, t.wall_seconds);
   // the text is the typed summary's (the JSON above is written from the same summary)
   const trim::TrimSummary& sm = t.summary;
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
   for (const auto& ctl : sm.controls) {
-    if (ctl.angle) fmt::print("  {:<12} {:>12.6f} deg\n", ctl.name, ctl.value * kDeg);
+    if (ctl.angle) fmt::print("  {:<12} {:>12.6f} deg\n", ctl.name, ctl.value * units::kDegPerRad);
     else fmt::print("  {:<12} {:>12.6g}\n", ctl.name, ctl.value);
   }
   for (const auto& p : sm.pilot_controls)
@@ -61,7 +61,7 @@ int run(const TrimOptions& o) {
              sm.power.main_rotor, sm.power.tail_rotor);
   if (t.budget) fmt::print("{}", budget_table(*t.budget));
   if (!t.converged()) {
-    fmt::print("  {} ({})\n", sm.message, analysis::to_string(t.status));
+    fmt::print("  {} ({})\n", sm.message, rotorad::to_string(t.status));
     fmt::print("  unsatisfied equations: {}\n", fmt::join(sm.unsatisfied_equations, " "));
   }
   return t.converged() ? 0 : 1;

@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
   using namespace rotorad;
   CLI::App app{"rotorad: exact linear models of helicopters (the model of NASA TM-102267)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rotorad ") + ROTORAD_VERSION);
   const std::map<std::string, cli::Runner> runners{
       {"info", cli::register_info(app)},
       {"eval", cli::register_eval(app)},
@@ -85,8 +87,10 @@ int main(int argc, char** argv) {
     for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
     return 2;
   } catch (const OptionError& e) {
-    // an option of the operation: named as the command line spells it
-    fmt::print(stderr, "rotorad: error: command line: --{}: {}\n", e.key(), e.reason());
+    // an option of the operation, named as the library does (max_iterations): as a flag here
+    std::string flag = e.key();
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    fmt::print(stderr, "rotorad: error: command line: --{}: {}\n", flag, e.reason());
     return 2;
   } catch (const CaseError& e) {
     fmt::print(stderr, "rotorad: error: {}\n", e.what());

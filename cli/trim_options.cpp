@@ -83,11 +83,11 @@ void add_solver_options(CLI::App* cmd, SolverOptions& o) {
   cmd->add_option("--solver", o.solver,
                   "ipopt (exact sparse Jacobian), hybrid-ad (Powell hybrid, exact Jacobian; default), "
                   "hybrid-fd (Powell hybrid, central differences: the seed's method)")
-      ->check(CLI::IsMember({"hybrid-ad", "hybrid-fd", "ipopt"}));
+      ->check(CLI::IsMember(accepted_names<trim::TrimSolver>()));
   cmd->add_option("--objective", o.objective,
                   "with ipopt and more unknowns than equations: none, power (minimum main-rotor power) or "
                   "control-deviation (minimum distance of the controls from --reference)")
-      ->check(CLI::IsMember({"none", "power", "control-deviation"}));
+      ->check(CLI::IsMember(accepted_names<trim::TrimObjective>()));
   cmd->add_option("--reference", o.references, "reference control for control-deviation, NAME=VALUE (deg for angles)");
   cmd->add_option("--bound", o.bounds, "bound on a trim unknown for ipopt, NAME=LO:HI (deg for angles)");
   cmd->add_flag("--no-stick-bounds", o.no_stick_bounds, "ipopt: do not keep the sticks within 0-100 % of travel");
@@ -103,8 +103,8 @@ void add_solver_options(CLI::App* cmd, SolverOptions& o) {
 analysis::TrimOptions trim_options(const FlightOptions& flight, const SolverOptions& o) {
   analysis::TrimOptions r;
   r.flight = flight_spec(flight);
-  r.solver = trim::solver_from_name(o.solver);
-  r.objective = trim::objective_from_name(o.objective);
+  r.solver = from_name<trim::TrimSolver>(o.solver);
+  r.objective = from_name<trim::TrimObjective>(o.objective);
   r.stick_travel_bounds = !o.no_stick_bounds;
   r.ipopt_print_level = o.ipopt_print_level;
   r.tolerance = o.tolerance;

@@ -39,8 +39,8 @@ struct SolverOptions {
   std::vector<std::string> references;  // NAME=VALUE (deg for angles)
   std::vector<std::string> bounds;      // NAME=LO:HI (deg for angles)
   bool no_stick_bounds = false;
-  double tolerance = 1e-9;
-  int max_iterations = 400;
+  double tolerance = trim::TrimLimits::kDefaultTolerance;
+  int max_iterations = trim::TrimLimits::kDefaultMaxIterations;
   int ipopt_print_level = 0;
 };
 

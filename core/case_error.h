@@ -24,7 +24,8 @@ class CaseError : public std::runtime_error {
 };
 
 // An option of an operation (analysis/) that cannot be used: key() is the option's name as the
-// command line spells it without the dashes ("hold", "bound", "tf"), file() is "options".
+// Python module's keyword spells it ("hold", "max_iterations", "tf"), which the command line
+// prints as its flag (--max-iterations); file() is "options".
 class OptionError : public CaseError {
  public:
   OptionError(const std::string& option, const std::string& reason) : CaseError("options", option, reason) {}

@@ -2,6 +2,7 @@
 // by the Biot-Savart law, v(P) = 1/(4 pi) int omega(X) x (P - X) / |P - X|^3 dX.
 #include "core/flat_wake.h"
 
+#include "core/units.h"
 #include "core/quadrature.h"
 
 #include <cmath>
@@ -12,7 +13,7 @@
 namespace rotorad {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 // Composite Gauss-Legendre rule on [a, b].
 void composite_rule(double a, double b, int panels, int order, std::vector<double>& x,

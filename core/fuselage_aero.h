@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/curves.h"
+#include "core/units.h"
 #include "core/model.h"
 #include "core/parameters.h"
 #include "core/scalar.h"
@@ -91,13 +92,12 @@ struct TableFuselageAero {
     const T v2 = u.squaredNorm();
     if (value_of(v2) <= 0.0) return out;
     const T speed = sqrt(v2);
-    constexpr double kDeg = 180.0 / 3.14159265358979323846;
     const T alpha = atan2_t(u(2), u(0));
     const T beta = asin(T(u(1) / speed));
-    T alpha_table = alpha * kDeg;
+    T alpha_table = alpha * units::kDegPerRad;
     if (value_of(alpha_table) > 90.0) alpha_table = 180.0 - alpha_table;
     if (value_of(alpha_table) < -90.0) alpha_table = -180.0 - alpha_table;
-    const T beta_deg = beta * kDeg;
+    const T beta_deg = beta * units::kDegPerRad;
     // the lateral tables' angle: beta, or the tunnel's yaw angle psi = -beta (|beta| tables alike)
     const T lateral_deg = against_psi ? T(-beta_deg) : beta_deg;
     const T q = 0.5 * rho * v2;

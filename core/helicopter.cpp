@@ -8,6 +8,7 @@
 
 #include "core/multiblade.h"
 #include "core/pitt_peters.h"
+#include "core/units.h"
 #include "core/rotation.h"
 #include "core/tail_rotor.h"
 
@@ -20,7 +21,7 @@ namespace rotorad {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 template <typename T>
 using BladeVector = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kRotorDofTypes * kMaxBlades, 1>;
@@ -461,9 +462,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   Vec3<T> V_wash_F = Vec3<T>::Zero();
   if (P.fuselage.rotor_wash.enabled && rotor.inflow.model != InflowModel::kNone) {
     const RotorWashOnFuselage& w = P.fuselage.rotor_wash;
-    constexpr double kDeg = 180.0 / kPi;
-    const T chi = atan2_t(T(safe_sqrt(mu2)), lambda) * kDeg;
-    const T a1 = -flap_1c * kDeg;  // + disk tilted aft
+    const T chi = atan2_t(T(safe_sqrt(mu2)), lambda) * units::kDegPerRad;
+    const T a1 = -flap_1c * units::kDegPerRad;  // + disk tilted aft
     const T ekx = bilinear_table(w.a1_deg, w.chi_deg, w.ekx, a1, chi);
     const T ekz = bilinear_table(w.a1_deg, w.chi_deg, w.ekz, a1, chi);
     const T v0 = omega_r * inflow.lambda0;
@@ -511,9 +511,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     if (value_of(u(0)) < 0.0) {
       using std::cos;
       using std::sin;
-      constexpr double kDeg = kPi / 180.0;
-      const T alpha_wf = atan2_t(T(-u(2)), T(-u(0))) / kDeg;  // atan(w / |u|) of the body's velocity
-      const T eps = linear_table(fdw.alpha_deg, fdw.epsilon_deg, alpha_wf) * kDeg;
+      const T alpha_wf = atan2_t(T(-u(2)), T(-u(0))) * units::kDegPerRad;  // atan(w / |u|) of the body's velocity
+      const T eps = linear_table(fdw.alpha_deg, fdw.epsilon_deg, alpha_wf) * units::kRadPerDeg;
       const T ce = cos(eps), se = sin(eps);
       V_fuselage_downwash_F = Vec3<T>(T(u(0) * (ce - 1.0) + u(2) * se), T(0.0 * u(1)), T(u(2) * (ce - 1.0) - u(0) * se));
     }

@@ -1,5 +1,6 @@
 #include "core/model.h"
 
+#include "core/units.h"
 #include "core/fuselage_aero.h"
 #include "core/quadrature.h"
 #include "core/rotation.h"
@@ -14,7 +15,7 @@ namespace rotorad {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 // The letters of a hinge sequence, inboard to outboard.
 const char* sequence_letters(HingeSequence s) { return to_string(s); }

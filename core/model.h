@@ -1,7 +1,9 @@
 // The helicopter model: validated parameters plus everything derived from them once (geometry
 // in the body frame, quadrature, hinge chains) and the replaceable component models.
 //
-// A Model is immutable after construction and shared by every evaluation; the scalar-typed
+// A Model is set up once (construction, then the setters below: downwash tables, replaced
+// component models, AD seeds) and then only read, by every evaluation at once: evaluate takes it
+// const, keeps no state in it and needs no lock. Set it up before sharing it. The scalar-typed
 // evaluation itself lives in core/helicopter.h.
 #pragma once
 

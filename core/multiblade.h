@@ -10,12 +10,13 @@
 #pragma once
 
 #include "core/scalar.h"
+#include "core/units.h"
 
 #include <cmath>
 
 namespace rotorad::multiblade {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 // Highest cyclic harmonic carried by nb blades: (nb - 1) / 2 for odd, (nb - 2) / 2 for even.
 inline int harmonic_count(int nb) { return nb % 2 == 1 ? (nb - 1) / 2 : (nb - 2) / 2; }

@@ -6,6 +6,8 @@
 // WL up, as in the seed's figure 2) and converted once to the body frame F at load.
 #pragma once
 
+#include "core/enum_names.h"
+#include "core/units.h"
 #include "core/mixer.h"
 
 #include <Eigen/Core>
@@ -71,7 +73,7 @@ struct EnvironmentParameters {
 
 // Blade-section aerodynamics, eq. 92-104 (quasi-steady Greenberg).
 struct SectionAeroParameters {
-  double lift_slope = 2.0 * 3.14159265358979323846;  // a
+  double lift_slope = 2.0 * units::kPi;  // a
   double semichord = 0.0;                            // b
   // Torsion-axis position aft of the midchord in semichords (Theodorsen's a). The seed's
   // nomenclature calls x_A "distance behind 1/4 chord", but its eq. 100-102 use x_A b as
@@ -256,6 +258,23 @@ struct TailRotorParameters {
   int max_iterations = 40;         // MAXTR
 };
 
+// The tail rotor's flap-hinge stiffening terms, per rev^2: e S_b / I_b from the offset hinge and
+// K_beta / (I_b Omega^2) from the spring; its rotating flap frequency squared is 1 + both.
+inline double tail_rotor_offset_stiffening(const TailRotorParameters& p) {
+  return p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia;
+}
+inline double tail_rotor_spring_stiffening(const TailRotorParameters& p) {
+  return p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
+}
+inline double tail_rotor_flap_frequency_squared(const TailRotorParameters& p) {
+  return 1.0 + tail_rotor_offset_stiffening(p) + tail_rotor_spring_stiffening(p);
+}
+// The tail rotor's Lock number gamma = rho a c R^4 / I_b (chord c = 2 b).
+inline double tail_rotor_lock_number(const TailRotorParameters& p, double air_density) {
+  const double chord = 2.0 * p.semichord, R = p.radius;
+  return air_density * p.lift_slope * chord * R * R * R * R / p.blade_flap_inertia;
+}
+
 // Where the tail rotor sits and how it is oriented: frame T is F rotated about x by p_x and
 // then about y by p_y (the tail-surface sequence); thrust acts along -z_T.
 struct TailRotorInstallation {
@@ -296,11 +315,47 @@ struct HelicopterParameters {
   MixerParameters mixer;       // optional pilot-control mixer (empty: none)
 };
 
-const char* to_string(UnitSystem u);
-const char* to_string(HingeSequence s);
-const char* to_string(SpringType s);
-const char* to_string(ReverseFlow r);
-const char* to_string(InflowModel m);
-const char* to_string(FuselageAeroModel m);
+// The case file's names of the choices above (core/enum_names.h).
+template <>
+struct EnumNames<UnitSystem> {
+  static constexpr const char* option = "units";
+  static constexpr std::array<EnumName<UnitSystem>, 3> names{{{UnitSystem::kSI, "SI"},
+                                                              {UnitSystem::kFtSlugS, "ft-slug-s"},
+                                                              {UnitSystem::kNondimensional, "nondimensional"}}};
+};
+template <>
+struct EnumNames<HingeSequence> {
+  static constexpr const char* option = "rotor.hinge_sequence";
+  static constexpr std::array<EnumName<HingeSequence>, 6> names{
+      {{HingeSequence::kFlpt, "flpt"}, {HingeSequence::kFplt, "fplt"}, {HingeSequence::kPflt, "pflt"},
+       {HingeSequence::kLfpt, "lfpt"}, {HingeSequence::kLpft, "lpft"}, {HingeSequence::kPlft, "plft"}}};
+};
+template <>
+struct EnumNames<SpringType> {
+  static constexpr const char* option = "rotor.springs.type";
+  static constexpr std::array<EnumName<SpringType>, 3> names{{{SpringType::kNonorthogonal, "nonorthogonal"},
+                                                              {SpringType::kOrthogonal, "orthogonal"},
+                                                              {SpringType::kUser, "user"}}};
+};
+template <>
+struct EnumNames<ReverseFlow> {
+  static constexpr const char* option = "rotor.aero.reverse_flow";
+  static constexpr std::array<EnumName<ReverseFlow>, 2> names{
+      {{ReverseFlow::kMirrored, "mirrored"}, {ReverseFlow::kSignOmitted, "sign-omitted"}}};
+};
+template <>
+struct EnumNames<InflowModel> {
+  static constexpr const char* option = "rotor.inflow.model";
+  static constexpr std::array<EnumName<InflowModel>, 3> names{
+      {{InflowModel::kNone, "none"}, {InflowModel::kUniform, "uniform"}, {InflowModel::kPittPeters, "pitt-peters"}}};
+};
+template <>
+struct EnumNames<FuselageAeroModel> {
+  // "user" names a model given in code (a FuselageAeroModel implementation), never in a file
+  static constexpr const char* option = "fuselage.aero.model";
+  static constexpr std::array<EnumName<FuselageAeroModel>, 3> names{{{FuselageAeroModel::kDragArea, "drag-area"},
+                                                                     {FuselageAeroModel::kTable, "table"},
+                                                                     {FuselageAeroModel::kUser, "user"}}};
+};
 
 }  // namespace rotorad

@@ -15,10 +15,11 @@
 #pragma once
 
 #include "core/scalar.h"
+#include "core/units.h"
 
 namespace rotorad {
 
-inline constexpr double kPittPetersCyclicMass = 16.0 / (45.0 * 3.14159265358979323846);
+inline constexpr double kPittPetersCyclicMass = 16.0 / (45.0 * units::kPi);
 
 // Mass-flow floor: the model holds for lambda > 0 (no vortex-ring or windmill state); below
 // the floor the wake parameters use the floor, so L stays finite at rest and in vacuum.
@@ -40,7 +41,7 @@ Mat3<T> pitt_peters_L_disk(const T& mu_x, const T& mu_y, const T& lambda, const 
   const T tc = mu_x / skew_den;       // tan(chi/2) cos(delta)
   const T ts = mu_y / skew_den;       // tan(chi/2) sin(delta)
   const T L33 = 4.0 * lambda_m / (skew_den * V);  // 4 cos(chi) / ((1 + cos(chi)) V)
-  const double k = 15.0 * 3.14159265358979323846 / 64.0;
+  const double k = 15.0 * units::kPi / 64.0;
   Mat3<T> L;
   L << 1.0 / (2.0 * V_T), -k * ts / V, -k * tc / V,
        k * ts / V, L33 + 4.0 * tc * tc / V, -4.0 * tc * ts / V,

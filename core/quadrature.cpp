@@ -1,4 +1,5 @@
 #include "core/quadrature.h"
+#include "core/units.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,7 +8,7 @@ namespace rotorad {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 // P_n(z) by the three-term recurrence, and P_n'(z).
 void legendre(int n, double z, double& p, double& dp) {

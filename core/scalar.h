@@ -40,7 +40,7 @@ struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 template <typename T>
 inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
 
-// Second order (issue 17): forward over forward, kSecondOrderChunk Jacobian directions each with
+// Second order: forward over forward, kSecondOrderChunk Jacobian directions each with
 // its derivatives along kTangentDirections tangents of the state and of seeded coefficients, so
 // one evaluation gives the Jacobian's directional derivatives dJ[t] exactly (ad/second_order.h).
 // A hand-written jet (core/second_order_jet.h), not Eigen's AutoDiffScalar nested in itself,
@@ -53,7 +53,7 @@ using SecondOrderScalar = SecondOrderJet<kSecondOrderChunk, kTangentDirections>;
 template <typename T>
 inline constexpr bool is_second_order_v = std::is_same_v<T, SecondOrderScalar>;
 
-// Parameters as AD inputs (issue 17, ad/parameter_seeding.h): a seeded model gives its seeded
+// Parameters as AD inputs (ad/parameter_seeding.h): a seeded model gives its seeded
 // coefficients derivative direction k in SeedScalar (partials) and tangent k in SecondOrderScalar
 // (ad/second_order.h), and only in those two types.
 inline constexpr int kSeedDirections = 8;
@@ -123,7 +123,7 @@ inline T smooth_abs(const T& x, double eps) {
 
 // sqrt whose derivative stays finite at 0 (value sqrt(max(x, 0)), derivative 0 at x <= 0).
 // A NaN stays NaN: a non-finite input must reach the caller's finiteness checks, never become a
-// plausible 0 (issue 14).
+// plausible 0.
 inline double safe_sqrt(double x) { return x > 0.0 || std::isnan(x) ? std::sqrt(x) : 0.0; }
 template <typename D>
 inline Eigen::AutoDiffScalar<D> safe_sqrt(const Eigen::AutoDiffScalar<D>& x) {

@@ -1,4 +1,4 @@
-// A fixed-size second-order forward-mode scalar (issue 17): the value of a function, its
+// A fixed-size second-order forward-mode scalar: the value of a function, its
 // derivatives along K tangents, along N Jacobian directions, and the N x K mixed derivatives (the
 // tangents of the Jacobian directions). It is what Eigen's AutoDiffScalar nested in itself carries,
 // AutoDiffScalar<Matrix<AutoDiffN<K>, N, 1>>, held as plain arrays and differentiated by the rules

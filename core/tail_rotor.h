@@ -127,6 +127,7 @@
 #pragma once
 
 #include "core/parameters.h"
+#include "core/units.h"
 #include "core/scalar.h"
 
 #include <algorithm>
@@ -198,7 +199,7 @@ namespace tail_rotor_detail {
 
 inline constexpr int kAzimuths = 8;             // exact for trigonometric degree <= 7 (need 5)
 inline constexpr double kVelocityFloor = 1e-6;  // v_min in the momentum denominator
-inline constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 struct Constants {
   double eps = 0, theta1 = 0, K1 = 0, a = 0, d0 = 0, d1 = 0, d2 = 0;
@@ -217,10 +218,10 @@ inline Constants make_constants(const TailRotorParameters& p, double rho) {
   k.a = p.lift_slope;
   k.d0 = p.drag_d0, k.d1 = p.drag_d1, k.d2 = p.drag_d2;
   k.sigma = p.blade_count * chord / (kPi * R);
-  k.lock = rho * p.lift_slope * chord * R * R * R * R / p.blade_flap_inertia;
-  k.es_ratio = p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia;
-  k.spring = p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
-  k.nu2 = 1.0 + k.es_ratio + k.spring;
+  k.lock = tail_rotor_lock_number(p, rho);
+  k.es_ratio = tail_rotor_offset_stiffening(p);
+  k.spring = tail_rotor_spring_stiffening(p);
+  k.nu2 = tail_rotor_flap_frequency_squared(p);
   double eb = k.eps, bb = p.tip_loss, e1 = 1.0;
   for (std::size_t n = 0; n < k.lift_moment.size(); ++n) {  // eb = eps^(n+1), bb = B^(n+1)
     k.lift_moment[n] = (bb - eb) / static_cast<double>(n + 1);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "core/curves.h"
+#include "core/units.h"
 #include "core/parameters.h"
 #include "core/scalar.h"
 
@@ -79,7 +80,7 @@ Vec3<T> tail_surface_force_S(const TailSurfaceCoefficients& c, const Area& area,
                              const Vec3<T>& air_velocity_S, const T& q_ratio) {
   using std::cos;
   using std::sin;
-  constexpr double kPi = 3.14159265358979323846;
+  using units::kPi;
   const Vec3<T> u = -air_velocity_S;  // surface velocity relative to the air
   const T v2 = u.squaredNorm();
   Vec3<T> f = Vec3<T>::Zero();

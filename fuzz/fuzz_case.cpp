@@ -1,6 +1,6 @@
 // Fuzz target: a case file as TOML bytes -> load (io/parse_case) -> model -> evaluation at rest
 // -> linear model and simulator derivative at rest -> for cheap cases, one short trim. The
-// contract it checks (issue 16):
+// contract it checks:
 //  - bad input is a CaseError (file, key, reason), never a crash, a hang or another exception
 //    (a selection the linearizer or simulator refuses is std::invalid_argument, which the CLI
 //    reports as CaseError);
@@ -96,7 +96,7 @@ void run_case(const std::string& text) {
   linear_and_simulation_at_rest(c, model);
   const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   if (!cheap_trim(hb)) return;
-  const trim::TrimResult r = trim::solve_hybrid(hb, true, 1e-9, 2);
+  const trim::TrimResult r = trim::solve_hybrid(hb, true, {1e-9, 2});
   if (r.converged && !(r.residual_norm <= 1e-9)) finding("a trim reported converged with max |F| = " + std::to_string(r.residual_norm));
   if (r.converged && !r.V.allFinite()) finding("a trim reported converged with non-finite unknowns");
 }

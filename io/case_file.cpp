@@ -2,6 +2,7 @@
 // listed there is read (and checked) here, in the order of that table.
 #include "io/case_file.h"
 
+#include "core/units.h"
 #include "core/tail_rotor.h"
 
 #include <fmt/format.h>
@@ -33,7 +34,7 @@ const std::map<std::string, std::string>& builtin_case_texts();
 namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 // Symmetry and positive semidefiniteness of inertia matrices, relative to their largest entry.
 constexpr double kInertiaTolerance = 1e-12;
 // Triangle inequality of principal moments, relative to the trace: admits data rounded to a
@@ -289,15 +290,26 @@ class Table {
     return sub(*n, key(k), allowed);
   }
 
-  // An enum given by one of the names.
+  // An enum given by one of its names (core/enum_names.h).
+  template <NamedEnum E>
+  E opt_enum(std::string_view k, E def) const {
+    const toml::node* n = find(k);
+    if (!n) return def;
+    const std::string full_key = key(k);
+    const std::string text = to_str(*c_, *n, full_key);
+    if (const auto e = parse_name<E>(text)) return *e;
+    c_->fail(full_key, unknown_name_reason<E>(text));
+  }
+  // A choice local to one key, given by one of the names.
   template <typename E>
   E opt_enum(std::string_view k, const std::vector<std::pair<std::string, E>>& names, E def) const {
     const toml::node* n = find(k);
     return n ? to_enum(*n, key(k), names) : def;
   }
-  template <typename E>
-  E req_enum(std::string_view k, const std::vector<std::pair<std::string, E>>& names) const {
-    return to_enum(require(k), key(k), names);
+  template <NamedEnum E>
+  E req_enum(std::string_view k) const {
+    require(k);
+    return opt_enum<E>(k, E{});
   }
 
  private:
@@ -348,26 +360,6 @@ Vec3d check_direction(const Checker& c, const std::string& key, const Vec3d& d) 
   if (!(norm > 0.0) || !std::isfinite(norm)) c.fail(key, "must be a non-zero vector");
   return d / norm;
 }
-
-template <typename E>
-using Names = std::vector<std::pair<std::string, E>>;
-
-const Names<UnitSystem> kUnitNames{{"SI", UnitSystem::kSI},
-                                   {"ft-slug-s", UnitSystem::kFtSlugS},
-                                   {"nondimensional", UnitSystem::kNondimensional}};
-const Names<HingeSequence> kHingeNames{
-    {"flpt", HingeSequence::kFlpt}, {"fplt", HingeSequence::kFplt}, {"pflt", HingeSequence::kPflt},
-    {"lfpt", HingeSequence::kLfpt}, {"lpft", HingeSequence::kLpft}, {"plft", HingeSequence::kPlft}};
-const Names<SpringType> kSpringNames{{"nonorthogonal", SpringType::kNonorthogonal},
-                                     {"orthogonal", SpringType::kOrthogonal},
-                                     {"user", SpringType::kUser}};
-const Names<ReverseFlow> kReverseFlowNames{{"mirrored", ReverseFlow::kMirrored},
-                                           {"sign-omitted", ReverseFlow::kSignOmitted}};
-const Names<InflowModel> kInflowNames{{"none", InflowModel::kNone},
-                                      {"uniform", InflowModel::kUniform},
-                                      {"pitt-peters", InflowModel::kPittPeters}};
-const Names<FuselageAeroModel> kFuselageAeroNames{{"drag-area", FuselageAeroModel::kDragArea},
-                                                  {"table", FuselageAeroModel::kTable}};
 
 // ---------------------------------------------------------------------------------------------
 // Sections of the case.
@@ -446,7 +438,7 @@ void read_rotor_aero(const Table& a, RotorParameters& r) {
   s.quadrature_points =
       check_int_range(c, a.key("quadrature_points"), a.opt_int("quadrature_points", 10), 1, 64);
   s.apparent_mass = a.opt_bool("apparent_mass", false);
-  s.reverse_flow = a.opt_enum("reverse_flow", kReverseFlowNames, ReverseFlow::kMirrored);
+  s.reverse_flow = a.opt_enum("reverse_flow", ReverseFlow::kMirrored);
 }
 
 void read_springs(const std::optional<Table>& t, RotorParameters& r) {
@@ -454,7 +446,7 @@ void read_springs(const std::optional<Table>& t, RotorParameters& r) {
   s = SpringParameters{};
   if (!t) return;
   const Checker& c = t->checker();
-  s.type = t->opt_enum("type", kSpringNames, SpringType::kNonorthogonal);
+  s.type = t->opt_enum("type", SpringType::kNonorthogonal);
   s.stiffness = t->opt_vec3("stiffness");
   check_nonnegative(c, t->key("stiffness"), s.stiffness);
   s.damping = t->opt_vec3("damping");
@@ -505,7 +497,7 @@ void read_inflow(const std::optional<Table>& t, InflowParameters& p) {
   p = InflowParameters{};
   if (!t) return;
   const Checker& c = t->checker();
-  p.model = t->opt_enum("model", kInflowNames, InflowModel::kPittPeters);
+  p.model = t->opt_enum("model", InflowModel::kPittPeters);
   const int64_t mass = t->opt_int("mass", 0);
   if (mass != 0 && mass != 1) c.fail(t->key("mass"), fmt::format("must be 0 or 1 (got {})", mass));
   p.mass_option = static_cast<int>(mass);
@@ -519,7 +511,7 @@ void read_rotor(const Table& t, RotorParameters& r) {
   check_positive(c, t.key("radius"), r.radius);
   r.omega = t.req_float("omega");
   check_positive(c, t.key("omega"), r.omega);
-  r.hinge_sequence = t.opt_enum("hinge_sequence", kHingeNames, HingeSequence::kFlpt);
+  r.hinge_sequence = t.opt_enum("hinge_sequence", HingeSequence::kFlpt);
   r.first_offset = t.opt_float("first_offset", 0.0);
   check_nonnegative(c, t.key("first_offset"), r.first_offset);
   r.second_offset = t.opt_float("second_offset", 0.0);
@@ -675,7 +667,9 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
           for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(m(i, j));
       }
     }
-    f.aero_model = aero->opt_enum("model", kFuselageAeroNames, FuselageAeroModel::kDragArea);
+    f.aero_model = aero->opt_enum("model", FuselageAeroModel::kDragArea);
+    if (f.aero_model == FuselageAeroModel::kUser)  // a model given in code, not in a file
+      c.fail(aero->key("model"), "unknown value \"user\"; expected one of drag-area, table");
     f.drag_area = aero->opt_float("drag_area", 0.0);
     check_nonnegative(c, aero->key("drag_area"), f.drag_area);
     const std::initializer_list<std::string_view> table_keys{
@@ -807,8 +801,7 @@ void read_tail_rotor(const Table& e, TailRotorInstallation& tr) {
   p.tolerance = e.opt_float("tolerance", 1e-4);
   check_positive(c, e.key("tolerance"), p.tolerance);
   p.max_iterations = check_int_range(c, e.key("max_iterations"), e.opt_int("max_iterations", 40), 1, 1000);
-  const double nu2 = 1.0 + p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia +
-                     p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
+  const double nu2 = tail_rotor_flap_frequency_squared(p);
   if (!(nu2 > 0.0))
     c.fail(e.key("flap_spring"), fmt::format("gives a non-positive rotating flap frequency squared ({})", derived(nu2)));
   if (!tail_rotor_parameters_valid(p)) c.fail(e.path(), "tail-rotor parameters are not valid");
@@ -855,7 +848,6 @@ Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std
 // against the standard sea-level density.
 void read_incidence_schedule(const Table& e, UnitSystem units, double air_density, IncidenceSchedule& s) {
   const Checker& c = e.checker();
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (units == UnitSystem::kNondimensional)
     c.fail(e.path(), "a schedule in knots needs a dimensional case (units SI or ft-slug-s)");
   const double kt = units == UnitSystem::kSI ? 0.514444444 : 1.687809857;  // case speed unit per knot
@@ -886,9 +878,9 @@ void read_incidence_schedule(const Table& e, UnitSystem units, double air_densit
   for (double v : speeds) s.airspeed.push_back(v * kt);
   s.incidence.clear();
   for (Eigen::Index i = 0; i < table.rows(); ++i)
-    for (Eigen::Index j = 0; j < table.cols(); ++j) s.incidence.push_back(table(i, j) * kDeg);
-  s.min = limits[0] * kDeg;
-  s.max = limits[1] * kDeg;
+    for (Eigen::Index j = 0; j < table.cols(); ++j) s.incidence.push_back(table(i, j) * units::kRadPerDeg);
+  s.min = limits[0] * units::kRadPerDeg;
+  s.max = limits[1] * units::kRadPerDeg;
 }
 
 void read_tail(const Table& t, HelicopterParameters& h) {
@@ -968,7 +960,6 @@ Eigen::VectorXd to_float_vector(const Table& t, std::string_view k, size_t n) {
 #endif
 void compose_genhel_rigging(const Table& g, MixerParameters& m) {
   const Checker& c = g.checker();
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   const std::vector<std::string> expected{"longitudinal", "lateral", "collective", "pedal"};
   if (m.inputs != expected)
     c.fail(g.path().substr(0, g.path().rfind('.')) + ".inputs", "the rigging needs inputs = [\"longitudinal\", \"lateral\", \"collective\", \"pedal\"]");
@@ -1025,15 +1016,15 @@ void compose_genhel_rigging(const Table& g, MixerParameters& m) {
   const Eigen::Matrix4d gain_X = G * sense.asDiagonal();  // per rotorad inch
   const Eigen::Vector4d bias_X = bias0 + G * x0;
   // cyclic at the swashplate phase: theta_1c = -A1S cos DSP - B1S sin DSP, theta_1s = A1S sin DSP - B1S cos DSP
-  const double cd = std::cos(dsp * kDeg), sd = std::sin(dsp * kDeg);
+  const double cd = std::cos(dsp * units::kRadPerDeg), sd = std::sin(dsp * units::kRadPerDeg);
   Eigen::Matrix4d out;  // pitch_0, theta_0TR, pitch_1c, pitch_1s from THETA0, THETTR, A1S, B1S
   out << 1, 0, 0, 0,  //
       0, 1, 0, 0,  //
       0, 0, -cd, -sd,  //
       0, 0, sd, -cd;
   m.controls = {"pitch_0", "theta_0TR", "pitch_1c", "pitch_1s"};
-  m.gain = kDeg * out * gain_X;
-  m.bias = kDeg * out * bias_X;
+  m.gain = units::kRadPerDeg * out * gain_X;
+  m.bias = units::kRadPerDeg * out * bias_X;
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -1041,7 +1032,6 @@ void compose_genhel_rigging(const Table& g, MixerParameters& m) {
 
 void read_mixer(const Table& t, HelicopterParameters& h) {
   const Checker& c = t.checker();
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   MixerParameters& m = h.mixer;
   {
     const std::string key = t.key("inputs");
@@ -1100,8 +1090,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
   if (!direct && t.has("controls")) c.fail(t.key("controls"), "not with a genhel chain, which names its outputs");
   if (direct) {
     read_controls("controls", false);
-    m.gain = kDeg * to_float_matrix(c, t.require("gain_deg_per_in"), t.key("gain_deg_per_in"), n, n);
-    m.bias = kDeg * to_float_vector(t, "bias_deg", n);
+    m.gain = units::kRadPerDeg * to_float_matrix(c, t.require("gain_deg_per_in"), t.key("gain_deg_per_in"), n, n);
+    m.bias = units::kRadPerDeg * to_float_vector(t, "bias_deg", n);
   } else {
     if (n != 4) c.fail(t.key("inputs"), fmt::format("the genhel chain has four inputs, got {}", n));
     read_controls("outputs", true);
@@ -1117,8 +1107,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
     out.row(3) = tail_gain * servos.row(3);
     Eigen::VectorXd bias(4);
     bias << swash_bias, tail_bias;
-    m.gain = kDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).asDiagonal() * out;
-    m.bias = kDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).cwiseProduct(bias);
+    m.gain = units::kRadPerDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).asDiagonal() * out;
+    m.bias = units::kRadPerDeg * Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(sign.data(), 4)).cwiseProduct(bias);
   }
   if (m.controls.size() != n) c.fail(t.path(), "one control per input");
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(m.gain);
@@ -1186,7 +1176,7 @@ Selection read_selection(const Table& t, const SelectionContext& ctx) {
 
 // Every operation but eval starts from a trim: a case without [trim], or one whose selection
 // adjusts nothing (a file cut after "[trim]", --set trim.rotor_dofs=[] ...), has nothing to
-// solve and is refused here, by key, instead of reaching the solver (issue 16).
+// solve and is refused here, by key, instead of reaching the solver.
 void check_trim_selection(const Checker& c, const TrimSettings& t, bool present) {
   const Selection& s = t.selection;
   const size_t unknowns = s.fixed_dofs.size() + s.fixed_rate_dofs.size() + s.augmented.size() +
@@ -1308,7 +1298,7 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
 // ---------------------------------------------------------------------------------------------
 // Physical ranges. Finite but absurd values (1e308 as a station, a twist, a drag coefficient)
 // passed the per-key checks and made the evaluation overflow to a non-finite equation with no
-// key named (issue 16). The bounds are envelopes of what the model describes, far outside any
+// key named. The bounds are envelopes of what the model describes, far outside any
 // real aircraft, not tuned values:
 //  - a point of the aircraft lies within kMaxLengthInRadii rotor radii of the datum (the UH-60A
 //    spans about 2.3 radii), the blade's cg and accelerometers within the blade's radius;
@@ -1457,11 +1447,9 @@ void check_physical_ranges(const Checker& c, const HelicopterParameters& h, bool
   check_tip_speed(c, h.units, "tail.rotor.omega", p.omega, p.radius);
   const double rho = h.environment.air_density;
   if (rho > 0.0)
-    check_lock_number(c, "tail.rotor.blade_flap_inertia",
-                      rho * p.lift_slope * 2.0 * p.semichord * std::pow(p.radius, 4) / p.blade_flap_inertia);
-  const double nu2 = 1.0 + p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia +
-                     p.flap_spring / (p.blade_flap_inertia * p.omega * p.omega);
-  const double mass_term = p.hinge_offset * p.blade_mass * p.blade_cg / p.blade_flap_inertia;
+    check_lock_number(c, "tail.rotor.blade_flap_inertia", tail_rotor_lock_number(p, rho));
+  const double nu2 = tail_rotor_flap_frequency_squared(p);
+  const double mass_term = tail_rotor_offset_stiffening(p);
   if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency)) {
     const bool by_mass = mass_term > nu2 / 2.0;  // the larger of the two stiffening terms
     c.fail(by_mass ? "tail.rotor.blade_mass" : "tail.rotor.flap_spring",
@@ -1484,7 +1472,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
     h.name = t.req_string("name");
     if (h.name.empty()) c.fail(t.key("name"), "must be non-empty");
     h.description = t.opt_string("description").value_or("");
-    h.units = t.req_enum("units", kUnitNames);
+    h.units = t.req_enum<UnitSystem>("units");
   }
   {
     const Table t = root.req_table("environment", {"gravity", "air_density"});
@@ -1556,7 +1544,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
     IntegrationSettings& s = out.integration;
     s.final_time = t->opt_float("final_time", s.final_time);
     check_positive(c, t->key("final_time"), s.final_time);
-    // Bounds that keep a run finite in time and memory (issue 16: 1e-300 made CVODE fail with
+    // Bounds that keep a run finite in time and memory (1e-300 made CVODE fail with
     // too much accuracy requested; a huge horizon or output count runs for hours): a relative
     // tolerance a double can resolve and that still controls something, at most
     // kMaxRevolutions rotor revolutions, at most kMaxOutputPoints rows.

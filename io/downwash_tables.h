@@ -48,7 +48,7 @@ DownwashTableSet build_downwash_tables(const Model& model, DownwashBuild how = D
 
 // The tables as JSON, or as the same document in CBOR (RFC 8949, nlohmann::json::to_cbor) when
 // the path ends in .cbor: the caches are CBOR, since parsing the UH-60A's 250 kB of JSON numbers
-// took about 4 ms of every command's start (issue 15); `rotorad downwash --out x.json` writes JSON.
+// took about 4 ms of every command's start; `rotorad downwash --out x.json` writes JSON.
 void write_downwash_file(const std::string& path, const Model& model, const DownwashTableSet& tables);
 // The tables in the file if it exists, parses and its hash matches the model; nullopt if not.
 std::optional<DownwashTableSet> read_downwash_file(const std::string& path, const Model& model);
@@ -59,7 +59,7 @@ bool is_binary_downwash_path(const std::string& path);  // ends in .cbor
 // ~/.cache/rotorad, or the temporary directory).
 std::string default_downwash_path(const Case& c);
 
-// What the library may do with the table cache: the caller chooses (issue 14), the library
+// What the library may do with the table cache: the caller chooses, the library
 // never prints.
 enum class DownwashCache {
   kReadWrite,  // read a matching cache file, else build and write it (default_downwash_path, then

@@ -105,7 +105,7 @@ nlohmann::json linear_model_json(const analysis::LinearModel& m) {
   j["trim"] = trim_brief_json(m.trim);
   if (m.trim.budget) j["trim"]["budget"] = budget_json(*m.trim.budget);
   j["derivatives"] = m.derivatives == linear::Derivatives::kCentralDifference ? "fd" : "ad";
-  j["reduce"] = analysis::to_string(m.reduce);
+  j["reduce"] = rotorad::to_string(m.reduce);
   j["pilot_inputs"] = m.pilot_inputs;
   j["averaged_over_points"] = m.azimuth_deg ? nlohmann::json(nullptr) : nlohmann::json(m.averaged_over_points);
   j["azimuth_deg"] = m.azimuth_deg ? nlohmann::json(*m.azimuth_deg) : nlohmann::json(nullptr);

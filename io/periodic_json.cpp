@@ -1,5 +1,6 @@
 #include "io/periodic_json.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "io/atomic_file.h"
 #include "io/linear_json.h"
@@ -84,14 +85,14 @@ json periodic_json(const analysis::PeriodicModel& m) {
   j["flight"] = flight_json(run.flight);
   j["wall_seconds"] = m.wall_seconds;
   j["converged"] = true;
-  j["frame"] = linear::to_string(o.frame);
+  j["frame"] = rotorad::to_string(o.frame);
   j["derivatives"] = o.derivatives == linear::Derivatives::kCentralDifference ? "fd" : "ad";
   j["rotor_speed"] = omega;
   const std::string tu = m.time_unit;
   j["period"] = {{"azimuth_rad", period},
                  {"time", period / omega},
                  {"time_unit", tu},
-                 {"fundamental_frequency", omega * 2.0 * M_PI / period}};
+                 {"fundamental_frequency", omega * 2.0 * units::kPi / period}};
   if (tu == "s") j["period"]["seconds"] = period / omega;
   j["harmonics"] = o.harmonics;
   j["points"] = m.points;
@@ -99,7 +100,7 @@ json periodic_json(const analysis::PeriodicModel& m) {
   j["trim"] = {{"converged", true},
                {"residual_norm", run.result.residual_norm},
                {"iterations", run.result.iterations},
-               {"solver", trim::to_string(run.solver)}};
+               {"solver", rotorad::to_string(run.solver)}};
   j["trim"]["unknowns"] = json::object();
   for (int i = 0; i < run.balance->unknowns(); ++i) j["trim"]["unknowns"][run.balance->unknown_names()[i]] = run.result.V(i);
   j["states"] = signals_json(h.states);

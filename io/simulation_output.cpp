@@ -1,5 +1,6 @@
 #include "io/simulation_output.h"
 
+#include "core/units.h"
 #include "core/input_units.h"
 #include "io/trim_json.h"
 
@@ -8,7 +9,7 @@
 namespace rotorad {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using units::kDegPerRad;
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 }  // namespace
@@ -26,9 +27,9 @@ std::string simulation_csv(const analysis::Simulation& s) {
     const Eigen::Index r = static_cast<Eigen::Index>(k);
     csv += fmt::format("{:.17g},{:.17g}", s.t[k], s.azimuth_deg[k]);
     for (size_t i = 0; i < s.control_names.size(); ++i)
-      csv += fmt::format(",{:.17g}", s.control_deltas(r, i) * (is_angle_input(s.control_names[i]) ? kDeg : 1.0));
+      csv += fmt::format(",{:.17g}", s.control_deltas(r, i) * (is_angle_input(s.control_names[i]) ? kDegPerRad : 1.0));
     for (size_t i = 0; i < s.command_names.size(); ++i)
-      csv += fmt::format(",{:.17g}", s.commands(r, i) * (is_angle_input(s.command_names[i]) ? kDeg : 1.0));
+      csv += fmt::format(",{:.17g}", s.commands(r, i) * (is_angle_input(s.command_names[i]) ? kDegPerRad : 1.0));
     for (Eigen::Index i = 0; i < s.states.cols(); ++i) csv += fmt::format(",{:.17g}", s.states(r, i));
     for (Eigen::Index i = 0; i < s.outputs.cols(); ++i) csv += fmt::format(",{:.17g}", s.outputs(r, i));
     if (linear)
@@ -47,7 +48,7 @@ nlohmann::json simulation_json(const analysis::Simulation& s) {
   meta["inputs"] = nlohmann::json::array();
   for (size_t i = 0; i < s.input_descriptions.size(); ++i)
     meta["inputs"].push_back({{"spec", s.input_descriptions[i]}, {"pilot", static_cast<bool>(s.input_is_pilot[i])}});
-  meta["integrator"] = analysis::to_string(s.integrator);
+  meta["integrator"] = rotorad::to_string(s.integrator);
   meta["final_time"] = s.final_time;
   meta["tolerance"] = s.tolerance;
   meta["output_points"] = s.output_points;

@@ -190,8 +190,8 @@ json sweep_settings_json(const analysis::SweepOptions& o, const std::vector<std:
   for (const auto& b : o.base.bounds) bounds.push_back(fmt::format("{}={}:{}", b.name, b.lower, b.upper));
   return {{"flight", flight},
           {"set", overrides},
-          {"solver", {{"solver", trim::to_string(o.base.solver)},
-                      {"objective", trim::to_string(o.base.objective)},
+          {"solver", {{"solver", rotorad::to_string(o.base.solver)},
+                      {"objective", rotorad::to_string(o.base.objective)},
                       {"reference", references},
                       {"bound", bounds},
                       {"stick_bounds", o.base.stick_travel_bounds},

@@ -1,5 +1,6 @@
 #include "io/trim_json.h"
 
+#include "core/units.h"
 #include "core/case_error.h"
 #include "io/budget_json.h"
 
@@ -9,7 +10,7 @@
 namespace rotorad {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using units::kDegPerRad;
 }
 
 nlohmann::json flight_json(const analysis::FlightSpec& f) {
@@ -49,7 +50,7 @@ nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::Tr
   j["controls"] = nlohmann::json::array();
   for (const auto& c : s.controls) {
     nlohmann::json e = {{"name", c.name}, {"value", c.value}, {"unit", c.angle ? "rad" : "case"}};
-    if (c.angle) e["deg"] = c.value * kDeg;
+    if (c.angle) e["deg"] = c.value * kDegPerRad;
     j["controls"].push_back(e);
   }
   j["harmonics"] = nlohmann::json::object();
@@ -84,10 +85,10 @@ nlohmann::json trim_json(const analysis::TrimSolution& t) {
   j["converged"] = t.converged();
   j["case"] = t.case_name;
   j["flight"] = flight_json(t.flight);
-  j["objective"] = trim::to_string(t.objective);
-  j["solver"] = trim::to_string(t.solver);
+  j["objective"] = rotorad::to_string(t.objective);
+  j["solver"] = rotorad::to_string(t.solver);
   if (!t.solver_status.empty()) j["solver_status"] = t.solver_status;
-  j["status"] = analysis::to_string(t.status);
+  j["status"] = rotorad::to_string(t.status);
   j["wall_seconds"] = t.wall_seconds;
   if (t.budget) j["budget"] = budget_json(*t.budget);
   return j;
@@ -96,9 +97,9 @@ nlohmann::json trim_json(const analysis::TrimSolution& t) {
 nlohmann::json trim_brief_json(const analysis::TrimSolution& t) {
   const auto& a = t.summary.attitude;
   return {{"converged", t.converged()},
-          {"status", analysis::to_string(t.status)},
+          {"status", rotorad::to_string(t.status)},
           {"residual_norm", t.result.residual_norm},
-          {"solver", trim::to_string(t.solver)},
+          {"solver", rotorad::to_string(t.solver)},
           {"attitude", {{"roll_deg", a.roll_deg}, {"pitch_deg", a.pitch_deg}, {"yaw_deg", a.yaw_deg}}}};
 }
 

@@ -1,4 +1,4 @@
-// First derivatives of the eigenvalues of a real matrix A(p) (issue 17): for a simple eigenvalue
+// First derivatives of the eigenvalues of a real matrix A(p): for a simple eigenvalue
 // lambda with right eigenvector v and left eigenvector w (w^H A = lambda w^H),
 //   d lambda / dp = w^H (dA/dp) v / (w^H v),
 // and of its natural frequency |lambda| and damping ratio -Re(lambda)/|lambda|. A repeated or

@@ -1,4 +1,5 @@
 #include "linear/frequency_response.h"
+#include "core/units.h"
 
 #include <Eigen/LU>
 
@@ -29,7 +30,7 @@ FrequencyResponse frequency_response(const StateSpace& m, const std::string& inp
     M.diagonal().array() += std::complex<double>(0.0, omega[k]);
     const std::complex<double> h = (c * Eigen::PartialPivLU<Eigen::MatrixXcd>(M).solve(b))(0) + m.D(o, i);
     fr.magnitude_db.push_back(20.0 * std::log10(std::abs(h)));
-    double phase = std::arg(h) * 180.0 / 3.14159265358979323846;
+    double phase = units::rad_to_deg(std::arg(h));
     if (k > 0) {
       while (phase - previous > 180.0) phase -= 360.0;
       while (phase - previous < -180.0) phase += 360.0;

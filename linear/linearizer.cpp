@@ -21,7 +21,6 @@ int index_of(const std::vector<Signal>& signals, const std::string& name) {
   return -1;
 }
 
-const char* to_string(Frame f) { return f == Frame::kRotating ? "rotating" : "nonrotating"; }
 
 namespace {
 
@@ -159,7 +158,7 @@ Eigen::VectorXd Linearizer::state_of(const Eigen::VectorXd& X) const {
 namespace {
 
 // A non-finite derivative is an error naming the first equation or output and the input where
-// it arose (issue 16), never a number in A, B, C or D.
+// it arose, never a number in A, B, C or D.
 [[noreturn]] void throw_not_finite(const Layout& L, const Representation& rep, const std::vector<int>& columns,
                                    const Eigen::MatrixXd& dE, const Eigen::MatrixXd& dY) {
   const auto names = layout_names(L, rep.rotor_nonrotating, true, rep.outputs_nonrotating);

@@ -23,6 +23,7 @@
 // 194-199), so A includes its Omega-dependent terms exactly.
 #pragma once
 
+#include "core/enum_names.h"
 #include "core/helicopter.h"
 #include "core/selection.h"
 #include "linear/state_selection.h"
@@ -36,8 +37,6 @@ namespace rotorad::linear {
 
 enum class Frame { kRotating, kNonrotating };
 enum class Derivatives { kAD, kCentralDifference };
-
-const char* to_string(Frame f);
 
 class Linearizer {
  public:
@@ -88,7 +87,7 @@ class Linearizer {
   StateSpace linear_model(const JacobianAt& J) const;
 
   // Bilinear forms of A and C (linear/state_space.h) prepared at a Jacobian, for their
-  // derivatives without dA or dC (issue 17: an eigenvalue's derivative is w dA v). A's upper rows
+  // derivatives without dA or dC (an eigenvalue's derivative is w dA v). A's upper rows
   // (q' = v) are constant and its lower rows are -M^-1 E_z (eq. 186), C = Y_z + Y_acc A_lower, so
   // with d_i the direction of X that moves the states by right_i and the accelerations by
   // A_lower right_i, any derivative of the model's Jacobian (dE, dY) moves form i by
@@ -146,3 +145,23 @@ class Linearizer {
 };
 
 }  // namespace rotorad::linear
+
+namespace rotorad {
+
+template <>
+struct EnumNames<linear::Frame> {
+  static constexpr const char* option = "frame";
+  static constexpr std::array<EnumName<linear::Frame>, 2> names{{
+      {linear::Frame::kNonrotating, "nonrotating"},
+      {linear::Frame::kRotating, "rotating"}}};
+};
+
+template <>
+struct EnumNames<linear::Derivatives> {
+  static constexpr const char* option = "derivatives";
+  static constexpr std::array<EnumName<linear::Derivatives>, 2> names{{
+      {linear::Derivatives::kAD, "ad"},
+      {linear::Derivatives::kCentralDifference, "fd"}}};
+};
+
+}  // namespace rotorad

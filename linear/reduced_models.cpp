@@ -1,4 +1,5 @@
 #include "linear/reduced_models.h"
+#include "core/units.h"
 
 #include <Eigen/LU>
 
@@ -11,7 +12,7 @@ namespace rotorad::linear {
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using units::kDegPerRad;
 
 bool is_fast(const Signal& s) { return s.frame == "rotating" || s.frame == "nonrotating" || s.frame == "disk"; }
 
@@ -71,7 +72,7 @@ Body8Transform body8_transform(const StateSpace& m) {
 }
 
 // body8's scaling of (u, w, q, theta, v, p, phi, r): angles and rates to degrees.
-constexpr double kBody8Scale[8] = {1.0, 1.0, kDeg, kDeg, 1.0, kDeg, kDeg, kDeg};
+constexpr double kBody8Scale[8] = {1.0, 1.0, kDegPerRad, kDegPerRad, 1.0, kDegPerRad, kDegPerRad, kDegPerRad};
 
 }  // namespace
 

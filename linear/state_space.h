@@ -28,7 +28,7 @@ struct StateSpaceTangent {
   Eigen::MatrixXd A, B, C, D;
 };
 
-// Bilinear forms of a StateSpace's A and C (issue 17: an eigenvalue's derivative w dA v, carried
+// Bilinear forms of a StateSpace's A and C (an eigenvalue's derivative w dA v, carried
 // back through the reductions without forming dA): form i is
 //   left_A.row(i) A right.col(i) + left_C.row(i) C right.col(i),
 // with left_C empty (no rows) where no form has a C part.

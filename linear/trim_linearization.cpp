@@ -1,5 +1,6 @@
 #include "linear/trim_linearization.h"
 
+#include "core/units.h"
 #include "core/layout.h"
 #include "core/quadrature.h"
 
@@ -10,7 +11,7 @@
 namespace rotorad::linear {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 }
 
 double fundamental_period(Frame frame, int nb) {

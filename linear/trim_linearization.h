@@ -48,7 +48,7 @@ struct TrimTangentPass {
 };
 
 // The trim's linear model at one azimuth or averaged over the period (as linearize_trim and
-// averaged_model), with the Jacobians it came from kept for bilinear forms of it (issue 17: the
+// averaged_model), with the Jacobians it came from kept for bilinear forms of it (the
 // derivatives of its eigenvalues without dA, Linearizer::FormsAt): the same forms at every
 // azimuth, their derivatives weighted as the average.
 class TrimJacobians {

@@ -1,5 +1,6 @@
 #include "periodic/floquet.h"
 
+#include "core/units.h"
 #include "core/quadrature.h"
 #include "linear/trim_linearization.h"
 
@@ -16,7 +17,7 @@ namespace rotorad::periodic {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 using cd = std::complex<double>;
 
 // Butcher tableau of the collocation method with nodes c on [0, 1]: a_ij = int_0^{c_i} l_j,

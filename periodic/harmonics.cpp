@@ -1,5 +1,6 @@
 #include "periodic/harmonics.h"
 
+#include "core/units.h"
 #include "core/quadrature.h"
 #include "linear/trim_linearization.h"
 
@@ -14,7 +15,7 @@ namespace rotorad::periodic {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 SystemMatrices zeros_like(const linear::StateSpace& s) {
   return {Eigen::MatrixXd::Zero(s.A.rows(), s.A.cols()), Eigen::MatrixXd::Zero(s.B.rows(), s.B.cols()),

@@ -22,6 +22,7 @@
 //    average by the quadrature's cross terms with the harmonics.
 #pragma once
 
+#include "core/enum_names.h"
 #include "linear/linearizer.h"
 #include "linear/state_space.h"
 #include "trim/harmonic_balance.h"
@@ -75,3 +76,15 @@ HarmonicModel harmonic_model(const linear::Linearizer& lin, const trim::Harmonic
 double reconstruction_error(const HarmonicModel& h, const linear::StateSpace& direct, int harmonics = -1);
 
 }  // namespace rotorad::periodic
+
+namespace rotorad {
+
+template <>
+struct EnumNames<periodic::HarmonicMethod> {
+  static constexpr const char* option = "harmonic_method";
+  static constexpr std::array<EnumName<periodic::HarmonicMethod>, 2> names{{
+      {periodic::HarmonicMethod::kGalerkin, "galerkin"},
+      {periodic::HarmonicMethod::kQuadrature, "quadrature"}}};
+};
+
+}  // namespace rotorad

@@ -8,6 +8,7 @@
 #include "bindings.h"
 
 #include "core/case_error.h"
+#include "analysis/sweep.h"
 #include "io/case_file.h"
 #include "io/model_from_case.h"
 
@@ -120,23 +121,52 @@ PyTrim trim_case(const py::object& case_, const py::kwargs& kwargs) {
   return t;
 }
 
-// One trim per speed, each started from the last converged point (continuation); a point that
-// does not converge is in the list with its status and the next one starts from the last good one.
+// The library's sweep (analysis::Sweep, as `rotorad sweep` runs it): one trim per speed, each
+// started from the converged point nearest in speed (continuation), Ipopt's Jacobian structure
+// probed once. A point that does not converge, or whose flight condition is impossible, is in the
+// list with its status and message ("no point"), and the sweep goes on.
 std::vector<PyTrim> sweep(const py::object& case_, const std::vector<double>& speeds, bool continuation,
                           const py::kwargs& kwargs) {
   const PyCase& c = the_case(case_);
   Kwargs kw(kwargs);
   if (kw.has("speed") || kw.has("ground_speed")) throw OptionError("speed", "a sweep takes its speeds from `speeds`");
   const bool ground = kw.flag("ground_speeds").value_or(false);
-  analysis::TrimOptions o = take_trim_options(kw);
+  analysis::SweepOptions o;
+  o.base = take_trim_options(kw);
   kw.finish();
-  o.flight.ground_speed = ground;
+  if (speeds.empty()) throw OptionError("speeds", "give at least one speed");
+  o.base.flight.ground_speed = ground;
+  o.speed_list = speeds;
+  std::vector<analysis::SweepPoint> points;
+  {
+    py::gil_scoped_release release;
+    const analysis::Sweep sw(*c.c, *c.model, o);
+    std::vector<int> order(speeds.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    if (continuation) {
+      sw.run(order, {}, [&](const analysis::SweepPoint& p) { points.push_back(p); });
+    } else {
+      for (const int i : order) points.push_back(sw.compute(i, nullptr));
+    }
+  }
   std::vector<PyTrim> r;
-  for (double v : speeds) {
-    o.flight.speed_kt = v;
-    PyTrim t{run(c, [&] { return analysis::trim(*c.c, *c.model, o); }), c.model};
-    if (continuation && t.s.converged()) o.initial_unknowns = t.s.result.V;
-    r.push_back(std::move(t));
+  for (const auto& p : points) {
+    if (p.trim) {
+      r.push_back(PyTrim{*p.trim, c.model});
+      continue;
+    }
+    // a point that failed before a trim result: a trim with no point and the reason
+    analysis::TrimSolution failed;
+    failed.status = analysis::TrimStatus::kNoPoint;
+    failed.summary.message = p.failure;
+    failed.case_name = c.c->helicopter.name;
+    failed.flight = o.base.flight;
+    failed.flight.speed_kt = p.speed_kt;
+    failed.solver = o.base.solver;
+    failed.objective = o.base.objective;
+    failed.tolerance = o.base.tolerance;
+    failed.wall_seconds = p.wall_seconds;
+    r.push_back(PyTrim{std::move(failed), c.model});
   }
   return r;
 }
@@ -214,7 +244,9 @@ void define_module(py::module_& m) {
                     "start (the selection, the starting point).\n") + kTrimOptions).c_str());
   m.def("sweep", &sweep, py::arg("case"), py::arg("speeds"), py::arg("continuation") = true,
         (std::string("One trim per speed in `speeds` (kt; ground_speeds=True for speeds over the ground), each "
-                     "started from the previous converged one. Returns a list of Trim. Options as trim's:\n") +
+                     "started from the converged one nearest in speed (continuation=False: each from the default guess). "
+                     "Returns a list of Trim, one per speed; a point whose flight condition is impossible is a Trim with "
+                     "status \"no point\" and the reason as its message. Options as trim's:\n") +
          kTrimOptions)
             .c_str());
   bind_sensitivity(m);

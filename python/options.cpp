@@ -20,15 +20,11 @@ namespace {
 
 std::string type_name(const py::handle& h) { return py::str(py::type::of(h).attr("__name__")); }
 
-// One of the names, or OptionError listing them.
-template <typename Enum>
-Enum choice(const std::string& key, const std::string& value, const std::vector<std::pair<const char*, Enum>>& names) {
-  std::string known;
-  for (const auto& [name, e] : names) {
-    if (value == name) return e;
-    known += (known.empty() ? "" : ", ") + std::string(name);
-  }
-  throw OptionError(key, "unknown value \"" + value + "\"; expected " + known);
+// One of the names of the choice (core/enum_names.h), or OptionError naming the keyword.
+template <NamedEnum E>
+E choice(const std::string& key, const std::string& value) {
+  if (const auto e = parse_name<E>(value)) return *e;
+  throw OptionError(key, unknown_name_reason<E>(value));
 }
 
 // {name: value} into named values (deg for angles, as the command line).
@@ -163,14 +159,9 @@ analysis::TrimOptions take_trim_options(Kwargs& kw) {
   if (auto o = kw.object("hold")) f.holds = named_values("hold", *o);
 
   if (auto s = kw.text("solver"))
-    r.solver = choice<trim::TrimSolver>("solver", *s, {{"hybrid-ad", trim::TrimSolver::kHybridAd},
-                                                       {"hybrid-fd", trim::TrimSolver::kHybridFd},
-                                                       {"ipopt", trim::TrimSolver::kIpopt}});
+    r.solver = choice<trim::TrimSolver>("solver", *s);
   if (auto s = kw.text("objective"))
-    r.objective = choice<trim::TrimObjective>("objective", *s,
-                                              {{"none", trim::TrimObjective::kNone},
-                                               {"power", trim::TrimObjective::kMinimumPower},
-                                               {"control-deviation", trim::TrimObjective::kMinimumControlDeviation}});
+    r.objective = choice<trim::TrimObjective>("objective", *s);
   if (auto o = kw.object("reference")) r.references = named_values("reference", *o);
   if (auto o = kw.object("bound")) {
     if (!py::isinstance<py::dict>(*o)) throw OptionError("bound", "expected a dict {name: (lower, upper)}");
@@ -181,18 +172,9 @@ analysis::TrimOptions take_trim_options(Kwargs& kw) {
     }
   }
   if (auto v = kw.flag("stick_bounds")) r.stick_travel_bounds = *v;
-  if (auto v = kw.number("tolerance")) {
-    if (!(*v > 0.0)) throw OptionError("tolerance", "must be > 0");
-    r.tolerance = *v;
-  }
-  if (auto v = kw.integer("max_iterations")) {
-    if (*v < 1) throw OptionError("max_iterations", "must be >= 1");
-    r.max_iterations = *v;
-  }
-  if (auto v = kw.integer("ipopt_print_level")) {
-    if (*v < 0 || *v > 12) throw OptionError("ipopt_print_level", "must be 0 to 12");
-    r.ipopt_print_level = *v;
-  }
+  if (auto v = kw.number("tolerance")) r.tolerance = *v;
+  if (auto v = kw.integer("max_iterations")) r.max_iterations = *v;
+  if (auto v = kw.integer("ipopt_print_level")) r.ipopt_print_level = *v;
   // A starting point: an earlier Trim (its unknowns) or the unknowns as an array.
   if (auto o = kw.object("initial")) {
     if (py::isinstance<PyTrim>(*o)) {
@@ -208,6 +190,7 @@ analysis::TrimOptions take_trim_options(Kwargs& kw) {
     }
   }
   if (auto v = kw.flag("rotor_speed_dof")) r.rotor_speed_dof = *v;
+  r.validate();  // the library's checks, before any case is touched
   return r;
 }
 
@@ -216,14 +199,13 @@ namespace {
 linear::Frame take_frame(Kwargs& kw) {
   const auto s = kw.text("frame");
   if (!s) return linear::Frame::kNonrotating;
-  return choice<linear::Frame>("frame", *s, {{"nonrotating", linear::Frame::kNonrotating}, {"rotating", linear::Frame::kRotating}});
+  return choice<linear::Frame>("frame", *s);
 }
 
 linear::Derivatives take_derivatives(Kwargs& kw) {
   const auto s = kw.text("derivatives");
   if (!s) return linear::Derivatives::kAD;
-  return choice<linear::Derivatives>("derivatives", *s,
-                                     {{"ad", linear::Derivatives::kAD}, {"fd", linear::Derivatives::kCentralDifference}});
+  return choice<linear::Derivatives>("derivatives", *s);
 }
 
 }  // namespace
@@ -234,14 +216,10 @@ analysis::LinearizeOptions take_linearize_options(Kwargs& kw) {
   r.frame = take_frame(kw);
   r.azimuth_deg = kw.number("azimuth");
   if (auto s = kw.text("reduce"))
-    r.reduce = choice<analysis::Reduction>("reduce", *s, {{"none", analysis::Reduction::kNone},
-                                                          {"quasi-static", analysis::Reduction::kQuasiStatic},
-                                                          {"body8", analysis::Reduction::kBody8}});
+    r.reduce = choice<analysis::Reduction>("reduce", *s);
   r.derivatives = take_derivatives(kw);
   if (auto s = kw.text("inputs"))
-    r.inputs = choice<analysis::LinearInputs>("inputs", *s, {{"auto", analysis::LinearInputs::kAuto},
-                                                             {"controls", analysis::LinearInputs::kControls},
-                                                             {"pilot", analysis::LinearInputs::kPilot}});
+    r.inputs = choice<analysis::LinearInputs>("inputs", *s);
   if (auto v = kw.flag("closed_loop")) r.closed_loop = *v;
   // bode=[("pitch_1s", "q"), ...] or ["pitch_1s:q", ...]
   if (auto o = kw.object("bode")) {
@@ -280,8 +258,7 @@ analysis::PeriodicOptions take_periodic_options(Kwargs& kw) {
   if (auto v = kw.integer("harmonics")) r.harmonics = *v;
   if (auto v = kw.integer("points")) r.points = *v;
   if (auto s = kw.text("harmonic_method"))
-    r.method = choice<periodic::HarmonicMethod>("harmonic_method", *s, {{"galerkin", periodic::HarmonicMethod::kGalerkin},
-                                                                        {"quadrature", periodic::HarmonicMethod::kQuadrature}});
+    r.method = choice<periodic::HarmonicMethod>("harmonic_method", *s);
   r.derivatives = take_derivatives(kw);
   if (auto v = kw.flag("floquet")) r.floquet = *v;
   if (auto v = kw.integer("floquet_steps")) r.floquet_steps = *v;
@@ -307,13 +284,7 @@ analysis::SimulateOptions take_simulate_options(Kwargs& kw) {
   r.final_time = kw.number("tf");
   r.tolerance = kw.number("tolint");
   r.output_points = kw.integer("points");
-  if (auto s = kw.text("integrator")) {
-    try {
-      r.integrator = analysis::integrator_from_name(*s);
-    } catch (const std::invalid_argument& e) {
-      throw OptionError("integrator", e.what());
-    }
-  }
+  if (auto s = kw.text("integrator")) r.integrator = choice<analysis::Integrator>("integrator", *s);
   if (auto v = kw.flag("linear")) r.linear = *v;
   if (auto v = kw.flag("open_loop")) r.open_loop = *v;
   return r;

@@ -4,6 +4,7 @@
 // it (io/trim_json.h, io/linear_json.h, io/periodic_json.h), as Python objects.
 #include "bindings.h"
 
+#include "core/units.h"
 #include "io/linear_json.h"
 #include "io/periodic_json.h"
 #include "io/trim_json.h"
@@ -19,7 +20,6 @@ namespace rotorad::python {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 py::array_t<double> array(const std::vector<double>& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
@@ -91,10 +91,10 @@ void bind_trim(py::module_& m) {
   py::class_<PyTrim>(m, "Trim", "a solved (or failed) trim: rotorad.trim's result")
       .def_property_readonly("converged", [](const PyTrim& t) { return t.s.converged(); },
                              "solver, tail rotor and residual all converged")
-      .def_property_readonly("status", [](const PyTrim& t) { return std::string(analysis::to_string(t.s.status)); },
-                             "converged, iteration-limit, not-converged, tail-rotor-not-converged, non-finite or no-point")
+      .def_property_readonly("status", [](const PyTrim& t) { return std::string(rotorad::to_string(t.s.status)); },
+                             "converged, iteration limit, not converged, tail rotor not converged, residual not finite or no point")
       .def_property_readonly("message", [](const PyTrim& t) { return t.s.summary.message; })
-      .def_property_readonly("solver", [](const PyTrim& t) { return std::string(trim::to_string(t.s.solver)); })
+      .def_property_readonly("solver", [](const PyTrim& t) { return std::string(rotorad::to_string(t.s.solver)); })
       .def_property_readonly("solver_status", [](const PyTrim& t) { return t.s.solver_status; })
       .def_property_readonly("tail_rotor_converged", [](const PyTrim& t) { return t.s.summary.tail_rotor_converged; })
       .def_property_readonly("residual_norm", [](const PyTrim& t) { return t.s.result.residual_norm; },
@@ -121,7 +121,7 @@ void bind_trim(py::module_& m) {
                              [](const PyTrim& t) {
                                py::dict d;
                                for (const auto& c : t.s.summary.controls)
-                                 if (c.angle) d[py::str(c.name)] = c.value * 180.0 / kPi;
+                                 if (c.angle) d[py::str(c.name)] = units::rad_to_deg(c.value);
                                return d;
                              },
                              "the angle controls in degrees")
@@ -146,7 +146,7 @@ void bind_trim(py::module_& m) {
       .def("to_dict", [](const PyTrim& t) { return to_python(trim_json(t.s).dump()); },
            "everything `rotorad trim --json` writes")
       .def("__repr__", [](const PyTrim& t) {
-        return "<rotorad.Trim " + std::string(analysis::to_string(t.s.status)) + " " + t.s.case_name + " at " +
+        return "<rotorad.Trim " + std::string(rotorad::to_string(t.s.status)) + " " + t.s.case_name + " at " +
                py::repr(py::float_(t.s.flight.speed_kt)).cast<std::string>() + " kt, max|F| " +
                py::repr(py::float_(t.s.result.residual_norm)).cast<std::string>() + ">";
       });
@@ -179,7 +179,7 @@ void bind_linear(py::module_& m) {
                              },
                              "the blade-1 azimuth of the model, or None when averaged over the period")
       .def_property_readonly("averaged_over_points", [](const PyLinear& l) { return l.m.averaged_over_points; })
-      .def_property_readonly("reduce", [](const PyLinear& l) { return std::string(analysis::to_string(l.m.reduce)); })
+      .def_property_readonly("reduce", [](const PyLinear& l) { return std::string(rotorad::to_string(l.m.reduce)); })
       .def_property_readonly("pilot_inputs", [](const PyLinear& l) { return l.m.pilot_inputs; })
       .def_property_readonly("time_unit", [](const PyLinear& l) { return l.m.time_unit; })
       .def_property_readonly("wall_seconds", [](const PyLinear& l) { return l.m.wall_seconds; },
@@ -278,7 +278,7 @@ void bind_periodic(py::module_& m) {
       .def(
           "at",
           [](const PyPeriodic& p, double psi_deg, int harmonics) {
-            const linear::StateSpace s = p.p.harmonics.at(psi_deg * kPi / 180.0, harmonics);
+            const linear::StateSpace s = p.p.harmonics.at(units::deg_to_rad(psi_deg), harmonics);
             return matrices_dict(s.A, s.B, s.C, s.D);
           },
           py::arg("azimuth_deg"), py::arg("harmonics") = -1,
@@ -311,7 +311,7 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("linear_outputs", [](const PySimulation& s) { return Eigen::MatrixXd(s.s.linear_outputs); },
                              "with linear=True: trim value + the linear model's response")
       .def_property_readonly("closed_loop", [](const PySimulation& s) { return s.s.closed_loop; })
-      .def_property_readonly("integrator", [](const PySimulation& s) { return std::string(analysis::to_string(s.s.integrator)); })
+      .def_property_readonly("integrator", [](const PySimulation& s) { return std::string(rotorad::to_string(s.s.integrator)); })
       .def_property_readonly("steps", [](const PySimulation& s) { return s.s.steps; })
       .def_property_readonly("wall_seconds", [](const PySimulation& s) { return s.s.wall_seconds; })
       .def_property_readonly("warnings", [](const PySimulation& s) { return s.s.warnings; })

@@ -23,7 +23,7 @@ PySensitivity sensitivity(const py::object& case_, const std::vector<std::string
   const PyCase& c = the_case(case_);
   Kwargs kw(kwargs);
   analysis::SensitivityOptions o;
-  if (auto s = kw.text("of")) o.of = analysis::sensitivity_of_from_name(*s);
+  if (auto s = kw.text("of")) o.of = from_name<analysis::SensitivityOf>(*s);
   if (auto v = kw.number("relative_step")) o.relative_step = *v;
   o.linearize = take_linearize_options(kw);
   kw.finish();

@@ -6,28 +6,6 @@
 
 namespace rotorad::sim {
 
-const char* to_string(BlockRole r) {
-  switch (r) {
-    case BlockRole::kPrecompensator:
-      return "P";
-    case BlockRole::kActuator:
-      return "A";
-    case BlockRole::kSensor:
-      return "S";
-    case BlockRole::kFeedback:
-      return "C";
-  }
-  return "?";
-}
-
-BlockRole block_role_from_name(const std::string& name) {
-  if (name == "P") return BlockRole::kPrecompensator;
-  if (name == "A") return BlockRole::kActuator;
-  if (name == "S") return BlockRole::kSensor;
-  if (name == "C") return BlockRole::kFeedback;
-  throw std::invalid_argument("unknown block role \"" + name + "\"; expected P, A, S or C");
-}
-
 namespace {
 
 // The linear block as a template on the scalar, so that it goes through the same adapter as a

@@ -10,6 +10,7 @@
 // Jacobians of the initial-condition Newton solve (figure 23) and of the closed-loop linear model.
 #pragma once
 
+#include "core/enum_names.h"
 #include "core/scalar.h"
 
 #include <Eigen/Core>
@@ -20,8 +21,6 @@
 namespace rotorad::sim {
 
 enum class BlockRole { kPrecompensator, kActuator, kSensor, kFeedback };
-const char* to_string(BlockRole r);      // "P", "A", "S", "C"
-BlockRole block_role_from_name(const std::string& name);  // P, A, S, C; throws std::invalid_argument
 
 // The scalar types a block is evaluated in: double, and dynamic-size forward AD (the block
 // Jacobians are small, so one pass with all columns is the cheapest).
@@ -98,3 +97,17 @@ void evaluate_block(const Block& b, const Eigen::VectorXd& x, const Eigen::Vecto
                     Eigen::VectorXd& y);
 
 }  // namespace rotorad::sim
+
+namespace rotorad {
+
+template <>
+struct EnumNames<sim::BlockRole> {
+  static constexpr const char* option = "blocks.role";
+  static constexpr std::array<EnumName<sim::BlockRole>, 4> names{{
+      {sim::BlockRole::kPrecompensator, "P"},
+      {sim::BlockRole::kActuator, "A"},
+      {sim::BlockRole::kSensor, "S"},
+      {sim::BlockRole::kFeedback, "C"}}};
+};
+
+}  // namespace rotorad

@@ -85,7 +85,7 @@ BlockDiagram block_diagram(const std::vector<BlockParameters>& blocks) {
   BlockDiagram d;
   for (const auto& p : blocks) {
     BlockSlot* slot = nullptr;
-    switch (block_role_from_name(p.role)) {
+    switch (from_name<BlockRole>(p.role)) {
       case BlockRole::kPrecompensator: slot = &d.P; break;
       case BlockRole::kActuator: slot = &d.A; break;
       case BlockRole::kSensor: slot = &d.S; break;

@@ -1,4 +1,4 @@
-// Implicit (stiff) time integration with SUNDIALS CVODE (issue 7's "implicit/stiff option").
+// Implicit (stiff) time integration with SUNDIALS CVODE, the implicit/stiff option.
 //
 // Why BDF. The explicit pairs of sim/integrator.h (Dormand-Prince 5(4), Verner 6(5)) choose their
 // steps for accuracy only as long as h |lambda| stays inside their stability region (about 3.3

@@ -1,4 +1,5 @@
 #include "sim/input_signals.h"
+#include "core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ namespace rotorad::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;

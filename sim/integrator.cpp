@@ -73,14 +73,6 @@ void check_outputs(double t0, const std::vector<double>& output_times, const RkO
 
 }  // namespace
 
-const char* to_string(RkMethod m) { return m == RkMethod::kVerner65 ? "verner65" : "dopri54"; }
-
-RkMethod rk_method_from_name(const std::string& name) {
-  if (name == "verner65") return RkMethod::kVerner65;
-  if (name == "dopri54") return RkMethod::kDormandPrince54;
-  throw std::invalid_argument("unknown integrator '" + name + "' (verner65, dopri54)");
-}
-
 OdeSolution integrate(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, const std::vector<double>& output_times,
                       const RkOptions& options) {
   return options.method == RkMethod::kVerner65 ? verner65(f, t0, z0, output_times, options)
@@ -621,7 +613,7 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
 
 SimulationResult Simulator::simulate(double final_time, double tolerance, int output_points, const Input& u,
                                      RkMethod method) const {
-  // finite, and a tolerance a double resolves: inf ran forever, 1e-300 never finished (issue 16)
+  // finite, and a tolerance a double resolves: inf ran forever, 1e-300 never finished
   if (!(final_time > 0.0) || !std::isfinite(final_time))
     throw std::invalid_argument("simulation: final_time must be positive and finite");
   if (!(tolerance >= 1e-12 && tolerance <= 1.0))

@@ -1,4 +1,4 @@
-// Time integration of a selected subset of the model (the seed's block G, issue 7) in rotating
+// Time integration of a selected subset of the model (the seed's block G) in rotating
 // blade coordinates with nonrotating blade controls, from an initial model input X0 (usually a
 // trim, trim::HarmonicBalance::state_at).
 //
@@ -25,6 +25,7 @@
 // NPTINT equally spaced times.
 #pragma once
 
+#include "core/enum_names.h"
 #include "core/helicopter.h"
 #include "core/selection.h"
 #include "sim/integration_settings.h"
@@ -51,8 +52,6 @@ enum class RkMethod {
   // Dormand-Prince 5(4) (FSAL, 6 evaluations per step) with a free 4th-order dense output.
   kDormandPrince54,
 };
-const char* to_string(RkMethod m);
-RkMethod rk_method_from_name(const std::string& name);  // verner65, dopri54
 
 struct RkOptions {
   RkMethod method = RkMethod::kDormandPrince54;
@@ -223,3 +222,17 @@ class Simulator {
 };
 
 }  // namespace rotorad::sim
+
+namespace rotorad {
+
+template <>
+struct EnumNames<sim::RkMethod> {
+  static constexpr const char* option = "integrator";
+  static constexpr std::array<EnumName<sim::RkMethod>, 2> names{{
+      {sim::RkMethod::kDormandPrince54, "dopri54"},
+      {sim::RkMethod::kVerner65, "verner65"}}};
+  static constexpr std::array<EnumName<sim::RkMethod>, 1> aliases{{
+      {sim::RkMethod::kVerner65, "dverk"}}};
+};
+
+}  // namespace rotorad

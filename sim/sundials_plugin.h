@@ -2,7 +2,7 @@
 // and IDA), opened by sim/sundials_integrators.cpp on the first cvode_bdf or ida_bdf of the
 // process (core/plugin_loader.h), so that a process that never integrates with them (`rotorad
 // --help`, `trim`, a Dormand-Prince simulation) does not map SUNDIALS's libraries at start
-// (issue 15: about 0.3 ms of every start-up, benchmarks/RESULTS.md "Start-up").
+// (about 0.3 ms of every start-up, benchmarks/RESULTS.md "Start-up").
 //
 // Unlike the Ipopt and ColPack plugins this one hands C++ functions across: it is built with the
 // same compiler, flags and headers as the rest of rotorad and its ABI string is checked at open,

@@ -11,8 +11,17 @@ foreach(src ${ROTORAD_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rotorad_test_support)
   add_dependencies(${name} rotorad)
-  add_test(NAME ${name} COMMAND ${name})
+  if(name STREQUAL "test_matrix_export")
+    add_test(NAME ${name} COMMAND ${name} "~[octave]")  # the Octave case runs alone, below
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "unit")
 endforeach()
+
+# The Octave load of a .mat file as its own test, skipped (not passed) where Octave is absent.
+add_test(NAME matrix_export_octave COMMAND test_matrix_export "[octave]")
+set_tests_properties(matrix_export_octave PROPERTIES SKIP_RETURN_CODE 77 LABELS "unit")
 
 add_test(NAME validation_report_smoke COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/validation_report.py --smoke --bin $<TARGET_FILE:rotorad> --flat-wake-profile $<TARGET_FILE:flat_wake_profile> --out ${CMAKE_BINARY_DIR}/validation_smoke)
 

@@ -122,3 +122,30 @@ TEST_CASE("--set overrides reach the model", "[cli]") {
   CHECK(ja["X"]["psi_dot"].get<double>() == 27.0);
   CHECK(jb["X"]["psi_dot"].get<double>() == 25.0);
 }
+
+TEST_CASE("--version prints the project's version and exits 0", "[cli]") {
+  const auto r = test::run_cli("--version");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.rfind("rotorad 0.", 0) == 0);
+}
+
+TEST_CASE("a library option's error is printed as the command line's flag", "[cli][validation]") {
+  // the library names options as the Python keyword does (max_iterations); the CLI as its flag
+  const auto r = test::run_cli("trim uh60a --speed 100 --turn-rate 3 --sideslip 1e300");
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("--sideslip") != std::string::npos);
+  // every name a report prints for the integrator is one the option takes
+  const std::string out = test::write_temp_file("verner.csv", "");
+  const auto sim = test::run_cli("simulate uh60a --speed 100 --tf 0.05 --points 3 --integrator dverk --out " + out);
+  INFO(sim.output);
+  REQUIRE(sim.exit_code == 0);
+  std::ifstream meta(out.substr(0, out.size() - 4) + ".json");
+  nlohmann::json j;
+  meta >> j;
+  CHECK(j["integrator"] == "verner65");
+  const auto again = test::run_cli("simulate uh60a --speed 100 --tf 0.05 --points 3 --integrator " +
+                                   j["integrator"].get<std::string>());
+  CHECK(again.exit_code == 0);
+}

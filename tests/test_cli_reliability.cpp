@@ -1,4 +1,4 @@
-// Hostile but realistic command lines (issue 16's probe): every one ends with a clear message
+// Hostile but realistic command lines: every one ends with a clear message
 // naming the option and exit status 2 (or 1 for a trim that did not converge), never a hang, an
 // internal error or a file left behind.
 #include "tests/support.h"

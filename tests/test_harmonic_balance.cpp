@@ -48,7 +48,7 @@ TEST_CASE("Bousman rotor trims in hover, axisymmetric", "[trim][physics]") {
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   for (const bool ad : {true, false}) {
-    const trim::TrimResult r = trim::solve_hybrid(hb, ad, 1e-10);
+    const trim::TrimResult r = trim::solve_hybrid(hb, ad, {1e-10, 200});
     INFO(r.message);
     REQUIRE(r.converged);
     // blade harmonics: cyclic flap and lag vanish in hover (columns after the fixed unknowns)
@@ -64,7 +64,7 @@ TEST_CASE("UH-60A trims in hover with thrust balancing the weight", "[trim][phys
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, airspeed(0.5));  // 0.5 ft/s: near hover
-  const trim::TrimResult r = trim::solve_hybrid(hb, true, 1e-9, 400);
+  const trim::TrimResult r = trim::solve_hybrid(hb, true, {1e-9, 400});
   INFO(r.message);
   REQUIRE(r.converged);
   // the vertical force balance: mean main-rotor thrust close to the weight plus the download

@@ -179,9 +179,9 @@ TEST_CASE("Ipopt and the hybrid baseline reach the same trim", "[trim][ipopt]") 
       trim::FlightCondition f = std::string(p.name) == "uh60a" ? airspeed_kt(p.speed) : trim::FlightCondition{};
       if (std::string(p.name) != "uh60a") f.speed = p.speed;
       const trim::HarmonicBalance hb(model, c.trim, f);
-      const trim::TrimResult h = trim::solve_hybrid(hb, true, 1e-10, 400);
+      const trim::TrimResult h = trim::solve_hybrid(hb, true, {1e-10, 400});
       trim::IpoptTrimOptions o;
-      o.tolerance = 1e-10;
+      o.limits.tolerance = 1e-10;
       const trim::TrimResult i = trim::solve_ipopt(hb, o);
       INFO(h.message << " / " << i.message);
       REQUIRE(h.converged);
@@ -205,7 +205,7 @@ TEST_CASE("minimum power and minimum control deviation with a free stabilator", 
   const Case square_case = load_case("uh60a");
   const Model square_model = build_model(square_case);
   const trim::HarmonicBalance square(square_model, square_case.trim, airspeed_kt(100.0));
-  const trim::TrimResult sq = trim::solve_hybrid(square, true, 1e-10, 400);
+  const trim::TrimResult sq = trim::solve_hybrid(square, true, {1e-10, 400});
   REQUIRE(sq.converged);
   Eigen::VectorXd feasible(hb.unknowns());
   for (int i = 0; i < hb.unknowns(); ++i) {
@@ -218,7 +218,7 @@ TEST_CASE("minimum power and minimum control deviation with a free stabilator", 
   REQUIRE(F.cwiseAbs().maxCoeff() <= 1e-9);
 
   trim::IpoptTrimOptions o;
-  o.tolerance = 1e-9;
+  o.limits.tolerance = 1e-9;
   o.bounds = {{"i_TS1", -10 * kDeg, 40 * kDeg}, {"i_TS2", -10 * kDeg, 40 * kDeg}};
   SECTION("minimum power") {
     o.objective = trim::TrimObjective::kMinimumPower;
@@ -260,7 +260,7 @@ TEST_CASE("bounds on controls and stick travel are respected or reported", "[tri
     const trim::HarmonicBalance hb(model, c.trim, airspeed_kt(100.0));
     trim::IpoptTrimOptions o;
     o.bounds = {{"pitch_0", 0.0, 10 * kDeg}};  // the trim needs about 18 deg
-    o.max_iterations = 60;
+    o.limits.max_iterations = 60;
     const trim::TrimResult r = trim::solve_ipopt(hb, o);
     CHECK_FALSE(r.converged);
     CHECK(r.residual_norm > 1e-6);
@@ -268,7 +268,7 @@ TEST_CASE("bounds on controls and stick travel are respected or reported", "[tri
   SECTION("stick travel: 150 kt needs more than full forward stick") {
     const trim::HarmonicBalance hb(model, c.trim, airspeed_kt(150.0));
     trim::IpoptTrimOptions o;
-    o.max_iterations = 60;
+    o.limits.max_iterations = 60;
     const trim::TrimResult bounded = trim::solve_ipopt(hb, o);
     CHECK_FALSE(bounded.converged);
     o.stick_travel_bounds = false;

@@ -1,5 +1,5 @@
 // The simulator solves the mass matrix at every derivative: where the matrix is singular it must
-// say so, naming the DOFs, not return accelerations from a singular LU (issue 14's review).
+// say so, naming the DOFs, not return accelerations from a singular LU.
 // Gimbal lock makes one such state: with flap, lag and pitch hinges at one point (kFlpt, no
 // hinge spacing), a lag angle of 90 deg turns the pitch (torsion) axis onto the flap axis, so
 // flap and torsion rotate the blade about one line and their columns of M coincide.

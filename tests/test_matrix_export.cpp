@@ -28,6 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr int kSkipped = 77;  // ctest: SKIP_RETURN_CODE of matrix_export_octave
+
 // A fresh empty directory in the tests' temporary directory.
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::path(rotorad::test::write_temp_file(name + ".marker", "")).parent_path() / name;
@@ -162,7 +164,7 @@ TEST_CASE("write_mat/read_mat round trip is exact", "[matrix_export]") {
     require_same(read_mat(path), other);
   }
   SECTION("a missing parent directory is an error naming it, and is not created") {
-    // (issue 16: an --out into a directory that does not exist must not create the tree silently)
+    // (an --out into a directory that does not exist must not create the tree silently)
     const std::string deep = (dir / "a" / "b" / "lin.mat").string();
     CHECK_THROWS_WITH(write_mat(deep, set), Contains((dir / "a" / "b").string()) && Contains("does not exist"));
     CHECK_FALSE(fs::exists(dir / "a"));
@@ -263,10 +265,12 @@ TEST_CASE("write_mat failures name the path and leave no temporary file", "[matr
 // ---------------------------------------------------------------------------------------------
 // Other readers, when installed.
 
-TEST_CASE("the .mat file loads in Octave", "[matrix_export]") {
+// ctest runs this case alone as matrix_export_octave, which reports itself skipped (exit 77,
+// SKIP_RETURN_CODE) where Octave is not installed, instead of passing without loading anything.
+TEST_CASE("the .mat file loads in Octave", "[matrix_export][octave]") {
   if (!command_succeeds("command -v octave")) {
-    WARN("octave is not on PATH: skipping the Octave load");
-    return;
+    std::fprintf(stderr, "octave is not on PATH: skipped\n");
+    std::exit(kSkipped);
   }
   const std::string path = (fresh_dir("mat-octave") / "lin.mat").string();
   write_mat(path, sample_set());

@@ -1,4 +1,4 @@
-// Reliability at library level (issue 16, issue 14 section 4): an empty trim selection refused at
+// Reliability at library level: an empty trim selection refused at
 // load and by the harmonic balance (it crashed), physical ranges at load naming the key, the
 // hybrid solver's iteration limit, NaN propagation through safe_sqrt, every DOF without inertia
 // named whatever the pivot order, the linear model of a selection without inputs (full, reduced
@@ -145,12 +145,12 @@ TEST_CASE("the hybrid solver honours max_iterations", "[reliability][trim]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, airspeed_kt(100.0));
-  const trim::TrimResult one = trim::solve_hybrid(hb, true, 1e-9, 1);
+  const trim::TrimResult one = trim::solve_hybrid(hb, true, {1e-9, 1});
   INFO(one.message);
   CHECK_FALSE(one.converged);
   CHECK(one.iterations <= 1);
   CHECK_THAT(one.message, Contains("iteration limit 1"));
-  const trim::TrimResult full = trim::solve_hybrid(hb, true, 1e-9, 200);
+  const trim::TrimResult full = trim::solve_hybrid(hb, true, {1e-9, 200});
   CHECK(full.converged);
   CHECK(full.iterations > 1);
   CHECK(full.iterations <= 200);
@@ -251,7 +251,7 @@ TEST_CASE("Ipopt leaves the caller's OpenMP thread setting alone", "[reliability
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, airspeed_kt(80.0));
   trim::IpoptTrimOptions o;
-  o.max_iterations = 3;
+  o.limits.max_iterations = 3;
   (void)trim::solve_ipopt(hb, o);
   CHECK(omp_get_max_threads() == 3);
 #else

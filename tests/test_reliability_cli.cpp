@@ -1,4 +1,4 @@
-// Reliability through the command line (issue 16, rows 1, 4 and the flap_spring of 12): the exact
+// Reliability through the command line: the exact
 // commands of the issue exit 2 with FILE: key: reason, never a crash (exit 139) or an internal
 // error (exit 1).
 #include "tests/support.h"

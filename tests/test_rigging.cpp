@@ -46,7 +46,7 @@ Eigen::Vector2d hover_flapping(const Model& model, const Case& c, const Eigen::V
   const MixerParameters& m = model.parameters().mixer;
   const Eigen::VectorXd controls = mixer_controls(m, inches);
   for (size_t k = 0; k < m.controls.size(); ++k) hb.hold(trim::input_index(model.layout(), m.controls[k]), controls(k));
-  const trim::TrimResult r = trim::solve_hybrid(hb, true, 1e-10, 400);
+  const trim::TrimResult r = trim::solve_hybrid(hb, true, {1e-10, 400});
   REQUIRE(r.converged);
   const auto& names = hb.unknown_names();
   auto value = [&](const std::string& n) {

@@ -1,5 +1,5 @@
 // Second derivatives by forward-over-forward AD (ad/second_order.h) and the linear models' exact
-// tangents built on them (issue 17): the Jacobian's tangents against Richardson differences of
+// tangents built on them: the Jacobian's tangents against Richardson differences of
 // exact AD Jacobians, the reduced models' tangents against differences of the reductions, the
 // multiblade map's tangent, a closed form (vacuum lag frequency against the lag spring) to
 // round-off, and the UH-60A's total dA/dp against the difference path.

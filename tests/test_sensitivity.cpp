@@ -234,7 +234,7 @@ TEST_CASE("a parameter that changes the linear model's states is refused, naming
   o.linearize.trim.flight.speed_kt = 60.0;
   for (const auto of : {analysis::SensitivityOf::kEigenvalues, analysis::SensitivityOf::kLinear}) {
     o.of = of;
-    INFO(analysis::to_string(of));
+    INFO(rotorad::to_string(of));
     try {
       analysis::sensitivity(c, *model, {p}, o);
       FAIL("no error");

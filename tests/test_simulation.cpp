@@ -43,8 +43,8 @@ double oscillator_error(const sim::RkOptions& opt, int outputs, sim::RkStats* st
 TEST_CASE("Runge-Kutta pairs: order with fixed steps, error falling with the tolerance", "[sim]") {
   for (const auto method : {sim::RkMethod::kVerner65, sim::RkMethod::kDormandPrince54}) {
     const int order = method == sim::RkMethod::kVerner65 ? 6 : 5;
-    INFO(sim::to_string(method));
-    SECTION(std::string("scalar y' = y cos t, y = exp(sin t): ") + sim::to_string(method)) {
+    INFO(rotorad::to_string(method));
+    SECTION(std::string("scalar y' = y cos t, y = exp(sin t): ") + rotorad::to_string(method)) {
       const sim::OdeRhs f = [](double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = z * std::cos(t); };
       const Eigen::VectorXd z0 = Eigen::VectorXd::Ones(1);
       double previous = 0.0;
@@ -63,7 +63,7 @@ TEST_CASE("Runge-Kutta pairs: order with fixed steps, error falling with the tol
         previous = e;
       }
     }
-    SECTION(std::string("fixed steps: halving h divides the error by about 2^p: ") + sim::to_string(method)) {
+    SECTION(std::string("fixed steps: halving h divides the error by about 2^p: ") + rotorad::to_string(method)) {
       // a huge tolerance accepts every step; initial_step = max_step fixes h. Dormand-Prince's
       // outputs lie between the steps (dense output); Verner's steps end on the outputs.
       double previous = 0.0;
@@ -85,7 +85,7 @@ TEST_CASE("Runge-Kutta pairs: order with fixed steps, error falling with the tol
         previous = e;
       }
     }
-    SECTION(std::string("adaptive: error control on a system: ") + sim::to_string(method)) {
+    SECTION(std::string("adaptive: error control on a system: ") + rotorad::to_string(method)) {
       sim::RkOptions opt;
       opt.method = method;
       opt.rtol = opt.atol = 1e-9;
@@ -120,7 +120,7 @@ TEST_CASE("piecewise integration restarts at input breaks", "[sim]") {
     const auto sol = sim::integrate_piecewise(integrator, f, 0.0, Eigen::VectorXd::Zero(1), times, {0.5, 1.0, 1.3});
     REQUIRE(sol.t.size() == times.size());
     for (size_t k = 0; k < times.size(); ++k) {
-      INFO(sim::to_string(method) << " t = " << sol.t[k]);
+      INFO(rotorad::to_string(method) << " t = " << sol.t[k]);
       CHECK(sol.t[k] == times[k]);
       CHECK(sol.z[k](0) == Approx(exact(times[k])).margin(1e-12));
     }
@@ -216,7 +216,7 @@ TEST_CASE("flap-lag rotor in vacuum: the Jacobi integral is conserved over 20 re
     double flap_range = 0.0;
     for (const auto& z : r.z) flap_range = std::max(flap_range, std::abs(z(0) - r.z.front()(0)));
     const double rel = drift / scale;
-    WARN(sim::to_string(method) << ": Jacobi integral, tolerance " << tol << ": h0 = " << h0 << ", max |h - h0| / (T2 + T0) = " << rel
+    WARN(rotorad::to_string(method) << ": Jacobi integral, tolerance " << tol << ": h0 = " << h0 << ", max |h - h0| / (T2 + T0) = " << rel
                                        << " over " << revolutions << " revolutions, " << r.stats.steps << " steps, "
                                        << r.stats.rhs_evaluations << " evaluations, flap excursion " << flap_range);
     CHECK(flap_range > 0.05);
@@ -341,7 +341,7 @@ TEST_CASE("UH-60A trimmed in hover and at 100 kt stays at trim without input", "
           }
         }
         std::ostringstream msg;
-        msg << sim::to_string(method) << ", " << knots << " kt, tolerance " << tol << ": " << r.stats.steps
+        msg << rotorad::to_string(method) << ", " << knots << " kt, tolerance " << tol << ": " << r.stats.steps
             << " steps, " << r.stats.rhs_evaluations << " evaluations, " << r.wall_seconds
             << " s wall for 10 revolutions (" << final_time << " s); max deviation from trim in revolution 1 / 10:";
         for (int g = 0; g < kGroups; ++g) msg << "\n  " << group_names[g] << " " << first[g] << " / " << last[g];

@@ -476,7 +476,7 @@ TEST_CASE("the UH-60A sweep 0 to 150 kt in 5 kt steps converges everywhere, with
   }
 }
 
-// issue 16 row 8: a worker killed from outside (no fault injection in the product). The rows it
+// A worker killed from outside (no fault injection in the product). The rows it
 // finished are kept, the points it never computed are not written as failures, and the same
 // command again resumes the file and completes it.
 TEST_CASE("a sweep whose worker is killed keeps the finished rows and a re-run completes it", "[cli][sweep]") {
@@ -522,7 +522,7 @@ TEST_CASE("a sweep whose worker is killed keeps the finished rows and a re-run c
   }
 }
 
-// issue 16 row 9: two sweeps on the same --out at once. The second is refused (exit 2, naming the
+// Two sweeps on the same --out at once. The second is refused (exit 2, naming the
 // lock) whatever its settings, and the first writes all of its rows.
 TEST_CASE("a second sweep on the same --out is refused while the first runs", "[cli][sweep]") {
   const std::string out = temp_path("sweep-locked.csv"), log = temp_path("sweep-locked.log");
@@ -582,7 +582,7 @@ TEST_CASE("the output lock is refused twice in one process and free again once r
   CHECK_NOTHROW(OutputLock(out));
 }
 
-// issue 14: the flight record of every row holds the --hold values, as `rotorad trim --json` writes them
+// The flight record of every row holds the --hold values, as `rotorad trim --json` writes them
 TEST_CASE("every sweep row records its flight condition with the held inputs", "[cli][sweep]") {
   const std::string out = temp_path("sweep-hold.json");
   const auto r = test::run_cli("sweep bousman --speed 0:0.1:0.2 --hold pitch_0=9 --out " + out);

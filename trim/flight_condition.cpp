@@ -1,5 +1,7 @@
 #include "trim/flight_condition.h"
 
+#include "core/case_error.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
@@ -9,8 +11,9 @@ namespace rotorad::trim {
 
 namespace {
 
-void require_finite(double v, const char* what) {
-  if (!std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be a finite number");
+// The option (as the library's FlightSpec and the drivers name it) and the quantity in words.
+void require_finite(double v, const char* option, const char* what) {
+  if (!std::isfinite(v)) throw OptionError(option, std::string(what) + " must be a finite number");
 }
 
 }  // namespace
@@ -32,28 +35,29 @@ Eigen::Vector3d FlightCondition::ground_velocity_I() const {
 }
 
 void validate(const FlightCondition& f) {
-  const char* speed_name = f.speed_kind == FlightCondition::Speed::kAirspeed ? "airspeed" : "ground speed";
-  require_finite(f.speed, speed_name);
-  require_finite(f.climb_rate, "climb rate");
-  require_finite(f.track, "track");
-  require_finite(f.wind_speed, "wind speed");
-  require_finite(f.wind_from, "wind direction");
-  require_finite(f.heading_offset, "heading");
-  require_finite(f.turn_rate, "turn rate");
+  const bool airspeed = f.speed_kind == FlightCondition::Speed::kAirspeed;
+  const char* speed_option = airspeed ? "speed" : "ground_speed";
+  const char* speed_name = airspeed ? "airspeed" : "ground speed";
+  require_finite(f.speed, speed_option, speed_name);
+  require_finite(f.climb_rate, "climb", "climb rate");
+  require_finite(f.track, "track", "track");
+  require_finite(f.wind_speed, "wind", "wind speed");
+  require_finite(f.wind_from, "wind", "wind direction");
+  require_finite(f.heading_offset, "heading", "heading");
+  require_finite(f.turn_rate, "turn_rate", "turn rate");
   if (f.speed < 0.0)
-    throw std::invalid_argument(std::string(speed_name) +
-                                " must be >= 0 (fly backwards or sideways with the track angle)");
-  if (f.wind_speed < 0.0) throw std::invalid_argument("wind speed must be >= 0");
-  if (f.speed_kind == FlightCondition::Speed::kAirspeed && std::abs(f.climb_rate) > f.speed)
-    throw std::invalid_argument("climb rate " + std::to_string(f.climb_rate) + " exceeds the airspeed " +
-                                std::to_string(f.speed) + " (the airspeed is the speed along the flight path)");
+    throw OptionError(speed_option, std::string(speed_name) +
+                                        " must be >= 0 (fly backwards or sideways with the track angle)");
+  if (f.wind_speed < 0.0) throw OptionError("wind", "wind speed must be >= 0");
+  if (airspeed && std::abs(f.climb_rate) > f.speed)
+    throw OptionError("climb", "climb rate " + std::to_string(f.climb_rate) + " exceeds the airspeed " +
+                                   std::to_string(f.speed) + " (the airspeed is the speed along the flight path)");
   if (f.sideslip) {
-    require_finite(*f.sideslip, "side-slip angle");
-    if (std::abs(*f.sideslip) >= 1.5)
-      throw std::invalid_argument("side-slip angle must be within +-86 deg");
+    require_finite(*f.sideslip, "sideslip", "side-slip angle");
+    if (std::abs(*f.sideslip) >= 1.5) throw OptionError("sideslip", "side-slip angle must be within +-86 deg");
     const Eigen::Vector3d v = f.air_velocity_I();
     if (v.head<2>().norm() < 1e-6 * (1.0 + f.speed))
-      throw std::invalid_argument("a side-slip angle needs horizontal motion through the air (the airspeed is zero)");
+      throw OptionError("sideslip", "a side-slip angle needs horizontal motion through the air (the airspeed is zero)");
   }
 }
 

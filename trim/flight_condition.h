@@ -49,8 +49,8 @@ struct FlightCondition {
   Eigen::Vector3d ground_velocity_I() const;
 };
 
-// Throws std::invalid_argument with the offending quantity and the reason when the flight
-// condition is impossible (negative speed, climb faster than the airspeed, side slip in hover,
+// Throws OptionError naming the flight option (speed, ground_speed, climb, wind, sideslip, ...)
+// and the reason when the flight condition is impossible (negative speed, climb faster than the airspeed, side slip in hover,
 // non-finite values).
 void validate(const FlightCondition& flight);
 

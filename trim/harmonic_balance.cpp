@@ -1,6 +1,8 @@
 #include "trim/harmonic_balance.h"
 
+#include "core/units.h"
 #include "ad/jacobian.h"
+#include "core/case_error.h"
 #include "core/layout.h"
 #include "core/multiblade.h"
 #include "core/rotation.h"
@@ -17,7 +19,7 @@ namespace rotorad::trim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 // The model is inlined for the library-wide chunk width (ad/jacobian.h: 16 directions cost about
 // 1.4 passes of 8), so the trim uses the same one.
 constexpr int kChunk = ad::kChunk;
@@ -183,7 +185,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
     scheduled_.push_back(ss);
   }
   // An empty selection has nothing to solve; residual() seeds from V(0), so it is refused here
-  // rather than crashing there (issue 16: a case cut after [trim], or --set trim.*=[]).
+  // rather than crashing there (a case cut after [trim], or --set trim.*=[]).
   if (unknowns() == 0 || equations() == 0)
     throw std::invalid_argument("trim: the selection is empty (" + std::to_string(unknowns()) + " unknowns, " +
                                 std::to_string(equations()) + " equations): select unknowns and equations in [trim]");
@@ -439,8 +441,14 @@ std::vector<std::pair<std::string, double>> group_residual_norms(const HarmonicB
   return out;
 }
 
-TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, double tolerance, int max_iterations,
-                        const Eigen::VectorXd* V0) {
+void TrimLimits::validate() const {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) throw OptionError("tolerance", "must be a finite number > 0");
+  if (max_iterations < 1) throw OptionError("max_iterations", "must be >= 1");
+}
+
+TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, const TrimLimits& limits, const Eigen::VectorXd* V0) {
+  const double tolerance = limits.tolerance;
+  const int max_iterations = limits.max_iterations;
   TrimResult r;
   if (hb.unknowns() != hb.equations()) {
     r.message = "the trim selection is not square: " + std::to_string(hb.unknowns()) + " unknowns, " +

@@ -1,7 +1,7 @@
 // The C interface of librotorad_ipopt.so, the plugin that holds every call into Ipopt (and so
 // MUMPS, SCOTCH, BLAS, LAPACK and gfortran), opened by trim/ipopt_trim.cpp on the first Ipopt
 // trim (core/plugin_loader.h), so that a process that never trims with Ipopt (`rotorad --help`,
-// `info`, `eval`, a hybrid-fd trim) does not map those libraries at start (issue 15).
+// `info`, `eval`, a hybrid-fd trim) does not map those libraries at start.
 //
 // The plugin only runs Ipopt on a problem given as callbacks:
 //   minimise f(x)  subject to  g_lower <= g(x) <= g_upper,  x_lower <= x <= x_upper,

@@ -279,7 +279,7 @@ class TrimProblem {
   bool at_trim(const Eigen::Map<const Eigen::VectorXd>& V) const {
     if (!o_.reuse_jacobian_at_trim || o_.objective != TrimObjective::kNone) return false;
     if (last_V_.size() != V.size() || last_V_ != V || last_F_.size() == 0 || !last_F_.allFinite()) return false;
-    return last_F_.cwiseAbs().maxCoeff() <= o_.tolerance;
+    return last_F_.cwiseAbs().maxCoeff() <= o_.limits.tolerance;
   }
 
   const HarmonicBalance& hb_;
@@ -313,22 +313,6 @@ int free_unknowns(const HarmonicBalance& hb, const IpoptTrimOptions& options) {
         break;
       }
   return hb.unknowns() - fixed;
-}
-
-TrimObjective objective_from_name(const std::string& name) {
-  if (name == "none") return TrimObjective::kNone;
-  if (name == "power") return TrimObjective::kMinimumPower;
-  if (name == "control-deviation") return TrimObjective::kMinimumControlDeviation;
-  throw std::invalid_argument("unknown objective " + name + "; expected none, power or control-deviation");
-}
-
-const char* to_string(TrimObjective o) {
-  switch (o) {
-    case TrimObjective::kNone: return "none";
-    case TrimObjective::kMinimumPower: return "power";
-    case TrimObjective::kMinimumControlDeviation: return "control-deviation";
-  }
-  return "none";
 }
 
 TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& options, const Eigen::VectorXd* V0) {
@@ -366,13 +350,13 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   // timed by Ipopt with getrusage) took the same 4 iterations at 100 kt and 17 % more time
   // (benchmarks/TRIM_RESULTS.md). The objectives keep the adaptive strategy.
   io.monotone_barrier = feasibility ? 1 : 0;
-  io.tolerance = options.tolerance;
-  io.max_iterations = options.max_iterations;
+  io.tolerance = options.limits.tolerance;
+  io.max_iterations = options.limits.max_iterations;
   io.print_level = options.print_level;
   // Debian's MUMPS factorises with OpenMP threads. For trim systems of tens of unknowns they only
   // add overhead, and parallel sweeps run one process per core, where extra threads contend:
   // one thread unless the user set OMP_NUM_THREADS, for this call only (the plugin restores the
-  // caller's setting: a library does not change process-wide state, issue 14).
+  // caller's setting: a library does not change process-wide state).
   io.openmp_threads = std::getenv("OMP_NUM_THREADS") ? 0 : 1;
   Eigen::VectorXd solution(hb.unknowns());
   rotorad_ipopt_result out{};
@@ -387,7 +371,7 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   r.residual_norm = F.allFinite() ? F.cwiseAbs().maxCoeff() : INFINITY;
   r.iterations = out.iterations;
   const bool solved = out.outcome == ROTORAD_IPOPT_SOLVED || out.outcome == ROTORAD_IPOPT_ACCEPTABLE;
-  r.converged = solved && std::isfinite(r.residual_norm) && r.residual_norm <= options.tolerance;
+  r.converged = solved && std::isfinite(r.residual_norm) && r.residual_norm <= options.limits.tolerance;
   r.message = r.converged ? "converged (" + std::string(out.status) + ")"
                           : std::string(out.status) + " (max |F| = " + std::to_string(r.residual_norm) + ")";
   r.solver_status = out.status;

@@ -13,6 +13,7 @@
 // from a reference point. The seed's Powell-hybrid solver cannot pose either.
 #pragma once
 
+#include "core/enum_names.h"
 #include "trim/harmonic_balance.h"
 
 #include <memory>
@@ -38,17 +39,16 @@ struct IpoptTrimOptions {
   std::vector<std::pair<std::string, double>> reference;
   bool stick_travel_bounds = true;  // 0..100 % of travel when the case has a mixer
   std::vector<UnknownBound> bounds;
-  double tolerance = 1e-9;          // on max |F| (scaled) and on the optimality error
-  int max_iterations = 200;
+  TrimLimits limits;                // tolerance on max |F| (scaled) and on the optimality error
   int print_level = 0;              // Ipopt's own output (0: none)
   // The feasibility problem (no objective) is solved without a Hessian (Newton's step on F = 0);
-  // true: with the L-BFGS approximation the objectives use (as before issue 15, for comparison).
+  // true: with the L-BFGS approximation the objectives use (for comparison).
   bool limited_memory_hessian = false;
   // Feasibility problem only: at an iterate whose residual already meets `tolerance`, Ipopt asks
   // for the Jacobian only to test its dual infeasibility J^T y, whose multipliers y vanish there
   // (no objective); the previous iterate's Jacobian is handed over instead of a new one, once in
   // a row (a second request in a row gets a fresh one). The solution and the convergence test on
-  // max |F| are unchanged; it saves the last of Ipopt's Jacobians (issue 15). false: always fresh.
+  // max |F| are unchanged; it saves the last of Ipopt's Jacobians. false: always fresh.
   bool reuse_jacobian_at_trim = true;
   // The Jacobian's sparsity structure by selection (trim/trim_jacobian.h): trims of one model that
   // share a cache probe the structure once; null probes at every solve.
@@ -70,8 +70,18 @@ void load_ipopt();
 // Unknowns not fixed by a bound with lower == upper.
 int free_unknowns(const HarmonicBalance& hb, const IpoptTrimOptions& options);
 
-// Names of the objectives as the CLI spells them.
-TrimObjective objective_from_name(const std::string& name);  // none, power, control-deviation
-const char* to_string(TrimObjective o);
 
 }  // namespace rotorad::trim
+
+namespace rotorad {
+
+template <>
+struct EnumNames<trim::TrimObjective> {
+  static constexpr const char* option = "objective";
+  static constexpr std::array<EnumName<trim::TrimObjective>, 3> names{{
+      {trim::TrimObjective::kNone, "none"},
+      {trim::TrimObjective::kMinimumPower, "power"},
+      {trim::TrimObjective::kMinimumControlDeviation, "control-deviation"}}};
+};
+
+}  // namespace rotorad

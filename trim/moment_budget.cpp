@@ -1,5 +1,6 @@
 #include "trim/moment_budget.h"
 
+#include "core/units.h"
 #include "core/helicopter.h"
 #include "core/layout.h"
 #include "core/rotation.h"
@@ -11,7 +12,7 @@ namespace rotorad::trim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using units::kPi;
 
 // A body load (moment about m) as a budget line about the c.g.: M_c = M_m - p_mc x F.
 BudgetEntry about_cg(const std::string& name, const BodyLoad<double>& load, const Eigen::Vector3d& p_mc_F) {

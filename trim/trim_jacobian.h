@@ -15,7 +15,7 @@
 // (in hover the forward speed is exactly zero and some derivatives vanish identically, so a
 // structure probed in hover misses entries at forward speed). A TrimStructureCache keeps it per
 // selection and base-state zero pattern, so that repeated trims of one model (sweep points,
-// continuation, re-trims, repeated benchmark solves) probe once per pattern (issue 15). When the
+// continuation, re-trims, repeated benchmark solves) probe once per pattern. When the
 // colouring saves no AD chunk (the UH-60A and flt-rotor trims are dense), the cache keeps the full
 // dense pattern instead: exact at every point, whatever branch (a limited schedule, a table
 // segment) the probe happened to sit on.

@@ -3,6 +3,7 @@
 // from a trim.
 #pragma once
 
+#include "core/enum_names.h"
 #include "trim/harmonic_balance.h"
 #include "trim/ipopt_trim.h"
 #include "trim/trim_summary.h"
@@ -12,15 +13,11 @@
 namespace rotorad::trim {
 
 enum class TrimSolver { kHybridAd, kHybridFd, kIpopt };
-// hybrid-ad, hybrid-fd, ipopt; std::invalid_argument otherwise
-TrimSolver solver_from_name(const std::string& name);
-const char* to_string(TrimSolver s);
 
 struct TrimRunOptions {
   TrimSolver solver = TrimSolver::kHybridAd;
-  double tolerance = 1e-9;  // max |F| (scaled) for convergence
-  int max_iterations = 400; // Ipopt iterations; hybrid: residual evaluations (MINPACK's maxfev)
-  IpoptTrimOptions ipopt;   // objective, bounds (its tolerance and iteration limit are set from these)
+  TrimLimits limits;       // Ipopt: iterations; hybrid: residual evaluations (MINPACK's maxfev) as well
+  IpoptTrimOptions ipopt;  // objective, bounds (its limits are set from `limits`)
 };
 
 struct TrimRun {
@@ -33,3 +30,16 @@ struct TrimRun {
 TrimRun run_trim(const HarmonicBalance& hb, const TrimRunOptions& options, const Eigen::VectorXd* V0 = nullptr);
 
 }  // namespace rotorad::trim
+
+namespace rotorad {
+
+template <>
+struct EnumNames<trim::TrimSolver> {
+  static constexpr const char* option = "solver";
+  static constexpr std::array<EnumName<trim::TrimSolver>, 3> names{{
+      {trim::TrimSolver::kHybridAd, "hybrid-ad"},
+      {trim::TrimSolver::kHybridFd, "hybrid-fd"},
+      {trim::TrimSolver::kIpopt, "ipopt"}}};
+};
+
+}  // namespace rotorad

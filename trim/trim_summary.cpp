@@ -1,5 +1,6 @@
 #include "trim/trim_summary.h"
 
+#include "core/units.h"
 #include "core/input_units.h"
 #include "core/layout.h"
 #include "core/rotation.h"
@@ -15,8 +16,8 @@ namespace rotorad::trim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
+using units::kPi;
+using units::kDegPerRad;
 
 }  // namespace
 
@@ -103,11 +104,11 @@ std::vector<std::pair<std::string, T>> output_list(const Model& model, const Rep
   std::vector<std::pair<std::string, T>> out;
   const MixerParameters& mx = model.parameters().mixer;
   for (size_t i = 0; i < q.stick_percent.size(); ++i) out.emplace_back(mx.inputs[i] + "_percent", q.stick_percent[i]);
-  out.emplace_back("roll_deg", T(q.theta(0) * kDeg));
-  out.emplace_back("pitch_deg", T(q.theta(1) * kDeg));
-  out.emplace_back("yaw_deg", T(q.theta(2) * kDeg));
-  out.emplace_back("angle_of_attack_deg", T(q.alpha * kDeg));
-  out.emplace_back("sideslip_deg", T(q.beta * kDeg));
+  out.emplace_back("roll_deg", T(q.theta(0) * kDegPerRad));
+  out.emplace_back("pitch_deg", T(q.theta(1) * kDegPerRad));
+  out.emplace_back("yaw_deg", T(q.theta(2) * kDegPerRad));
+  out.emplace_back("angle_of_attack_deg", T(q.alpha * kDegPerRad));
+  out.emplace_back("sideslip_deg", T(q.beta * kDegPerRad));
   out.emplace_back("main_rotor_thrust", q.main_thrust);
   out.emplace_back("main_rotor_power", q.main_power);
   out.emplace_back("tail_rotor_thrust", q.tail_thrust);
@@ -157,10 +158,10 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   const Eigen::VectorXd X0 = hb.state_at(r.V, 0.0);
   for (int xi : hb.scheduled_inputs()) {
     const int k = xi - (L.u() + kTailSurface0);
-    s.scheduled_incidence_deg.emplace_back(P.tail_surfaces[k].name, (P.tail_surfaces[k].incidence + X0(xi)) * kDeg);
+    s.scheduled_incidence_deg.emplace_back(P.tail_surfaces[k].name, (P.tail_surfaces[k].incidence + X0(xi)) * kDegPerRad);
   }
-  s.attitude = {q.theta(0) * kDeg, q.theta(1) * kDeg, q.theta(2) * kDeg};
-  s.air_data = {q.speed, q.alpha * kDeg, q.beta * kDeg, q.mu};
+  s.attitude = {q.theta(0) * kDegPerRad, q.theta(1) * kDegPerRad, q.theta(2) * kDegPerRad};
+  s.air_data = {q.speed, q.alpha * kDegPerRad, q.beta * kDegPerRad, q.mu};
   if (q.inflow) s.inflow = TrimInflow{(*q.inflow)(0), (*q.inflow)(1), (*q.inflow)(2)};
   TrimPower& p = s.power;
   p.thrust_coefficient = q.ct;

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     options.reduce = rotorad::analysis::Reduction::kBody8;
     const rotorad::analysis::LinearModel linear = rotorad::analysis::linearize(c, model, options);
 
-    std::printf("trim %s, max |F| %.3g, pitch %.4f deg\n", rotorad::analysis::to_string(linear.trim.status),
+    std::printf("trim %s, max |F| %.3g, pitch %.4f deg\n", rotorad::to_string(linear.trim.status),
                 linear.trim.result.residual_norm, linear.trim.summary.attitude.pitch_deg);
     std::printf("body8 eigenvalues (%zu states):\n", linear.model.states.size());
     for (const rotorad::linear::Mode& m : linear.modes)

@@ -62,6 +62,18 @@ def test_sweep_continues_from_the_previous_point(uh60a):
     assert again.converged and again.iterations <= points[-1].iterations
 
 
+def test_sweep_keeps_the_points_around_an_impossible_speed(uh60a):
+    # the library's sweep: a speed whose flight condition is impossible is a point with its reason,
+    # and the points before and after it are still computed (they used to be lost with an error)
+    points = rotorad.sweep(uh60a, [60, -10, 80])
+    assert [p.status for p in points] == ["converged", "no point", "converged"]
+    assert "must be >= 0" in points[1].message
+    assert points[1].to_dict()["flight"]["airspeed_kt"] == -10
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.sweep(uh60a, [float("nan")])
+    assert e.value.key == "speeds"
+
+
 def test_periodic_equals_cli_periodic(uh60a):
     p = rotorad.periodic(uh60a, speed=100, harmonics=2)
     j = cli_json("periodic", "uh60a", "--speed", 100, "--harmonics", 2)

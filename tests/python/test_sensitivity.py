@@ -88,7 +88,7 @@ def test_errors(uh60a):
     assert e.value.key == "of"
     with pytest.raises(rotorad.OptionError) as e:
         rotorad.sensitivity(uh60a, ["fuselage.mass"], relative_step=0.5)
-    assert e.value.key == "relative-step"
+    assert e.value.key == "relative_step"
     with pytest.raises(rotorad.TrimNotConverged):
         rotorad.sensitivity(uh60a, ["fuselage.mass"], speed=400, max_iterations=20)
 
