@@ -94,6 +94,7 @@ add_library(rotorad_core STATIC
   core/number_text.cpp
   core/mixer.cpp
   core/model.cpp
+  core/parameter_ranges.cpp
   core/helicopter.cpp
   core/plugin_loader.cpp
   core/heap_policy.cpp
@@ -121,7 +122,7 @@ if(ROTORAD_FEW_SCALARS)
   # PUBLIC: every translation unit must see the same set (the virtual calc of core/model.h)
   target_compile_definitions(rotorad_core PUBLIC ROTORAD_FEW_SCALARS)
 endif()
-target_link_libraries(rotorad_core PUBLIC Eigen3::Eigen PkgConfig::ADOLC)
+target_link_libraries(rotorad_core PUBLIC Eigen3::Eigen PkgConfig::ADOLC fmt::fmt)
 
 add_library(rotorad_ad STATIC
   ad/adolc_jacobian.cpp
@@ -137,6 +138,7 @@ target_link_libraries(rotorad_ad PUBLIC rotorad_core rotorad_dep::UMFPACK)
 add_library(rotorad_trim STATIC
   trim/flight_condition.cpp
   trim/harmonic_balance.cpp
+  trim/hybrid_solver.cpp
   trim/ipopt_trim.cpp
   trim/moment_budget.cpp
   trim/trim_jacobian.cpp
@@ -151,19 +153,24 @@ add_library(rotorad_linear STATIC
   linear/eigenvalue_derivatives.cpp
   linear/reduced_models.cpp
   linear/state_selection.cpp
-  linear/trim_linearization.cpp
 )
-target_link_libraries(rotorad_linear PUBLIC rotorad_trim rotorad_ad)
+target_link_libraries(rotorad_linear PUBLIC rotorad_ad)
+# The trim's linear model (linear/trim_linearization.h: the Linearizer about a harmonic-balance
+# trim) apart from linear's state-space types, so that sim, which needs only those, does not
+# link the trim and its Ipopt plugin.
+add_library(rotorad_trim_linear STATIC linear/trim_linearization.cpp)
+target_link_libraries(rotorad_trim_linear PUBLIC rotorad_linear rotorad_trim)
 add_library(rotorad_periodic STATIC
   periodic/harmonics.cpp
   periodic/floquet.cpp
 )
-target_link_libraries(rotorad_periodic PUBLIC rotorad_linear)
+target_link_libraries(rotorad_periodic PUBLIC rotorad_trim_linear)
 add_library(rotorad_sim STATIC
   sim/blocks.cpp
   sim/closed_loop.cpp
   sim/input_signals.cpp
   sim/integrator.cpp
+  sim/runge_kutta.cpp
   sim/mass_matrix_compression.cpp
   sim/sundials_integrators.cpp
   sim/implicit_form.cpp
@@ -181,12 +188,19 @@ add_library(rotorad_analysis STATIC
   analysis/sweep.cpp
   analysis/trim.cpp
 )
-target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotorad_linear rotorad_trim)
+target_link_libraries(rotorad_analysis PUBLIC rotorad_sim rotorad_periodic rotorad_trim_linear rotorad_linear rotorad_trim)
 
 add_library(rotorad_io STATIC
   io/atomic_file.cpp
   io/budget_json.cpp
   io/case_file.cpp
+  io/builtin_cases.cpp
+  io/case_overrides.cpp
+  io/read_rotor.cpp
+  io/read_fuselage.cpp
+  io/read_tail.cpp
+  io/read_mixer.cpp
+  io/read_settings.cpp
   io/downwash_tables.cpp
   io/matrix_export.cpp
   io/model_from_case.cpp
@@ -274,7 +288,7 @@ endif()
 # The libraries as one target (rotorad::rotorad: io and analysis, and through them every layer).
 add_library(rotorad_library INTERFACE)
 target_link_libraries(rotorad_library INTERFACE rotorad_io rotorad_analysis)
-set(ROTORAD_LIBRARIES rotorad_core rotorad_ad rotorad_trim rotorad_linear rotorad_periodic rotorad_sim
+set(ROTORAD_LIBRARIES rotorad_core rotorad_ad rotorad_trim rotorad_linear rotorad_trim_linear rotorad_periodic rotorad_sim
     rotorad_analysis rotorad_io)
 # The static libraries also go into shared objects (the Python module, consumers' libraries).
 set_target_properties(${ROTORAD_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -297,7 +311,7 @@ if(BUILD_TESTING)
   add_executable(bench_trim_solvers benchmarks/trim_solvers.cpp)
   target_link_libraries(bench_trim_solvers PRIVATE rotorad_trim rotorad_io)
   add_executable(bench_linearization benchmarks/linearization.cpp)
-  target_link_libraries(bench_linearization PRIVATE rotorad_periodic rotorad_linear rotorad_io)
+  target_link_libraries(bench_linearization PRIVATE rotorad_periodic rotorad_trim_linear rotorad_linear rotorad_io)
   add_executable(bench_sensitivity benchmarks/sensitivity.cpp)
   target_link_libraries(bench_sensitivity PRIVATE rotorad_io rotorad_analysis)
   add_executable(bench_simulation benchmarks/simulation.cpp)

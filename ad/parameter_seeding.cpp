@@ -15,7 +15,7 @@ namespace rotorad::ad {
 
 namespace {
 
-constexpr int kCoefficients = static_cast<int>(ModelCoefficient::kTailSurfaceArea4) + 1;
+constexpr int kCoefficients = kModelCoefficients;
 using Directions = std::array<int, kCoefficients>;  // AD direction of each coefficient, -1: not seeded
 
 int direction(const Directions& d, ModelCoefficient c) { return d[static_cast<size_t>(c)]; }
@@ -115,54 +115,6 @@ static_assert(static_cast<int>(ModelCoefficient::kCgWaterline) - static_cast<int
               "the model coefficients in the order of the model seeds");
 
 }  // namespace
-
-std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key) {
-  static const std::array<std::pair<const char*, ModelCoefficient>, kCoefficients> keys{{
-      {"fuselage.mass", ModelCoefficient::kFuselageMass},
-      {"fuselage.inertia.ixx", ModelCoefficient::kFuselageIxx},
-      {"fuselage.inertia.iyy", ModelCoefficient::kFuselageIyy},
-      {"fuselage.inertia.izz", ModelCoefficient::kFuselageIzz},
-      {"fuselage.inertia.ixy", ModelCoefficient::kFuselageIxy},
-      {"fuselage.inertia.ixz", ModelCoefficient::kFuselageIxz},
-      {"fuselage.inertia.iyz", ModelCoefficient::kFuselageIyz},
-      {"environment.air_density", ModelCoefficient::kAirDensity},
-      {"rotor.blade.mass", ModelCoefficient::kBladeMass},
-      {"rotor.blade.cg[0]", ModelCoefficient::kBladeCgX},
-      {"rotor.blade.cg[1]", ModelCoefficient::kBladeCgY},
-      {"rotor.blade.cg[2]", ModelCoefficient::kBladeCgZ},
-      {"rotor.first_offset", ModelCoefficient::kFirstOffset},
-      {"rotor.aero.twist_root", ModelCoefficient::kTwistRoot},
-      {"rotor.aero.twist_slope", ModelCoefficient::kTwistSlope},
-      {"fuselage.cg.station", ModelCoefficient::kCgStation},
-      {"fuselage.cg.buttline", ModelCoefficient::kCgButtline},
-      {"fuselage.cg.waterline", ModelCoefficient::kCgWaterline},
-      {"rotor.aero.semichord", ModelCoefficient::kSectionSemichord},
-      {"tail.surfaces[0].area", ModelCoefficient::kTailSurfaceArea0},
-      {"tail.surfaces[1].area", ModelCoefficient::kTailSurfaceArea1},
-      {"tail.surfaces[2].area", ModelCoefficient::kTailSurfaceArea2},
-      {"tail.surfaces[3].area", ModelCoefficient::kTailSurfaceArea3},
-      {"tail.surfaces[4].area", ModelCoefficient::kTailSurfaceArea4},
-      {"rotor.aero.lift_slope", ModelCoefficient::kSectionLiftSlope},
-      {"rotor.aero.drag[0]", ModelCoefficient::kSectionDrag0},
-      {"rotor.aero.drag[1]", ModelCoefficient::kSectionDrag1},
-      {"rotor.aero.drag[2]", ModelCoefficient::kSectionDrag2},
-      {"rotor.aero.camber_moment[0]", ModelCoefficient::kSectionCamberMoment0},
-      {"rotor.aero.camber_moment[1]", ModelCoefficient::kSectionCamberMoment1},
-      {"rotor.springs.stiffness[0]", ModelCoefficient::kSpringStiffnessX},
-      {"rotor.springs.stiffness[1]", ModelCoefficient::kSpringStiffnessY},
-      {"rotor.springs.stiffness[2]", ModelCoefficient::kSpringStiffnessZ},
-      {"rotor.springs.damping[0]", ModelCoefficient::kSpringDampingX},
-      {"rotor.springs.damping[1]", ModelCoefficient::kSpringDampingY},
-      {"rotor.springs.damping[2]", ModelCoefficient::kSpringDampingZ},
-      {"rotor.springs.lag_damper.stiffness", ModelCoefficient::kLagDamperStiffness},
-      {"rotor.springs.lag_damper.damping", ModelCoefficient::kLagDamperDamping},
-      {"rotor.springs.lag_damper.arm", ModelCoefficient::kLagDamperArm},
-      {"rotor.springs.lag_damper.zero_angle", ModelCoefficient::kLagDamperZeroAngle},
-  }};
-  for (const auto& [name, c] : keys)
-    if (key == name) return c;
-  return std::nullopt;
-}
 
 bool can_seed(const Model& model, ModelCoefficient c) {
   // the built-in component its parameters describe, by the name Model's constructor gives it (a

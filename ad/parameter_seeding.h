@@ -68,12 +68,11 @@ enum class ModelCoefficient {
   kTailSurfaceArea3,
   kTailSurfaceArea4,
 };
+inline constexpr int kModelCoefficients = static_cast<int>(ModelCoefficient::kTailSurfaceArea4) + 1;
+
 // coefficients per seeded copy (SeedScalar = AutoDiffN<8>, core/scalar.h)
 using ::rotorad::kSeedDirections;
 using ::rotorad::SeedScalar;
-
-// The coefficient a case key names (as --set names it), if the model can carry it.
-std::optional<ModelCoefficient> model_coefficient_of_key(const std::string& key);
 
 // Whether `model` carries c as written in its parameters (the component c belongs to is the
 // built-in one its parameters describe).

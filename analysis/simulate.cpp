@@ -26,9 +26,9 @@ namespace {
 
 using units::kPi;
 using units::kDegPerRad;
-constexpr double kMaxRevolutions = 1e4;    // a UH-60A: 40 minutes; as integration.final_time at load
-constexpr double kMinTolerance = 1e-12;
-constexpr int kMaxOutputPoints = 100000;  // as integration.output_points at load
+constexpr double kMaxRevolutions = IntegrationSettings::kMaxRevolutions;
+constexpr double kMinTolerance = IntegrationSettings::kMinTolerance;
+constexpr int kMaxOutputPoints = IntegrationSettings::kMaxOutputPoints;
 
 // Rows of a matrix from a list of vectors (all of one size).
 Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& v, int cols) {

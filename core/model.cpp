@@ -1,5 +1,7 @@
 #include "core/model.h"
 
+#include "core/parameter_ranges.h"
+
 #include "core/units.h"
 #include "core/fuselage_aero.h"
 #include "core/quadrature.h"
@@ -132,6 +134,9 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
   if (static_cast<int>(r.blade_accelerometers.size()) > kMaxBladeAccelerometers)
     throw std::invalid_argument("at most " + std::to_string(kMaxBladeAccelerometers) +
                                 " blade accelerometers");
+  // the physical ranges the case loader applies, for parameters built in code too (the weight
+  // coefficient needs the selection, which the model does not know: the loader checks it)
+  validate(p_, "parameters", /*weight_on_rotor=*/false);
   const int nx = r.inflow.model == InflowModel::kPittPeters ? 3 : 0;
   layout_ = Layout(r.blade_count, nx, p_.tail_surface_count,
                    static_cast<int>(r.blade_accelerometers.size()),

@@ -222,6 +222,9 @@ using SeedableValue = std::conditional_t<carries_seeds_v<T>, T, double>;
 
 class Model {
  public:
+  // CaseError("parameters", key, reason) for a parameter outside its physical range
+  // (core/parameter_ranges.h: the checks the case loader applies), std::invalid_argument for
+  // sizes the model does not support (blade count, accelerometers, tail surfaces).
   explicit Model(HelicopterParameters parameters);
 
   const HelicopterParameters& parameters() const { return p_; }

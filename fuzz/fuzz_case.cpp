@@ -17,6 +17,7 @@
 #include "linear/linearizer.h"
 #include "sim/integrator.h"
 #include "trim/harmonic_balance.h"
+#include "trim/hybrid_solver.h"
 
 #include <cstdint>
 #include <cstdio>

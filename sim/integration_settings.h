@@ -11,6 +11,14 @@
 namespace rotorad {
 
 struct IntegrationSettings {
+  // Bounds that keep a run finite in time and memory, for the case file and the simulate options
+  // alike: at most kMaxRevolutions rotor revolutions (a UH-60A: 40 minutes), a relative tolerance
+  // a double can resolve (1e-300 made CVODE fail with too much accuracy requested), at most
+  // kMaxOutputPoints rows (a CSV of about 300 MB).
+  static constexpr double kMaxRevolutions = 1e4;
+  static constexpr double kMinTolerance = 1e-12;
+  static constexpr int kMaxOutputPoints = 100000;
+
   Selection selection;
   double final_time = 8.0;   // tfINT
   double tolerance = 1e-3;   // TOLINT

@@ -1,6 +1,6 @@
 # One Catch2 v2 executable per tests/test_*.cpp, sharing a prebuilt main and helpers.
 add_library(rotorad_test_support STATIC catch_main.cpp support.cpp)
-target_link_libraries(rotorad_test_support PUBLIC Catch2::Catch2 rotorad_sim rotorad_periodic rotorad_linear rotorad_trim rotorad_io rotorad_ad fmt::fmt)
+target_link_libraries(rotorad_test_support PUBLIC Catch2::Catch2 rotorad_sim rotorad_periodic rotorad_trim_linear rotorad_linear rotorad_trim rotorad_io rotorad_ad fmt::fmt)
 target_compile_definitions(rotorad_test_support PUBLIC
   ROTORAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ROTORAD_CLI="$<TARGET_FILE:rotorad>")

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "core/layout.h"
+#include "core/model.h"
+#include "core/parameter_ranges.h"
 #include "io/case_file.h"
 #include "tests/support.h"
 
@@ -558,4 +560,23 @@ TEST_CASE("the weight coefficient is checked only where the rotor carries the we
     CHECK(e.key() == "fuselage.mass");
     CHECK(e.reason().find("weight coefficient") != std::string::npos);
   }
+}
+
+TEST_CASE("the physical ranges hold for parameters built in code, not only for case files", "[case_file][validation]") {
+  // core/parameter_ranges.h: what the loader refuses by key, the Model refuses by the same key
+  HelicopterParameters P = load_case("uh60a").helicopter;
+  CHECK_NOTHROW(Model(P));
+  CHECK_NOTHROW(validate(P, "uh60a", true));
+  P.rotor.aero.drag[0] = 1e308;
+  try {
+    Model m(P);
+    FAIL("a drag coefficient of 1e308 built a model");
+  } catch (const CaseError& e) {
+    CHECK(e.file() == "parameters");
+    CHECK(e.key() == "rotor.aero.drag[0]");
+  }
+  HelicopterParameters Q = load_case("uh60a").helicopter;
+  Q.fuselage.mass = 1e9;  // a weight coefficient far above 1: only checked when the rotor carries it
+  CHECK_NOTHROW(validate(Q, "code", false));
+  CHECK_THROWS_WITH(validate(Q, "code", true), Catch::Contains("weight coefficient"));
 }

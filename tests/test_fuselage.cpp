@@ -11,14 +11,15 @@ using namespace rotorad;
 
 TEST_CASE("in free fall every force equation vanishes and accelerometers read zero", "[fuselage][physics]") {
   HelicopterParameters p = test::simple_helicopter(4, HingeSequence::kFlpt);
-  p.environment.gravity = 9.81;
+  // below the tip's centripetal acceleration Omega^2 R = 1 of this rotor (core/parameter_ranges.h)
+  p.environment.gravity = 0.981;
   p.fuselage.accelerometers.push_back({"a_z", {0.3, 0.1, 0.2}, Vec3d(0, 0, 1)});
   const Model model(p);
   const Layout& L = model.layout();
   Eigen::VectorXd X = test::spinning_state(model);
   X(L.f() + kThetaY) = 0.2;   // attitude does not matter
   X(L.f() + kThetaX) = -0.1;
-  X(L.fdd() + kRmz) = 9.81;   // accelerating down at g
+  X(L.fdd() + kRmz) = 0.981;  // accelerating down at g
   Eigen::VectorXd E, Y;
   ad::evaluate_double(model, Representation{}, X, E, Y);
   CHECK(E.segment<3>(L.f_eq() + kRmx).norm() == Approx(0.0).margin(1e-9));

@@ -3,6 +3,7 @@
 // the physics of the result (axisymmetric hover, thrust balancing the weight).
 #include "io/model_from_case.h"
 #include "trim/harmonic_balance.h"
+#include "trim/hybrid_solver.h"
 
 #include <catch2/catch.hpp>
 

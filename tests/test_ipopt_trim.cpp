@@ -2,6 +2,7 @@
 // residual against the dense one, Ipopt and the Powell-hybrid baseline reaching the same trim,
 // the objectives when the selection has more unknowns than equations (each must do at least as
 // well as a known feasible point), bounds on unknowns and stick travel, and honest failure.
+#include "trim/hybrid_solver.h"
 #include "ad/jacobian.h"
 #include "io/model_from_case.h"
 #include "trim/ipopt_trim.h"

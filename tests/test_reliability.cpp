@@ -13,6 +13,7 @@
 #include "linear/state_selection.h"
 #include "sim/integrator.h"
 #include "trim/harmonic_balance.h"
+#include "trim/hybrid_solver.h"
 #include "trim/ipopt_trim.h"
 #include "tests/support.h"
 

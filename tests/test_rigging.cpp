@@ -8,6 +8,7 @@
 #include "core/mixer.h"
 #include "io/model_from_case.h"
 #include "trim/harmonic_balance.h"
+#include "trim/hybrid_solver.h"
 
 #include <catch2/catch.hpp>
 

@@ -129,22 +129,4 @@ struct TrimResult {
 // max |F_i| over each equation group.
 std::vector<std::pair<std::string, double>> group_residual_norms(const HarmonicBalance& hb, const Eigen::VectorXd& F);
 
-// The convergence test and iteration limit of a trim: the one set of defaults every solver, the
-// library's TrimOptions, the command line and the Python module start from.
-struct TrimLimits {
-  static constexpr double kDefaultTolerance = 1e-9;
-  static constexpr int kDefaultMaxIterations = 400;
-  double tolerance = kDefaultTolerance;      // converged when max |F| (scaled residuals) <= tolerance
-  int max_iterations = kDefaultMaxIterations;  // Ipopt iterations; hybrid: accepted steps
-  // OptionError naming "tolerance" (not a finite number > 0) or "max_iterations" (< 1).
-  void validate() const;
-};
-
-// Powell's hybrid method (MINPACK hybrj, Eigen's HybridNonLinearSolver), the seed's solver,
-// with the exact AD Jacobian (use_ad) or central differences, from V0 (default: the initial guess).
-// At most limits.max_iterations accepted steps (TrimResult::iterations counts them); reaching the
-// limit unconverged says so in the message.
-TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, const TrimLimits& limits = {},
-                        const Eigen::VectorXd* V0 = nullptr);
-
 }  // namespace rotorad::trim

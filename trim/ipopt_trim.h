@@ -15,6 +15,7 @@
 
 #include "core/enum_names.h"
 #include "trim/harmonic_balance.h"
+#include "trim/trim_limits.h"
 
 #include <memory>
 #include <string>

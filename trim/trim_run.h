@@ -5,6 +5,7 @@
 
 #include "core/enum_names.h"
 #include "trim/harmonic_balance.h"
+#include "trim/hybrid_solver.h"
 #include "trim/ipopt_trim.h"
 #include "trim/trim_summary.h"
 
