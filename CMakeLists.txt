@@ -29,7 +29,13 @@ if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -Wshadow: a local that hides another is how a wrong variable gets used in a long function.
+# ROTORAD_WERROR (CI's build, scripts/setup.sh under CI=true): every warning fails the build.
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+option(ROTORAD_WERROR "treat compiler warnings as errors (CI)" OFF)
+if(ROTORAD_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Reliability builds (docs/reliability.md). ROTORAD_SANITIZE: AddressSanitizer and
 # UndefinedBehaviorSanitizer on everything (scripts/sanitize.sh configures build-asan with it);
@@ -350,6 +356,14 @@ if(BUILD_TESTING)
     add_test(NAME bench_smoke_derivatives
              COMMAND bench_derivatives --benchmark_min_time=0.001 --accuracy_out=${CMAKE_BINARY_DIR}/bench_smoke_accuracy.json)
   endif()
+  # ctest -L bench: the smoke runs alone (tests/CMakeLists.txt labels the others unit, python,
+  # package and report)
+  get_property(top_tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${top_tests})
+    if(t MATCHES "^bench_smoke_")
+      set_tests_properties(${t} PROPERTIES LABELS "bench")
+    endif()
+  endforeach()
 endif()
 
 # cmake --install: headers under include/rotorad/, the static libraries, the CMake package

@@ -67,7 +67,7 @@ void apply_holds(const FlightSpec& spec, trim::HarmonicBalance& hb) {
     if (!std::isfinite(h.value)) throw OptionError("hold", h.name + ": the value is not finite");
     try {
       hb.hold(xi, input_quantity(L, xi) == InputQuantity::kAngle ? h.value * kRadPerDeg : h.value);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {  // the trim adjusts it, or it is the azimuth
       throw OptionError("hold", h.name + ": " + e.what());
     }
   }

@@ -68,7 +68,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   std::optional<linear::Linearizer> lin;
   try {
     lin.emplace(model, c.linearization.selection, o.frame);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InvalidInput& e) {
     throw CaseError(c.source, "linearization", e.what());
   }
   const double step = c.linearization.perturbation;
@@ -100,9 +100,9 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
           sim::block_initial_conditions(w, u_G0, sim::sensed_signals(w, lin->state_of(X), Y));
       ss = sim::closed_loop_model(ss, w, ic);
       r.closed_loop = ClosedLoopInfo{w.command_names(), w.state_names(), ic.u_P, ic.x_blocks};
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw CaseError(c.blocks_file(), "blocks", e.what());
-    } catch (const std::runtime_error& e) {
+    } catch (const OperationFailed& e) {  // the blocks' initial conditions: the result's name added
       throw OperationFailed(std::string(e.what()) + "; no closed-loop model");
     }
   }
@@ -113,7 +113,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   if (r.pilot_inputs) {
     try {
       ss = linear::with_pilot_inputs(ss, P.mixer, tangents);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw CaseError(c.source, "linearization", std::string(e.what()) + " (use the inputs controls)");
     }
   }
@@ -121,7 +121,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   if (o.reduce == Reduction::kBody8) {
     try {
       ss = linear::body8(ss, tangents);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw CaseError(c.source, "linearization", e.what());
     }
   }
@@ -132,7 +132,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
     for (const auto& [in, out] : o.bode) {
       try {
         r.frequency_responses.push_back(linear::frequency_response(ss, in, out, omega));
-      } catch (const std::invalid_argument& e) {
+      } catch (const InvalidInput& e) {
         throw OptionError("bode", e.what());
       }
     }
@@ -154,7 +154,7 @@ EigenvalueForms::EigenvalueForms(const Case& c, const Model& model, const TrimSo
     jacobians_.emplace(*lin_, *t.balance, t.result.V,
                        o.azimuth_deg ? std::optional<double>(*o.azimuth_deg * kPi / 180.0) : std::nullopt,
                        c.linearization.azimuth_points);
-  } catch (const std::invalid_argument& err) {  // (SingularMassMatrix among them)
+  } catch (const InvalidInput& err) {  // (SingularMassMatrix among them)
     throw CaseError(c.source, "linearization", err.what());
   }
 
@@ -190,7 +190,7 @@ EigenvalueForms::EigenvalueForms(const Case& c, const Model& model, const TrimSo
     if (body8_) {
       try {
         f = linear::body8_pullback(linear::quasi_static(full), f);
-      } catch (const std::invalid_argument& err) {
+      } catch (const InvalidInput& err) {
         throw CaseError(c.source, "linearization", err.what());
       }
     }
@@ -225,7 +225,7 @@ Eigen::VectorXcd EigenvalueForms::functional(const Case& rebuilt, const Model& m
   std::optional<linear::Linearizer> other;
   try {
     other.emplace(model, rebuilt.linearization.selection, options_.frame);
-  } catch (const std::invalid_argument& err) {
+  } catch (const InvalidInput& err) {
     throw CaseError(rebuilt.source, "linearization", err.what());
   }
   // (the forms are on this model's states: a case whose linear model has others is no neighbour)

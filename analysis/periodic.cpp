@@ -31,7 +31,7 @@ PeriodicModel periodic_model(const Case& c, const Model& model, const PeriodicOp
   std::unique_ptr<linear::Linearizer> lin;
   try {
     lin = std::make_unique<linear::Linearizer>(model, c.linearization.selection, o.frame);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InvalidInput& e) {
     throw CaseError(c.source, "linearization", e.what());
   }
 

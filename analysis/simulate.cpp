@@ -39,7 +39,18 @@ Eigen::MatrixXd rows_of(const std::vector<Eigen::VectorXd>& v, int cols) {
 
 }  // namespace
 
+void SimulateOptions::validate() const {
+  trim.validate();
+  if (final_time && (!(*final_time > 0.0) || !std::isfinite(*final_time)))
+    throw OptionError("tf", "must be a finite time > 0");
+  if (tolerance && !(*tolerance >= kMinTolerance && *tolerance <= 1.0))
+    throw OptionError("tolint", fmt::format("must be within [{:g}, 1] (got {:g})", kMinTolerance, *tolerance));
+  if (output_points && (*output_points < 2 || *output_points > kMaxOutputPoints))
+    throw OptionError("points", fmt::format("must be within [2, {}] (got {})", kMaxOutputPoints, *output_points));
+}
+
 Simulation simulate(const Case& case_in, const Model& model, const SimulateOptions& o) {
+  o.validate();
   Case c = case_in;
   if (o.trim.rotor_speed_dof) add_rotor_speed_dof(c.integration.selection);
   const std::string& blocks_source = c.blocks_file();  // for wiring errors
@@ -52,18 +63,11 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   if (o.final_time) settings.final_time = *o.final_time;
   if (o.tolerance) settings.tolerance = *o.tolerance;
   if (o.output_points) settings.output_points = *o.output_points;
-  if (!(settings.final_time > 0.0) || !std::isfinite(settings.final_time))
-    throw OptionError("tf", "must be a finite time > 0");
-  // bounds that keep a run finite: 1e4 rotor revolutions at most, a tolerance double precision
-  // can meet, and an output that fits in memory and on disk
+  // the case's own values were checked at load, the options' by validate; the revolutions need both
   const double revolutions = settings.final_time * P.rotor.omega / (2.0 * kPi);
   if (revolutions > kMaxRevolutions)
     throw OptionError("tf", fmt::format("{:g} is {:.0f} rotor revolutions: at most {:g} (as integration.final_time)",
                                         settings.final_time, revolutions, kMaxRevolutions));
-  if (!(settings.tolerance >= kMinTolerance && settings.tolerance <= 1.0))
-    throw OptionError("tolint", fmt::format("must be within [{:g}, 1] (got {:g})", kMinTolerance, settings.tolerance));
-  if (settings.output_points < 2 || settings.output_points > kMaxOutputPoints)
-    throw OptionError("points", fmt::format("must be within [2, {}] (got {})", kMaxOutputPoints, settings.output_points));
 
   Simulation r;
   r.trim = trim(c, model, o.trim);
@@ -74,7 +78,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   std::optional<sim::Simulator> simulator;
   try {
     simulator.emplace(model, settings.selection, X0);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InvalidInput& e) {
     throw CaseError(c.source, "integration", e.what());
   }
   const sim::Simulator& s = *simulator;
@@ -85,7 +89,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   const sim::BlockDiagram diagram = o.open_loop ? sim::BlockDiagram{} : [&] {
     try {
       return sim::block_diagram(c.blocks);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw CaseError(blocks_source, "blocks", e.what());
     }
   }();
@@ -93,9 +97,9 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   if (!diagram.open_loop()) {
     try {
       closed.emplace(s, diagram, r.output_names);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw CaseError(blocks_source, "blocks", e.what());
-    } catch (const std::runtime_error& e) {
+    } catch (const OperationFailed& e) {  // the blocks' initial conditions: the result's name added
       throw OperationFailed(std::string(e.what()) + "; no simulation");
     }
   }
@@ -105,7 +109,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   for (const auto& spec : o.inputs) {
     try {
       signals.push_back(sim::parse_input(spec, P.mixer, input_names));
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
       throw OptionError("input", e.what());
     }
   }
@@ -113,7 +117,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   const auto u = [&](double t) { return sim::control_deltas(signals, P.mixer, input_names, t); };
   try {
     u(0.0);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InvalidInput& e) {
     throw CaseError(closed ? blocks_source : c.source, closed ? "blocks" : "integration", e.what());
   }
   // w' of the open or closed loop; optionally G's control deltas and outputs Y
@@ -169,9 +173,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   const sim::OdeSolution sol = [&] {
     try {
       return sim::integrate_piecewise(integrator, f, 0.0, w0, grid, breaks);
-    } catch (const CaseError&) {
-      throw;
-    } catch (const std::runtime_error& e) {
+    } catch (const OperationFailed& e) {  // the integrator's: what failed added
       throw OperationFailed(std::string("the integration failed: ") + e.what());
     }
   }();
@@ -218,7 +220,7 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
       try {
         const sim::BlockWiring wiring(diagram, sim::plant_signals(ss));
         ss = sim::closed_loop_model(ss, wiring, closed->initial_conditions());
-      } catch (const std::invalid_argument& e) {
+      } catch (const InvalidInput& e) {
         throw CaseError(blocks_source, "blocks", std::string("the closed-loop linear model (nonrotating): ") + e.what());
       }
     }

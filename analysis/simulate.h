@@ -35,6 +35,11 @@ struct SimulateOptions {
   bool open_loop = false;  // ignore the case's blocks
   // Called as the integration advances (t, final time), e.g. for a progress line.
   std::function<void(double t, double final_time)> progress;
+
+  // The checks that need no case, the trim's included (tf > 0, tolint and points within the
+  // bounds of sim/integration_settings.h): OptionError naming the option. The number of rotor
+  // revolutions, which needs the case's rotor speed, is checked by simulate.
+  void validate() const;
 };
 
 struct BlockSummary {

@@ -126,7 +126,7 @@ std::shared_ptr<trim::HarmonicBalance> harmonic_balance(const Case& c, const Mod
   std::shared_ptr<trim::HarmonicBalance> hb;
   try {
     hb = std::make_shared<trim::HarmonicBalance>(model, settings, flight);
-  } catch (const std::invalid_argument& e) {  // the case's selection does not make a trim
+  } catch (const InvalidInput& e) {  // the case's selection does not make a trim
     throw CaseError(c.source, "trim", e.what());
   }
   apply_holds(o.flight, *hb);

@@ -100,13 +100,8 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& options)
 // CaseError(source, "trim", message).
 void require_point(const TrimSolution& trim, const std::string& source);
 
-// An operation that ran on valid input and could not give its result (a trim that did not
-// converge, block initial conditions not found, an integration that failed): the CLI's exit
-// status 1 with the message, Python's rotorad.OperationFailed. Not an internal error.
-class OperationFailed : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// OperationFailed (core/case_error.h), here too for the library's users of analysis/.
+using rotorad::OperationFailed;
 
 // The error of an operation that starts from a trim that did not converge: the operation gives
 // no result (Python's rotorad.TrimNotConverged).

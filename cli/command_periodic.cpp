@@ -104,9 +104,9 @@ int run(const PeriodicOptions& o) {
   fmt::print("  {} states, {} inputs, {} outputs; {} harmonics from {} Gauss-Legendre azimuths\n", h.states.size(),
              h.inputs.size(), h.outputs.size(), o.harmonics, points);
   fmt::print("  {:>4} {:>12} {:>12} {:>12} {:>12}   (max |entry|; n > 0: cos / sin)\n", "n", "A", "B", "C", "D");
-  auto mx = [](const Eigen::MatrixXd& m) {
+  auto mx = [](const Eigen::MatrixXd& matrix) {
     double v = 0.0;
-    for (Eigen::Index k = 0; k < m.size(); ++k) v = std::max(v, std::abs(m.data()[k]));
+    for (Eigen::Index k = 0; k < matrix.size(); ++k) v = std::max(v, std::abs(matrix.data()[k]));
     return v;
   };
   fmt::print("  {:>4} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e}\n", 0, mx(h.mean.A), mx(h.mean.B), mx(h.mean.C),

@@ -7,6 +7,7 @@ target_link_libraries(rotorad_fuzz_target PUBLIC rotorad_sim rotorad_linear roto
 add_executable(fuzz_replay replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE rotorad_fuzz_target)
 add_test(NAME fuzz_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+set_tests_properties(fuzz_replay PROPERTIES LABELS "unit")
 
 if(ROTORAD_FUZZ)
   add_executable(fuzz_case fuzz_case.cpp)

@@ -108,7 +108,7 @@ json periodic_json(const analysis::PeriodicModel& m) {
   j["outputs"] = signals_json(h.outputs);
   j["reconstruction_check"] = {{"azimuth_rad", m.check_azimuth}, {"relative_error_A", m.reconstruction_error}};
   std::vector<std::string> matrix_names;
-  for (const auto& [name, m] : h.named()) j[name] = matrix_json(*m), matrix_names.push_back(name);
+  for (const auto& [name, matrix] : h.named()) j[name] = matrix_json(*matrix), matrix_names.push_back(name);
   j["matrix_names"] = matrix_names;
 
   if (f) {

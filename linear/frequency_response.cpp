@@ -1,4 +1,5 @@
 #include "linear/frequency_response.h"
+#include "core/case_error.h"
 #include "core/units.h"
 
 #include <Eigen/LU>
@@ -19,8 +20,8 @@ std::vector<double> log_frequencies(double lo, double hi, int n) {
 FrequencyResponse frequency_response(const StateSpace& m, const std::string& input, const std::string& output,
                                      const std::vector<double>& omega) {
   const int i = index_of(m.inputs, input), o = index_of(m.outputs, output);
-  if (i < 0) throw std::invalid_argument("frequency response: no input " + input);
-  if (o < 0) throw std::invalid_argument("frequency response: no output " + output);
+  if (i < 0) throw InvalidInput("frequency response: no input " + input);
+  if (o < 0) throw InvalidInput("frequency response: no output " + output);
   FrequencyResponse fr{input, output, omega, {}, {}};
   const Eigen::VectorXcd b = m.B.col(i).cast<std::complex<double>>();
   const Eigen::RowVectorXcd c = m.C.row(o).cast<std::complex<double>>();

@@ -19,7 +19,7 @@ struct FrequencyResponse {
 // Logarithmically spaced frequencies from lo to hi (both > 0), n >= 2 points.
 std::vector<double> log_frequencies(double lo, double hi, int n);
 
-// Throws std::invalid_argument naming a pair whose input or output does not exist.
+// Throws InvalidInput naming a pair whose input or output does not exist.
 FrequencyResponse frequency_response(const StateSpace& model, const std::string& input, const std::string& output,
                                      const std::vector<double>& omega);
 

@@ -1,5 +1,6 @@
 #include "linear/linearizer.h"
 
+#include "core/case_error.h"
 #include "ad/jacobian.h"
 #include "ad/second_order.h"
 #include "core/layout.h"
@@ -166,10 +167,10 @@ namespace {
     for (Eigen::Index i = 0; i < m->rows(); ++i)
       for (Eigen::Index j = 0; j < m->cols(); ++j)
         if (!std::isfinite((*m)(i, j)))
-          throw std::runtime_error("linearization: d" + (m == &dE ? names.e[i] : names.y[i]) + "/d" +
+          throw OperationFailed("linearization: d" + (m == &dE ? names.e[i] : names.y[i]) + "/d" +
                                    names.x[columns[j]] + " is not finite (" + std::to_string((*m)(i, j)) +
                                    ") at this state");
-  throw std::runtime_error("linearization: a derivative is not finite");
+  throw OperationFailed("linearization: a derivative is not finite");
 }
 
 }  // namespace
@@ -309,7 +310,7 @@ Eigen::MatrixXcd Linearizer::bilinear_tangents(const FormsAt& f, const std::vect
     const ad::JacobianTangents j = ad::directional_tangents(*p.evaluated, representation(), f.X, p.dX, f.directions);
     for (size_t t = 0; t < j.dE_t.size(); ++t) out.col(col++) = forms_of(f, sel_.equations, j.dE_t[t], j.dY_t[t]);
   }
-  if (!out.allFinite()) throw std::runtime_error("linearization: an eigenvalue derivative is not finite at this state");
+  if (!out.allFinite()) throw OperationFailed("linearization: an eigenvalue derivative is not finite at this state");
   return out;
 }
 
@@ -321,7 +322,7 @@ Eigen::VectorXcd Linearizer::bilinear_functional(const FormsAt& f, const Model& 
   Eigen::MatrixXd g_E, g_Y;
   ad::directional_jacobian(evaluated, representation(), X, f.directions, g_E, g_Y);
   const Eigen::VectorXcd out = forms_of(f, sel_.equations, g_E, g_Y);
-  if (!out.allFinite()) throw std::runtime_error("linearization: an eigenvalue derivative is not finite at this state");
+  if (!out.allFinite()) throw OperationFailed("linearization: an eigenvalue derivative is not finite at this state");
   return out;
 }
 

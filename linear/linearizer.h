@@ -40,7 +40,7 @@ enum class Derivatives { kAD, kCentralDifference };
 
 class Linearizer {
  public:
-  // Throws std::invalid_argument when the selection does not define a state-space model (a
+  // Throws InvalidInput when the selection does not define a state-space model (a
   // displacement without its rate, equations not matching the rate and augmented states).
   Linearizer(const Model& model, const Selection& selection, Frame frame);
 

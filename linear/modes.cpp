@@ -1,4 +1,5 @@
 #include "linear/modes.h"
+#include "core/case_error.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -33,7 +34,7 @@ std::vector<Mode> modes(const StateSpace& model, double reference_speed) {
   std::vector<Mode> out;
   if (model.A.rows() == 0) return out;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(model.A, true);
-  if (es.info() != Eigen::Success) throw std::runtime_error("eigen-analysis did not converge");
+  if (es.info() != Eigen::Success) throw OperationFailed("eigen-analysis did not converge");
   for (int k = 0; k < model.A.rows(); ++k) {
     Mode m;
     m.eigenvalue = es.eigenvalues()(k);

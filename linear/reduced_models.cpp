@@ -1,4 +1,5 @@
 #include "linear/reduced_models.h"
+#include "core/case_error.h"
 #include "core/units.h"
 
 #include <Eigen/LU>
@@ -45,11 +46,11 @@ Body8Transform body8_transform(const StateSpace& m) {
   const char* needed[] = {"theta_x", "theta_y", "theta_z", "theta_x_dot", "theta_y_dot", "theta_z_dot",
                           "R_mx_dot", "R_my_dot", "R_mz_dot"};
   if (m.states.size() != 9)
-    throw std::invalid_argument("body8: the quasi-static model must have the nine fuselage states "
+    throw InvalidInput("body8: the quasi-static model must have the nine fuselage states "
                                 "(Euler angles, their rates, R_m rates); it has " +
                                 std::to_string(m.states.size()));
   for (const char* n : needed)
-    if (index_of(m.states, n) < 0) throw std::invalid_argument(std::string("body8: state ") + n + " missing");
+    if (index_of(m.states, n) < 0) throw InvalidInput(std::string("body8: state ") + n + " missing");
   struct Row { const char* output; const char* state; };
   const Row rows[] = {{"u_cg", nullptr}, {"w_cg", nullptr}, {"q", nullptr}, {nullptr, "theta_y"}, {"v_cg", nullptr},
                       {"p", nullptr},    {nullptr, "theta_x"}, {"r", nullptr}, {nullptr, "theta_z"}};
@@ -57,11 +58,11 @@ Body8Transform body8_transform(const StateSpace& m) {
   for (int k = 0; k < 9; ++k) {
     if (rows[k].output) {
       const int y = index_of(m.outputs, rows[k].output);
-      if (y < 0) throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " missing");
+      if (y < 0) throw InvalidInput(std::string("body8: output ") + rows[k].output + " missing");
       // (without inputs no output depends on them: the maximum of an empty row read through a
       // null pointer and crashed, linearize --reduce body8 --inputs controls without controls)
       if (m.D.cols() > 0 && m.D.row(y).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + m.C.row(y).cwiseAbs().maxCoeff()))
-        throw std::invalid_argument(std::string("body8: output ") + rows[k].output + " depends on the inputs");
+        throw InvalidInput(std::string("body8: output ") + rows[k].output + " depends on the inputs");
       b.T.row(k) = m.C.row(y);
       b.output_row[k] = y;
     } else {
@@ -88,7 +89,7 @@ StateSpace quasi_static(const StateSpace& m, std::vector<StateSpaceTangent>* tan
   Eigen::FullPivLU<Eigen::MatrixXd> lu;  // (not of an empty matrix: its norm is undefined in Eigen)
   if (!r.empty()) lu.compute(Arr);
   if (!r.empty() && lu.rank() < static_cast<int>(r.size()))
-    throw std::runtime_error("quasi-static reduction: the rotor and inflow block A_rr is singular");
+    throw OperationFailed("quasi-static reduction: the rotor and inflow block A_rr is singular");
   StateSpace out;
   out.frame = m.frame;
   out.azimuth = m.azimuth;
@@ -131,7 +132,7 @@ StateSpace body8(const StateSpace& m, std::vector<StateSpaceTangent>* tangents) 
   const Eigen::MatrixXd& T = transform.T;
   const std::vector<int>& output_row = transform.output_row;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
-  if (lu.rank() < 9) throw std::invalid_argument("body8: the body-axis states do not determine the fuselage states");
+  if (lu.rank() < 9) throw InvalidInput("body8: the body-axis states do not determine the fuselage states");
   const Eigen::MatrixXd T_inv = lu.inverse();
   const Eigen::MatrixXd F9 = T * m.A * T_inv, G9 = T * m.B;
   // drop the heading (eq. 240); scale angles and rates to degrees
@@ -191,7 +192,7 @@ BilinearForms quasi_static_pullback(const StateSpace& m, const BilinearForms& re
   const Eigen::MatrixXd Arr = pick(m.A, r, r);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(Arr), lu_t(Arr.transpose());
   if (lu.rank() < static_cast<Eigen::Index>(r.size()))
-    throw std::runtime_error("quasi-static reduction: the rotor and inflow block A_rr is singular");
+    throw OperationFailed("quasi-static reduction: the rotor and inflow block A_rr is singular");
   std::vector<int> all_y(m.outputs.size());
   for (size_t i = 0; i < all_y.size(); ++i) all_y[i] = static_cast<int>(i);
   // R_r = -A_rr^-1 A_rf r;  L_r = -(l_A A_fr + l_C C_r) A_rr^-1, i.e. L_r^T = -A_rr^-T (...)^T
@@ -213,7 +214,7 @@ BilinearForms body8_pullback(const StateSpace& m, const BilinearForms& body8_for
     throw std::invalid_argument("body8_pullback: the forms do not fit body8's states");
   const Body8Transform b = body8_transform(m);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(b.T);
-  if (lu.rank() < 9) throw std::invalid_argument("body8: the body-axis states do not determine the fuselage states");
+  if (lu.rank() < 9) throw InvalidInput("body8: the body-axis states do not determine the fuselage states");
   const Eigen::MatrixXcd T = b.T.cast<cd>();
   const Eigen::MatrixXcd F9 = (b.T * m.A * lu.inverse()).cast<cd>();
   const Eigen::Index ny = m.C.rows();
@@ -239,11 +240,11 @@ BilinearForms body8_pullback(const StateSpace& m, const BilinearForms& body8_for
 }
 
 StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer, std::vector<StateSpaceTangent>* tangents) {
-  if (mixer.empty()) throw std::invalid_argument("the case has no mixer: pilot inputs are not defined");
+  if (mixer.empty()) throw InvalidInput("the case has no mixer: pilot inputs are not defined");
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m.inputs.size(), mixer.inputs.size());  // d(controls)/d(inches)
   for (size_t k = 0; k < mixer.controls.size(); ++k) {
     const int i = index_of(m.inputs, mixer.controls[k]);
-    if (i < 0) throw std::invalid_argument("pilot inputs: the mixer drives " + mixer.controls[k] + ", which is not an input of the linear model");
+    if (i < 0) throw InvalidInput("pilot inputs: the mixer drives " + mixer.controls[k] + ", which is not an input of the linear model");
     S.row(i) = mixer.gain.row(k);
   }
   StateSpace out = m;

@@ -26,7 +26,7 @@ StateSpace quasi_static(const StateSpace& model, std::vector<StateSpaceTangent>*
 // From a quasi-static model whose states are exactly the Euler angles theta_x, theta_y, theta_z,
 // their rates and R_mx', R_my', R_mz' (any order), with outputs u_cg, v_cg, w_cg, p, q, r that do
 // not depend on the inputs (D = 0 for them). Outputs of the result are its states (C = I, D = 0).
-// Throws std::invalid_argument otherwise.
+// Throws InvalidInput otherwise.
 StateSpace body8(const StateSpace& quasi_static_model, std::vector<StateSpaceTangent>* tangents = nullptr);
 
 // Bilinear forms through the reductions (eigenvalue derivatives w dA v without dA, for
@@ -45,7 +45,7 @@ BilinearForms quasi_static_pullback(const StateSpace& model, const BilinearForms
 BilinearForms body8_pullback(const StateSpace& quasi_static_model, const BilinearForms& body8_forms);
 
 // B, D on the mixer's inputs: B_pilot = B(:, controls) gain (rad per inch); inputs the mixer
-// does not drive are dropped. Throws std::invalid_argument when a mixer control is not an input.
+// does not drive are dropped. Throws InvalidInput when a mixer control is not an input.
 StateSpace with_pilot_inputs(const StateSpace& model, const MixerParameters& mixer,
                              std::vector<StateSpaceTangent>* tangents = nullptr);
 

@@ -1,4 +1,5 @@
 #include "linear/state_selection.h"
+#include "core/case_error.h"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -29,7 +30,7 @@ std::vector<int> StateSelection::accelerations() const {
 
 StateSelection state_selection(const Layout& L, const Selection& s, const std::string& operation,
                                const StateSelectionRules& rules) {
-  auto fail = [&](const std::string& why) { throw std::invalid_argument(operation + ": " + why); };
+  auto fail = [&](const std::string& why) { throw InvalidInput(operation + ": " + why); };
   for (int t : s.rotor_dofs)
     if (t < 0 || t >= kRotorDofTypes) fail("unknown rotor DOF type");
   for (const auto* list : {&s.fixed_dofs, &s.fixed_rate_dofs, &s.fixed_equations})
@@ -126,7 +127,7 @@ std::string join_names(const std::vector<std::string>& names) {
 void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& names, const std::string& operation) {
   if (M.size() == 0) return;  // nothing selected: nothing to invert
   if (!M.allFinite())
-    throw std::runtime_error(operation + ": the mass matrix of the selected equations is not finite");
+    throw OperationFailed(operation + ": the mass matrix of the selected equations is not finite");
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
   if (lu.rank() == M.cols()) return;
   throw SingularMassMatrix(operation + ": the mass matrix of the selected equations is singular (rank " +

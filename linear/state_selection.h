@@ -4,6 +4,8 @@
 // xd) and inputs u, and which entries of E are the equations, one per rate and augmented state.
 #pragma once
 
+#include "core/case_error.h"
+
 #include "core/layout.h"
 #include "core/selection.h"
 
@@ -37,9 +39,9 @@ struct StateSelectionRules {
 
 // A selected DOF without inertia: the mass matrix of the selected equations is singular (e.g.
 // torsion selected for a blade with zero torsional inertia). An input error, not a failure.
-class SingularMassMatrix : public std::invalid_argument {
+class SingularMassMatrix : public InvalidInput {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InvalidInput::InvalidInput;
 };
 
 // Throws SingularMassMatrix when M (equations x accelerations) is singular, naming the
@@ -47,7 +49,7 @@ class SingularMassMatrix : public std::invalid_argument {
 void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& acceleration_names,
                        const std::string& operation);
 
-// Throws std::invalid_argument, prefixed with `operation` ("linearization: ..."), for a
+// Throws InvalidInput, prefixed with `operation` ("linearization: ..."), for a
 // selection that is not a state-space model: unknown indices, a displacement without its rate,
 // augmented states without Pitt/Peters inflow, equations not matching the states.
 StateSelection state_selection(const Layout& layout, const Selection& selection, const std::string& operation,

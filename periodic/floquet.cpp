@@ -1,5 +1,6 @@
 #include "periodic/floquet.h"
 
+#include "core/case_error.h"
 #include "core/units.h"
 #include "core/quadrature.h"
 #include "linear/trim_linearization.h"
@@ -196,7 +197,7 @@ Monodromy monodromy(const std::function<Eigen::MatrixXd(double)>& A_at, double o
     Eigen::MatrixXd right = step_propagator(A, omega, mid, node.b, t);
     const Eigen::MatrixXd both = right * left;
     const double err = relative_change(both, node.R);
-    if (!std::isfinite(err)) throw std::runtime_error("Floquet analysis: A(psi) or the step propagator is not finite");
+    if (!std::isfinite(err)) throw OperationFailed("Floquet analysis: A(psi) or the step propagator is not finite");
     if (err <= local_tol || node.depth >= o.max_depth || r.evaluations >= o.max_evaluations) {
       if (err > local_tol) r.converged = false;
       r.Phi = r.Phi.size() == 0 ? both : Eigen::MatrixXd(both * r.Phi);
@@ -269,12 +270,12 @@ FloquetAnalysis floquet(const std::function<Eigen::MatrixXd(double)>& A_at, cons
   const Eigen::MatrixXd& Phi = f.monodromy.Phi;
   if (constant.A.rows() != Phi.rows())
     throw std::invalid_argument("Floquet analysis: the constant-coefficient model has another state count");
-  if (!Phi.allFinite()) throw std::runtime_error("Floquet analysis: the monodromy matrix is not finite");
+  if (!Phi.allFinite()) throw OperationFailed("Floquet analysis: the monodromy matrix is not finite");
   f.constant_modes = linear::modes(constant, reference_speed);
   const int n = static_cast<int>(Phi.rows());
   if (n == 0) return f;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(Phi, true);
-  if (es.info() != Eigen::Success) throw std::runtime_error("Floquet analysis: eigen-analysis of Phi did not converge");
+  if (es.info() != Eigen::Success) throw OperationFailed("Floquet analysis: eigen-analysis of Phi did not converge");
   std::vector<cd> principal(n), lambdas;
   for (int i = 0; i < n; ++i) principal[i] = std::log(cd(es.eigenvalues()(i))) / f.period;
   for (const auto& m : f.constant_modes) lambdas.push_back(m.eigenvalue);

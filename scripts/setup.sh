@@ -27,7 +27,10 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 JOBS=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROTORAD_NATIVE=ON  # native for this machine's source build
+# ROTORAD_WERROR=1 (.ci/run): compiler warnings fail the build; always passed, so that a later
+# set-up without it does not inherit CI's setting from the CMake cache
+WERROR=$([ "${ROTORAD_WERROR:-0}" = "1" ] && echo ON || echo OFF)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROTORAD_NATIVE=ON -DROTORAD_WERROR="$WERROR"  # native for this machine's source build
 cmake --build build -j "$JOBS"
 
 if [ "${1:-}" != "--no-run" ]; then

@@ -1,4 +1,5 @@
 #include "sim/blocks.h"
+#include "core/case_error.h"
 
 #include <fmt/core.h>
 
@@ -40,16 +41,16 @@ struct LinearDynamics {
 std::shared_ptr<const Block> linear_block(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C,
                                           Eigen::MatrixXd D) {
   const auto n = A.rows(), m = B.cols(), p = C.rows();
-  if (A.cols() != n) throw std::invalid_argument(fmt::format("block {}: A is {}x{}, not square", name, A.rows(), A.cols()));
+  if (A.cols() != n) throw InvalidInput(fmt::format("block {}: A is {}x{}, not square", name, A.rows(), A.cols()));
   if (B.rows() != n)
-    throw std::invalid_argument(fmt::format("block {}: B has {} rows, A has {} (one per state)", name, B.rows(), n));
+    throw InvalidInput(fmt::format("block {}: B has {} rows, A has {} (one per state)", name, B.rows(), n));
   if (C.cols() != n)
-    throw std::invalid_argument(fmt::format("block {}: C has {} columns, A has {} states", name, C.cols(), n));
+    throw InvalidInput(fmt::format("block {}: C has {} columns, A has {} states", name, C.cols(), n));
   if (D.rows() != p || D.cols() != m)
-    throw std::invalid_argument(
+    throw InvalidInput(
         fmt::format("block {}: D is {}x{}, expected {}x{} (outputs of C by inputs of B)", name, D.rows(), D.cols(), p, m));
   if (!A.allFinite() || !B.allFinite() || !C.allFinite() || !D.allFinite())
-    throw std::invalid_argument(fmt::format("block {}: the matrices must be finite", name));
+    throw InvalidInput(fmt::format("block {}: the matrices must be finite", name));
   const bool feedthrough = (D.array() != 0.0).any();
   return std::make_shared<BlockAdapter<LinearDynamics>>(LinearDynamics{std::move(A), std::move(B), std::move(C), std::move(D)},
                                                         std::move(name), int(n), int(m), int(p), feedthrough);

@@ -76,7 +76,7 @@ class BlockAdapter final : public Block {
   bool feedthrough_;
 };
 
-// x' = A x + B u, y = C x + D u. Throws std::invalid_argument when the sizes do not agree or an
+// x' = A x + B u, y = C x + D u. Throws InvalidInput when the sizes do not agree or an
 // entry is not finite.
 std::shared_ptr<const Block> linear_block(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B,
                                           Eigen::MatrixXd C, Eigen::MatrixXd D);

@@ -1,4 +1,5 @@
 #include "sim/closed_loop.h"
+#include "core/case_error.h"
 
 #include <fmt/core.h>
 #include <Eigen/LU>
@@ -36,18 +37,18 @@ std::vector<int> resolve(const std::vector<std::string>& wanted, const std::vect
   std::vector<int> out;
   if (wanted.empty()) {
     if (count != static_cast<int>(known.size()))
-      throw std::invalid_argument(fmt::format("{} has {} {}, and there are {} ({}): name them", who, count, what,
+      throw InvalidInput(fmt::format("{} has {} {}, and there are {} ({}): name them", who, count, what,
                                               known.size(), join(known)));
     for (int i = 0; i < count; ++i) out.push_back(i);
     return out;
   }
   if (static_cast<int>(wanted.size()) != count)
-    throw std::invalid_argument(fmt::format("{} names {} {}, its matrices have {}", who, wanted.size(), what, count));
+    throw InvalidInput(fmt::format("{} names {} {}, its matrices have {}", who, wanted.size(), what, count));
   for (const auto& n : wanted) {
     const int i = find_name(known, n);
-    if (i < 0) throw std::invalid_argument(fmt::format("{}: unknown signal \"{}\"; expected one of {}", who, n, join(known)));
+    if (i < 0) throw InvalidInput(fmt::format("{}: unknown signal \"{}\"; expected one of {}", who, n, join(known)));
     if (std::find(out.begin(), out.end(), i) != out.end())
-      throw std::invalid_argument(fmt::format("{}: signal \"{}\" named twice", who, n));
+      throw InvalidInput(fmt::format("{}: signal \"{}\" named twice", who, n));
     out.push_back(i);
   }
   return out;
@@ -60,15 +61,15 @@ std::vector<std::string> input_names(const BlockSlot& s, int n_in, const std::ve
                                      const std::string& who, const char* what, const char* hint) {
   if (s.inputs.empty()) {
     if (n_in != static_cast<int>(driven.size()))
-      throw std::invalid_argument(
+      throw InvalidInput(
           fmt::format("{} has {} inputs and {} outputs: name its inputs{}", who, n_in, driven.size(), hint));
     return driven;
   }
   if (static_cast<int>(s.inputs.size()) != n_in)
-    throw std::invalid_argument(fmt::format("{} names {} inputs, its matrices have {}", who, s.inputs.size(), n_in));
+    throw InvalidInput(fmt::format("{} names {} inputs, its matrices have {}", who, s.inputs.size(), n_in));
   for (const auto& n : s.inputs)
     if (std::count(s.inputs.begin(), s.inputs.end(), n) > 1)
-      throw std::invalid_argument(fmt::format("{}: {} \"{}\" named twice", who, what, n));
+      throw InvalidInput(fmt::format("{}: {} \"{}\" named twice", who, what, n));
   return s.inputs;
 }
 
@@ -91,11 +92,11 @@ BlockDiagram block_diagram(const std::vector<BlockParameters>& blocks) {
       case BlockRole::kSensor: slot = &d.S; break;
       case BlockRole::kFeedback: slot = &d.C; break;
     }
-    if (slot->block) throw std::invalid_argument(p.key + ": a second " + p.role + " block");
+    if (slot->block) throw InvalidInput(p.key + ": a second " + p.role + " block");
     try {
       slot->block = linear_block(p.name, p.A, p.B, p.C, p.D);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(p.key + ": " + e.what());
+      throw InvalidInput(p.key + ": " + e.what());
     }
     slot->inputs = p.inputs;
     slot->outputs = p.outputs;
@@ -107,7 +108,7 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
   const std::array<const BlockSlot*, 4> slots{&d.P, &d.A, &d.S, &d.C};
   for (int r = 0; r < 4; ++r)
     if (slots[r]->block && slots[r]->block->name().empty())
-      throw std::invalid_argument(fmt::format("the {} block has no name", kRoleWords[r]));
+      throw InvalidInput(fmt::format("the {} block has no name", kRoleWords[r]));
   auto who = [&](BlockRole r) {
     const auto& b = slots[role_index(r)]->block;
     return fmt::format("{} block{}", kRoleWords[role_index(r)], b ? " \"" + b->name() + "\"" : " (default)");
@@ -141,15 +142,15 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
     const BlockSlot& s = d.S;
     if (!s.block) {
       if (!s.inputs.empty() || !s.outputs.empty())
-        throw std::invalid_argument("the sensor S has signal names but no matrices");
+        throw InvalidInput("the sensor S has signal names but no matrices");
       blocks_[2] = zero_block("S (zero)", 0, 0);
     } else {
       blocks_[2] = s.block;
       if (s.block->has_feedthrough())
-        throw std::invalid_argument(fmt::format("{}: a sensor's output may not depend on its input (D must be zero, "
+        throw InvalidInput(fmt::format("{}: a sensor's output may not depend on its input (D must be zero, "
                                                 "seed figure 22)", who(BlockRole::kSensor)));
       if (static_cast<int>(s.inputs.size()) != s.block->inputs())
-        throw std::invalid_argument(fmt::format("{} has {} inputs; name the {} signals of G it reads (outputs {} or states {})",
+        throw InvalidInput(fmt::format("{} has {} inputs; name the {} signals of G it reads (outputs {} or states {})",
                                                 who(BlockRole::kSensor), s.block->inputs(), s.block->inputs(),
                                                 join(plant.outputs), join(plant.states)));
       for (const auto& n : s.inputs) {
@@ -158,7 +159,7 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
         g.index = find_name(plant.outputs, n);
         if (g.index < 0) g.state = true, g.index = find_name(plant.states, n);
         if (g.index < 0)
-          throw std::invalid_argument(fmt::format("{}: unknown signal \"{}\" of G; expected an output ({}) or a state ({})",
+          throw InvalidInput(fmt::format("{}: unknown signal \"{}\" of G; expected an output ({}) or a state ({})",
                                                   who(BlockRole::kSensor), n, join(plant.outputs), join(plant.states)));
         g_to_s_.push_back(g);
       }
@@ -168,7 +169,7 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
       for (int i = 0; i < n_out; ++i) sensor_output_names_.push_back(fmt::format("S_{}", i + 1));
     } else {
       if (static_cast<int>(s.outputs.size()) != n_out)
-        throw std::invalid_argument(fmt::format("{} names {} outputs, its matrices have {}", who(BlockRole::kSensor),
+        throw InvalidInput(fmt::format("{} names {} outputs, its matrices have {}", who(BlockRole::kSensor),
                                                 s.outputs.size(), n_out));
       sensor_output_names_ = s.outputs;
     }
@@ -178,7 +179,7 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
     const BlockSlot& s = d.C;
     if (!s.block) {
       if (!s.inputs.empty() || !s.outputs.empty())
-        throw std::invalid_argument("the feedback C has signal names but no matrices");
+        throw InvalidInput("the feedback C has signal names but no matrices");
       blocks_[3] = zero_block("C (zero)", 0, 0);
     } else {
       blocks_[3] = s.block;
@@ -291,7 +292,7 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
   const auto& a_to_g = w.actuator_to_plant();
   const int n_commands = w.block(BlockRole::kPrecompensator).inputs();
   if (n_commands != static_cast<int>(a_to_g.size()))
-    throw std::invalid_argument(fmt::format(
+    throw InvalidInput(fmt::format(
         "the initial conditions need as many commands (P inputs: {}) as controls driven by A ({}), seed figure 23",
         n_commands, a_to_g.size()));
   if (u_S0.size() != w.block(BlockRole::kSensor).inputs())
@@ -319,7 +320,7 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
     f.jacobian(v, J);
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
     if (!lu.isInvertible())
-      throw std::runtime_error("the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "
+      throw OperationFailed("the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "
                                "of the block equations is singular (e.g. an integrator whose input cannot be zero)");
     const Eigen::VectorXd dv = lu.solve(-F);
     const double f0 = norm(F);
@@ -335,7 +336,7 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
   }
   ic.residual_norm = norm(F);
   if (!(ic.residual_norm <= tolerance * scale_of(v)))
-    throw std::runtime_error(fmt::format("the initial conditions of the blocks (seed figure 23) did not converge: "
+    throw OperationFailed(fmt::format("the initial conditions of the blocks (seed figure 23) did not converge: "
                                          "max |residual| {:.3g} after {} iterations",
                                          ic.residual_norm, ic.iterations));
   ic.x_blocks = v.head(w.states());
@@ -478,7 +479,7 @@ linear::StateSpace closed_loop_model(const linear::StateSpace& G, const BlockWir
   auto x_of = [&](BlockRole r) { return Eigen::VectorXd(ic.x_blocks.segment(w.offset(r), w.block(r).states())); };
   const BlockLinearization lS = linearize_block(S, x_of(BlockRole::kSensor), ic.u_S);
   if (lS.D.size() && lS.D.cwiseAbs().maxCoeff() > 0.0)
-    throw std::invalid_argument("closed-loop model: the sensor's output depends on its input");
+    throw InvalidInput("closed-loop model: the sensor's output depends on its input");
   Eigen::VectorXd u_C(C.inputs());
   for (int k = 0; k < C.inputs(); ++k) u_C(k) = lS.y(w.sensor_to_feedback()[k]);
   const BlockLinearization lC = linearize_block(C, x_of(BlockRole::kFeedback), u_C);
@@ -544,8 +545,9 @@ linear::StateSpace closed_loop_model(const linear::StateSpace& G, const BlockWir
   for (const auto& s : w.state_names()) cl.states.push_back({s, "block", "block"});
   // a command named like a G control has its unit (identity P and A); others are the user's
   for (const auto& s : w.command_names()) {
-    const int g = linear::index_of(G.inputs, s);
-    cl.inputs.push_back(g >= 0 ? linear::Signal{s, G.inputs[g].unit, "command"} : linear::Signal{s, "command", "command"});
+    const int control = linear::index_of(G.inputs, s);
+    cl.inputs.push_back(control >= 0 ? linear::Signal{s, G.inputs[control].unit, "command"}
+                                     : linear::Signal{s, "command", "command"});
   }
   cl.outputs = G.outputs;
   for (int k = 0; k < nd; ++k) cl.outputs.push_back(G.inputs[a_to_g[k]]);

@@ -55,7 +55,7 @@ struct BlockDiagram {
 };
 
 // The diagram of a case's [[blocks]] (linear blocks; roles without a block take the default).
-// Throws std::invalid_argument naming the block's key.
+// Throws InvalidInput naming the block's key.
 BlockDiagram block_diagram(const std::vector<BlockParameters>& blocks);
 
 // The names of G's signals the blocks connect to.
@@ -66,7 +66,7 @@ struct PlantSignals {
 };
 
 // A diagram resolved against a plant: every block present (defaults filled in), every name
-// turned into an index. Throws std::invalid_argument naming the block and the signal.
+// turned into an index. Throws InvalidInput naming the block and the signal.
 class BlockWiring {
  public:
   BlockWiring(const BlockDiagram& diagram, const PlantSignals& plant);

@@ -1,4 +1,5 @@
 #include "sim/cvode_integrator.h"
+#include "core/case_error.h"
 #include "sim/sundials_plugin.h"
 #include "sim/sundials_support.h"
 
@@ -181,7 +182,7 @@ OdeSolution cvode_bdf(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, con
     long nst = 0;
     CVodeGetNumSteps(cv, &nst);
     if (nst >= max_steps)
-      throw std::runtime_error("cvode_bdf: CV_TOO_MUCH_WORK: more than max_steps steps at t = " + format_time(t));
+      throw OperationFailed("cvode_bdf: CV_TOO_MUCH_WORK: more than max_steps steps at t = " + format_time(t));
     check(CVodeSetMaxNumSteps(cv, max_steps - nst), "CVodeSetMaxNumSteps");
     data.message.clear();
     const int flag = CVode(cv, tout, y.get(), &t, CV_NORMAL);
@@ -190,11 +191,11 @@ OdeSolution cvode_bdf(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, con
       std::string what = "cvode_bdf: " + flag_name(flag) + " at t = " + format_time(t);
       if (!data.rhs_failure.empty()) what += ": " + data.rhs_failure;
       if (!data.message.empty()) what += " (" + data.message + ")";
-      throw std::runtime_error(what);
+      throw OperationFailed(what);
     }
     Eigen::Map<const Eigen::VectorXd> z(N_VGetArrayPointer(y.get()), data.n);
     if (!z.allFinite())
-      throw std::runtime_error("cvode_bdf: the solution is not finite at t = " + format_time(t));
+      throw OperationFailed("cvode_bdf: the solution is not finite at t = " + format_time(t));
     sol.t.push_back(tout);
     sol.z.emplace_back(z);
   }

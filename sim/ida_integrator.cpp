@@ -1,4 +1,5 @@
 #include "sim/ida_integrator.h"
+#include "core/case_error.h"
 #include "sim/sundials_plugin.h"
 #include "sim/sundials_support.h"
 
@@ -138,7 +139,7 @@ OdeSolution ida_bdf(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, 
     long nst = 0;
     IDAGetNumSteps(ida, &nst);
     if (nst >= max_steps)
-      throw std::runtime_error("ida_bdf: IDA_TOO_MUCH_WORK: more than max_steps steps at t = " + format_time(t));
+      throw OperationFailed("ida_bdf: IDA_TOO_MUCH_WORK: more than max_steps steps at t = " + format_time(t));
     check(IDASetMaxNumSteps(ida, max_steps - nst), "IDASetMaxNumSteps");
     data.message.clear();
     const int flag = IDASolve(ida, tout, &t, y.get(), yp.get(), IDA_NORMAL);
@@ -146,10 +147,10 @@ OdeSolution ida_bdf(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, 
     if (flag < 0) {
       std::string what = "ida_bdf: " + flag_name(flag) + " at t = " + format_time(t);
       if (!data.message.empty()) what += " (" + data.message + ")";
-      throw std::runtime_error(what);
+      throw OperationFailed(what);
     }
     Eigen::Map<const Eigen::VectorXd> z(N_VGetArrayPointer(y.get()), data.n);
-    if (!z.allFinite()) throw std::runtime_error("ida_bdf: the solution is not finite at t = " + format_time(t));
+    if (!z.allFinite()) throw OperationFailed("ida_bdf: the solution is not finite at t = " + format_time(t));
     sol.t.push_back(tout);
     sol.z.emplace_back(z);
   }

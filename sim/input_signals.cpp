@@ -1,4 +1,5 @@
 #include "sim/input_signals.h"
+#include "core/case_error.h"
 #include "core/units.h"
 
 #include <algorithm>
@@ -29,17 +30,17 @@ double number(const std::string& text, const std::string& spec, const std::strin
   try {
     size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+    if (used != text.size() || !std::isfinite(v)) throw InvalidInput(text);
     return v;
   } catch (const std::exception&) {
-    throw std::invalid_argument("input \"" + spec + "\": " + what + " \"" + text + "\" is not a number");
+    throw InvalidInput("input \"" + spec + "\": " + what + " \"" + text + "\" is not a number");
   }
 }
 
 double seconds(std::string text, const std::string& spec, const std::string& what) {
   if (!text.empty() && text.back() == 's') text.pop_back();
   const double v = number(text, spec, what);
-  if (v < 0.0) throw std::invalid_argument("input \"" + spec + "\": " + what + " must be >= 0");
+  if (v < 0.0) throw InvalidInput("input \"" + spec + "\": " + what + " must be >= 0");
   return v;
 }
 
@@ -53,7 +54,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
                         const std::vector<std::string>& control_names) {
   const auto parts = split(spec, ':');
-  if (parts.size() < 3) throw std::invalid_argument("input \"" + spec + "\": expected NAME:KIND:...");
+  if (parts.size() < 3) throw InvalidInput("input \"" + spec + "\": expected NAME:KIND:...");
   InputSignal s;
   s.name = parts[0];
   const auto in_mixer = std::find(mixer.inputs.begin(), mixer.inputs.end(), s.name);
@@ -62,11 +63,11 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     std::string known;
     for (const auto& n : mixer.inputs) known += (known.empty() ? "" : ", ") + n;
     for (const auto& n : control_names) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("input \"" + spec + "\": \"" + s.name + "\" is neither a pilot input nor a control of the simulation (" + known + ")");
+    throw InvalidInput("input \"" + spec + "\": \"" + s.name + "\" is neither a pilot input nor a control of the simulation (" + known + ")");
   }
   const std::string kind = parts[1];
   if (kind != "csv" && kind != "step" && kind != "pulse" && kind != "doublet" && kind != "ramp" && kind != "sweep")
-    throw std::invalid_argument("input \"" + spec + "\": unknown kind \"" + kind +
+    throw InvalidInput("input \"" + spec + "\": unknown kind \"" + kind +
                                 "\"; expected step, pulse, doublet, ramp, sweep or csv");
   // An input larger than the stick's whole travel, or a control angle beyond 90 deg, is not a
   // perturbation about trim the model can follow (the integration would crawl or diverge).
@@ -74,17 +75,17 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     if (s.pilot) {
       const double travel = mixer.travel(in_mixer - mixer.inputs.begin());
       if (peak > travel)
-        throw std::invalid_argument("input \"" + spec + "\": " + std::to_string(peak) + " in exceeds the whole travel of " +
+        throw InvalidInput("input \"" + spec + "\": " + std::to_string(peak) + " in exceeds the whole travel of " +
                                     s.name + " (" + std::to_string(travel) + " in)");
     } else if (is_angle_input(s.name) && peak > 0.5 * kPi) {
-      throw std::invalid_argument("input \"" + spec + "\": " + s.name + " more than 90 deg from trim");
+      throw InvalidInput("input \"" + spec + "\": " + s.name + " more than 90 deg from trim");
     }
     s.peak = peak;
   };
   if (kind == "csv") {
     std::string path = spec.substr(parts[0].size() + parts[1].size() + 2);
     std::ifstream in(path);
-    if (!in) throw std::invalid_argument("input \"" + spec + "\": cannot open " + path);
+    if (!in) throw InvalidInput("input \"" + spec + "\": cannot open " + path);
     auto series = std::make_shared<std::vector<std::pair<double, double>>>();
     std::string line;
     int row = 0;
@@ -92,20 +93,20 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       ++row;
       if (line.empty() || line[0] == '#') continue;
       const auto cells = split(line, ',');
-      if (cells.size() < 2) throw std::invalid_argument(path + ": line " + std::to_string(row) + ": expected time,value");
+      if (cells.size() < 2) throw InvalidInput(path + ": line " + std::to_string(row) + ": expected time,value");
       double t = 0.0, v = 0.0;
       try {
         t = std::stod(cells[0]), v = std::stod(cells[1]);
       } catch (const std::exception&) {
         if (series->empty()) continue;  // a header line
-        throw std::invalid_argument(path + ": line " + std::to_string(row) + ": not numbers");
+        throw InvalidInput(path + ": line " + std::to_string(row) + ": not numbers");
       }
-      if (!std::isfinite(t) || !std::isfinite(v)) throw std::invalid_argument(path + ": line " + std::to_string(row) + ": not finite");
+      if (!std::isfinite(t) || !std::isfinite(v)) throw InvalidInput(path + ": line " + std::to_string(row) + ": not finite");
       if (!series->empty() && t <= series->back().first)
-        throw std::invalid_argument(path + ": line " + std::to_string(row) + ": times must increase");
+        throw InvalidInput(path + ": line " + std::to_string(row) + ": times must increase");
       series->emplace_back(t, v);
     }
-    if (series->empty()) throw std::invalid_argument(path + ": no samples");
+    if (series->empty()) throw InvalidInput(path + ": no samples");
     const double scale = s.pilot || !is_angle_input(s.name) ? 1.0 : kPi / 180.0;  // inches, degrees or case units
     double peak = 0.0;
     for (const auto& sample : *series) peak = std::max(peak, std::abs(sample.second) * scale);
@@ -125,22 +126,22 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   }
   // AMP@T0[+WIDTH]
   const auto at = split(parts[2], '@');
-  if (at.size() != 2) throw std::invalid_argument("input \"" + spec + "\": expected AMP@TIME");
+  if (at.size() != 2) throw InvalidInput("input \"" + spec + "\": expected AMP@TIME");
   std::string amp_text = at[0];
   const bool angle = !s.pilot && is_angle_input(s.name);
   double scale = angle ? kPi / 180.0 : 1.0;
   if (ends_with(amp_text, "in")) {
-    if (!s.pilot) throw std::invalid_argument("input \"" + spec + "\": inches only for pilot inputs");
+    if (!s.pilot) throw InvalidInput("input \"" + spec + "\": inches only for pilot inputs");
     amp_text.resize(amp_text.size() - 2);
   } else if (ends_with(amp_text, "%")) {
-    if (!s.pilot) throw std::invalid_argument("input \"" + spec + "\": percent only for pilot inputs");
+    if (!s.pilot) throw InvalidInput("input \"" + spec + "\": percent only for pilot inputs");
     amp_text.resize(amp_text.size() - 1);
     scale = mixer.travel(in_mixer - mixer.inputs.begin()) / 100.0;
   } else if (ends_with(amp_text, "deg")) {
-    if (!angle) throw std::invalid_argument("input \"" + spec + "\": degrees only for angle controls");
+    if (!angle) throw InvalidInput("input \"" + spec + "\": degrees only for angle controls");
     amp_text.resize(amp_text.size() - 3);
   } else if (ends_with(amp_text, "rad")) {
-    if (!angle) throw std::invalid_argument("input \"" + spec + "\": radians only for angle controls");
+    if (!angle) throw InvalidInput("input \"" + spec + "\": radians only for angle controls");
     amp_text.resize(amp_text.size() - 3);
     scale = 1.0;
   }
@@ -150,10 +151,10 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   const double t0 = seconds(times[0], spec, "start time");
   const bool needs_width = kind != "step";
   if (needs_width && times.size() != 2)
-    throw std::invalid_argument("input \"" + spec + "\": " + kind + " needs AMP@T0+WIDTH");
-  if (!needs_width && times.size() != 1) throw std::invalid_argument("input \"" + spec + "\": a step is AMP@T0");
+    throw InvalidInput("input \"" + spec + "\": " + kind + " needs AMP@T0+WIDTH");
+  if (!needs_width && times.size() != 1) throw InvalidInput("input \"" + spec + "\": a step is AMP@T0");
   const double w = needs_width ? seconds(times[1], spec, "width") : 0.0;
-  if (needs_width && !(w > 0.0)) throw std::invalid_argument("input \"" + spec + "\": the width must be > 0");
+  if (needs_width && !(w > 0.0)) throw InvalidInput("input \"" + spec + "\": the width must be > 0");
   s.description = spec;
   if (kind == "step") {
     s.breaks = {t0};
@@ -168,11 +169,11 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     s.breaks = {t0, t0 + w};
     s.value = [=](double t) { return t < t0 ? 0.0 : t < t0 + w ? amp * (t - t0) / w : amp; };
   } else if (kind == "sweep") {
-    if (parts.size() != 4) throw std::invalid_argument("input \"" + spec + "\": a sweep is AMP@T0+DURATION:F0-F1");
+    if (parts.size() != 4) throw InvalidInput("input \"" + spec + "\": a sweep is AMP@T0+DURATION:F0-F1");
     const auto f = split(parts[3], '-');
-    if (f.size() != 2) throw std::invalid_argument("input \"" + spec + "\": frequencies F0-F1 in Hz");
+    if (f.size() != 2) throw InvalidInput("input \"" + spec + "\": frequencies F0-F1 in Hz");
     const double f0 = number(f[0], spec, "start frequency"), f1 = number(f[1], spec, "end frequency");
-    if (!(f0 >= 0.0) || !(f1 > 0.0)) throw std::invalid_argument("input \"" + spec + "\": frequencies must be >= 0");
+    if (!(f0 >= 0.0) || !(f1 > 0.0)) throw InvalidInput("input \"" + spec + "\": frequencies must be >= 0");
     s.breaks = {t0, t0 + w};
     s.value = [=](double t) {
       if (t < t0 || t > t0 + w) return 0.0;
@@ -180,7 +181,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       return amp * std::sin(2.0 * kPi * (f0 * tau + 0.5 * (f1 - f0) * tau * tau / w));
     };
   }
-  if (kind != "sweep" && parts.size() != 3) throw std::invalid_argument("input \"" + spec + "\": too many fields");
+  if (kind != "sweep" && parts.size() != 3) throw InvalidInput("input \"" + spec + "\": too many fields");
   return s;
 }
 
@@ -209,7 +210,7 @@ Eigen::VectorXd control_deltas(const std::vector<InputSignal>& signals, const Mi
       inches(std::find(mixer.inputs.begin(), mixer.inputs.end(), s.name) - mixer.inputs.begin()) += s.value(t);
       pilot = true;
     } else {
-      throw std::invalid_argument("input " + s.name + ": not an input of the simulation");
+      throw InvalidInput("input " + s.name + ": not an input of the simulation");
     }
   }
   if (pilot) {

@@ -42,7 +42,7 @@ struct InputSignal {
 // The breaks of all signals, sorted and without repeats.
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals);
 
-// Throws std::invalid_argument with the specification and the reason (unknown names or kinds,
+// Throws InvalidInput with the specification and the reason (unknown names or kinds,
 // malformed numbers, pilot inputs beyond the stick's whole travel, angles beyond 90 deg).
 InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
                         const std::vector<std::string>& control_names);

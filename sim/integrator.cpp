@@ -1,5 +1,6 @@
 #include "sim/integrator.h"
 
+#include "core/case_error.h"
 #include "ad/jacobian.h"
 #include "core/layout.h"
 #include "core/multiblade.h"
@@ -265,7 +266,7 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     for (int i : columns_) acc_names.push_back(names.x[i]);
     const std::string where = "simulation at t = " + std::to_string(t);
     linear::check_mass_matrix(b.M, acc_names, where);  // throws SingularMassMatrix when rank-deficient
-    throw std::runtime_error(where + ": the mass matrix of the selected equations is numerically singular "
+    throw OperationFailed(where + ": the mass matrix of the selected equations is numerically singular "
                              "(reciprocal condition number " + std::to_string(b.lu.rcond()) + ")");
   }
   if (neq > 0) b.acc = b.lu.solve(b.rhs);

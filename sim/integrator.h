@@ -68,7 +68,7 @@ class Simulator {
   using Input = std::function<Eigen::VectorXd(double t)>;
 
   // X0 is in the trim representation (rotating rotor DOF, nonrotating controls). Throws
-  // std::invalid_argument for a selection that is not a state-space model.
+  // InvalidInput for a selection that is not a state-space model.
   Simulator(const Model& model, const Selection& selection, const Eigen::VectorXd& X0);
 
   // Rotating rotor DOF and blade outputs, nonrotating blade controls.

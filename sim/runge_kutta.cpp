@@ -1,5 +1,6 @@
 // The explicit Runge-Kutta pairs and the piecewise integration (sim/runge_kutta.h).
 #include "sim/runge_kutta.h"
+#include "core/case_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -111,9 +112,9 @@ OdeSolution dormand_prince(const OdeRhs& f, double t0, const Eigen::VectorXd& z0
   bool reject = false;
   while (true) {
     if (sol.stats.steps + sol.stats.rejected >= opt.max_steps)
-      throw std::runtime_error("dormand_prince: more than max_steps steps at t = " + std::to_string(t));
+      throw OperationFailed("dormand_prince: more than max_steps steps at t = " + std::to_string(t));
     if (h < 1e-14 * std::max(1.0, std::abs(t)))
-      throw std::runtime_error("dormand_prince: step size underflow at t = " + std::to_string(t));
+      throw OperationFailed("dormand_prince: step size underflow at t = " + std::to_string(t));
     bool last = false;
     if (t + 1.01 * h >= tf) h = tf - t, last = true;
     ytmp = y + h * a21 * k1;
@@ -134,7 +135,7 @@ OdeSolution dormand_prince(const OdeRhs& f, double t0, const Eigen::VectorXd& z0
     const double e = rms_scaled(err, sc);
     if (!std::isfinite(e)) {
       if (!y1.allFinite() && h < 1e-10 * std::max(1.0, std::abs(t)))
-        throw std::runtime_error("dormand_prince: the solution is not finite at t = " + std::to_string(t));
+        throw OperationFailed("dormand_prince: the solution is not finite at t = " + std::to_string(t));
       h *= 0.1;
       reject = true;
       ++sol.stats.rejected;
@@ -226,9 +227,9 @@ OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, cons
   bool reject = false;
   while (true) {
     if (sol.stats.steps + sol.stats.rejected >= opt.max_steps)
-      throw std::runtime_error("verner65: more than max_steps steps at t = " + std::to_string(t));
+      throw OperationFailed("verner65: more than max_steps steps at t = " + std::to_string(t));
     if (h < 1e-14 * std::max(1.0, std::abs(t)))
-      throw std::runtime_error("verner65: step size underflow at t = " + std::to_string(t));
+      throw OperationFailed("verner65: step size underflow at t = " + std::to_string(t));
     // steps end on the output times (as the seed calls DVERK from output to output)
     const double tout = output_times[next_out];
     const double h_proposed = h;
@@ -255,7 +256,7 @@ OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, cons
     const double e = rms_scaled(err, sc);
     if (!std::isfinite(e)) {
       if (h < 1e-10 * std::max(1.0, std::abs(t)))
-        throw std::runtime_error("verner65: the solution is not finite at t = " + std::to_string(t));
+        throw OperationFailed("verner65: the solution is not finite at t = " + std::to_string(t));
       h *= 0.1;
       reject = true;
       ++sol.stats.rejected;

@@ -24,6 +24,7 @@ add_test(NAME matrix_export_octave COMMAND test_matrix_export "[octave]")
 set_tests_properties(matrix_export_octave PROPERTIES SKIP_RETURN_CODE 77 LABELS "unit")
 
 add_test(NAME validation_report_smoke COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/validation_report.py --smoke --bin $<TARGET_FILE:rotorad> --flat-wake-profile $<TARGET_FILE:flat_wake_profile> --out ${CMAKE_BINARY_DIR}/validation_smoke)
+set_tests_properties(validation_report_smoke PROPERTIES LABELS "report")
 
 # The installed C++ package: install the built libraries into build/package_consumer/prefix, build
 # examples/consumer against it with find_package(rotorad), run it (cmake/package_consumer_test.cmake).
@@ -32,14 +33,14 @@ add_test(NAME package_consumer
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer -DCLI=$<TARGET_FILE:rotorad>
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
                  "-DGENERATOR=${CMAKE_GENERATOR}" -P ${CMAKE_SOURCE_DIR}/cmake/package_consumer_test.cmake)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 LABELS "package")
 
 # The Python module's pytest suite (tests/python/test_*.py) with the module from build/python.
 if(TARGET rotorad_python)
   add_test(NAME python_module
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(python_module PROPERTIES TIMEOUT 900
+  set_tests_properties(python_module PROPERTIES TIMEOUT 900 LABELS "python"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ROTORAD_CLI=$<TARGET_FILE:rotorad>;ROTORAD_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
 

@@ -305,3 +305,37 @@ TEST_CASE("the simulator refuses an infinite horizon and an unresolvable toleran
   CHECK_THROWS_AS(s.simulate(0.1, 1e-300, 3), std::invalid_argument);
   CHECK_THROWS_AS(s.simulate(0.1, std::numeric_limits<double>::quiet_NaN(), 3), std::invalid_argument);
 }
+
+TEST_CASE("faults are typed where they are found: user data, failed results and broken preconditions", "[reliability]") {
+  // core/case_error.h: InvalidInput for data a layer cannot use (analysis/ names its file and key),
+  // OperationFailed for a result that cannot be had, std::invalid_argument alone for a caller's
+  // broken precondition, which must not be reported as a bad case file
+  const Case c = load_case("uh60a");
+  const Model model = build_model(c);
+  Selection s = c.linearization.selection;
+  s.fixed_rate_dofs = {kThetaY};  // displacements without their rates
+  CHECK_THROWS_AS(linear::Linearizer(model, s, linear::Frame::kNonrotating), InvalidInput);
+  const linear::Linearizer lin(model, c.linearization.selection, linear::Frame::kNonrotating);
+  const Eigen::VectorXd wrong_size = Eigen::VectorXd::Zero(3);
+  try {
+    (void)lin.linearize(wrong_size);
+    FAIL("a state of the wrong size was linearized");
+  } catch (const InvalidInput&) {
+    FAIL("a broken precondition was typed as the user's data");
+  } catch (const std::invalid_argument&) {
+  }
+  // an integration whose solution blows up is a failed operation, not an internal error
+  const sim::OdeRhs blow_up = [](double, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = z.cwiseProduct(z); };
+  sim::RkOptions o;
+  CHECK_THROWS_AS(sim::integrate(blow_up, 0.0, Eigen::VectorXd::Constant(1, 1.0), {2.0}, o), OperationFailed);
+  // a trim hold on the azimuth is the user's option, named as such
+  analysis::TrimOptions to;
+  to.flight.speed_kt = 100.0;
+  to.flight.holds = {{"psi", 0.0}};
+  try {
+    (void)analysis::trim(c, model, to);
+    FAIL("a hold on the azimuth was accepted");
+  } catch (const OptionError& e) {
+    CHECK(e.key() == "hold");
+  }
+}

@@ -1,5 +1,6 @@
 #include "trim/harmonic_balance.h"
 
+#include "core/case_error.h"
 #include "core/units.h"
 #include "ad/jacobian.h"
 #include "core/layout.h"
@@ -25,7 +26,7 @@ constexpr int kChunk = ad::kChunk;
 int component_index(int nb, const std::string& name) {
   const auto names = multiblade_component_names(nb);
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::invalid_argument("unknown multiblade component " + name);
+  if (it == names.end()) throw InvalidInput("unknown multiblade component " + name);
   return static_cast<int>(it - names.begin());
 }
 
@@ -94,7 +95,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   for (int i : s.fixed_rate_dofs) fixed_x_.push_back(L.fd() + i), unknown_names_.push_back(dof_names[i] + "_dot");
   const auto aug = augmented_state_names(L.nx);
   for (int i : s.augmented) {
-    if (i >= L.nx) throw std::invalid_argument("trim: augmented states need Pitt/Peters inflow");
+    if (i >= L.nx) throw InvalidInput("trim: augmented states need Pitt/Peters inflow");
     fixed_x_.push_back(L.x() + i), unknown_names_.push_back(aug[i]);
   }
   const auto comps = multiblade_component_names(L.nb);
@@ -159,7 +160,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
     add_to_group("sideslip");
   }
   if (settings.azimuth_points < 2 * nh + 1)
-    throw std::invalid_argument("trim: azimuth points must be at least 2 harmonics + 1");
+    throw InvalidInput("trim: azimuth points must be at least 2 harmonics + 1");
   // incidence schedules (the loader checked that the mixer has the schedule's input)
   for (size_t j = 0; j < P.tail_surfaces.size(); ++j) {
     const auto& sp = P.tail_surfaces[j];
@@ -172,7 +173,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
     const MixerParameters& mx = P.mixer;
     const auto it = std::find(mx.inputs.begin(), mx.inputs.end(), sp.schedule.input);
     if (it == mx.inputs.end())
-      throw std::invalid_argument("trim: the schedule of " + sp.name + " reads mixer input " + sp.schedule.input +
+      throw InvalidInput("trim: the schedule of " + sp.name + " reads mixer input " + sp.schedule.input +
                                   ", which the mixer does not have");
     const int k = static_cast<int>(it - mx.inputs.begin());
     const Eigen::MatrixXd G_inv = mx.gain.fullPivLu().inverse();
@@ -185,7 +186,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   // An empty selection has nothing to solve; residual() seeds from V(0), so it is refused here
   // rather than crashing there (a case cut after [trim], or --set trim.*=[]).
   if (unknowns() == 0 || equations() == 0)
-    throw std::invalid_argument("trim: the selection is empty (" + std::to_string(unknowns()) + " unknowns, " +
+    throw InvalidInput("trim: the selection is empty (" + std::to_string(unknowns()) + " unknowns, " +
                                 std::to_string(equations()) + " equations): select unknowns and equations in [trim]");
 }
 
@@ -231,12 +232,12 @@ T sideslip_residual(const Layout& L, const VectorX<T>& X, double beta) {
 
 void HarmonicBalance::hold(int xi, double value) {
   const Layout& L = model_->layout();
-  if (xi < 0 || xi >= L.size_x()) throw std::invalid_argument("hold: no such model input");
-  if (xi < L.f()) throw std::invalid_argument("hold: rotor DOF come from the trim's Fourier coefficients");
-  if (xi == L.f() + kPsi) throw std::invalid_argument("hold: the azimuth is not an input");
+  if (xi < 0 || xi >= L.size_x()) throw InvalidInput("hold: no such model input");
+  if (xi < L.f()) throw InvalidInput("hold: rotor DOF come from the trim's Fourier coefficients");
+  if (xi == L.f() + kPsi) throw InvalidInput("hold: the azimuth is not an input");
   if (std::find(fixed_x_.begin(), fixed_x_.end(), xi) != fixed_x_.end())
-    throw std::invalid_argument("hold: the trim adjusts this input");
-  if (!std::isfinite(value)) throw std::invalid_argument("hold: the value must be finite");
+    throw InvalidInput("hold: the trim adjusts this input");
+  if (!std::isfinite(value)) throw InvalidInput("hold: the value must be finite");
   base_(xi) = value;
   // a held incidence overrides the surface's schedule
   scheduled_.erase(std::remove_if(scheduled_.begin(), scheduled_.end(), [&](const ScheduledSurface& ss) { return ss.x_index == xi; }),

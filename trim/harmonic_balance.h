@@ -37,7 +37,7 @@ struct EquationGroup {
 
 class HarmonicBalance {
  public:
-  // Throws std::invalid_argument for a selection it cannot solve: no unknowns or no equations,
+  // Throws InvalidInput for a selection it cannot solve: no unknowns or no equations,
   // augmented states without Pitt/Peters inflow, too few azimuth points.
   HarmonicBalance(const Model& model, const TrimSettings& settings, const FlightCondition& flight);
 
@@ -55,7 +55,7 @@ class HarmonicBalance {
 
   // Sets the value of a model input the trim does not adjust (e.g. the blade collective when only
   // the rotor is trimmed, a stabilator incidence, a fixed roll angle). Throws
-  // std::invalid_argument for an adjusted unknown, a rotor DOF or the azimuth.
+  // InvalidInput for an adjusted unknown, a rotor DOF or the azimuth.
   void hold(int x_index, double value);
   // Surfaces whose incidence follows their schedule (tail.surfaces[i].schedule) in this trim: those
   // with a schedule whose i_TS is neither adjusted nor held. X indices of their i_TS inputs.

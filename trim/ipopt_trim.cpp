@@ -1,5 +1,6 @@
 #include "trim/ipopt_trim.h"
 
+#include "core/case_error.h"
 #include "core/layout.h"
 #include "core/plugin_loader.h"
 #include "trim/ipopt_plugin.h"
@@ -66,7 +67,7 @@ std::optional<StickRows> stick_rows(const HarmonicBalance& hb) {
       any = true;
     } else {  // a control the trim does not adjust keeps its set value
       const int xi = input_index(L, mx.controls[k]);
-      if (xi < L.theta()) throw std::invalid_argument("mixer control " + mx.controls[k] + " is not a model input");
+      if (xi < L.theta()) throw InvalidInput("mixer control " + mx.controls[k] + " is not a model input");
       s.b += P.col(k) * hb.base_state()(xi);
     }
   }
@@ -100,8 +101,8 @@ class TrimProblem {
     upper_ = Eigen::VectorXd::Constant(n, 1e19);
     for (const UnknownBound& b : o.bounds) {
       const int j = find_unknown(hb, b.name);
-      if (j < 0) throw std::invalid_argument("bound on " + b.name + ", which is not a trim unknown");
-      if (!(b.lower <= b.upper)) throw std::invalid_argument("bound on " + b.name + ": lower above upper");
+      if (j < 0) throw InvalidInput("bound on " + b.name + ", which is not a trim unknown");
+      if (!(b.lower <= b.upper)) throw InvalidInput("bound on " + b.name + ": lower above upper");
       lower_(j) = b.lower, upper_(j) = b.upper;
     }
     // control-deviation objective: the control unknowns and their reference values
@@ -112,7 +113,7 @@ class TrimProblem {
     for (const auto& [name, value] : o.reference) {
       const int j = find_unknown(hb, name);
       if (j < 0 || hb.unknown_x_index(j) < L.theta())
-        throw std::invalid_argument("reference for " + name + ", which is not a control the trim adjusts");
+        throw InvalidInput("reference for " + name + ", which is not a control the trim adjusts");
       reference_(j) = value;
     }
     const auto& P = hb.model().parameters();
@@ -363,7 +364,7 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   char error[512] = "";
   const int failed = ipopt_plugin().solve(&nlp, &io, solution.data(), &out, error, sizeof error);
   problem.rethrow_callback_exception();
-  if (failed) throw std::runtime_error(std::string("Ipopt failed: ") + error);
+  if (failed) throw OperationFailed(std::string("Ipopt failed: ") + error);
   r.V = out.has_solution ? solution : start;
   Eigen::VectorXd F;
   if (const Eigen::VectorXd* at_solution = problem.residual_at(r.V)) F = *at_solution;

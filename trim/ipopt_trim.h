@@ -56,10 +56,10 @@ struct IpoptTrimOptions {
   std::shared_ptr<TrimStructureCache> structure_cache;
 };
 
-// Solves from V0 (default: the harmonic balance's initial guess). Throws std::invalid_argument
+// Solves from V0 (default: the harmonic balance's initial guess). Throws InvalidInput
 // for options that name unknown variables. Ipopt itself runs in the plugin librotorad_ipopt.so
 // (trim/ipopt_plugin.h), opened on the first call: PluginUnavailable (core/plugin_loader.h) naming
-// it and every place tried when it cannot be opened; std::runtime_error when Ipopt throws.
+// it and every place tried when it cannot be opened; OperationFailed when Ipopt fails.
 TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& options, const Eigen::VectorXd* V0 = nullptr);
 
 // Opens librotorad_ipopt.so (and librotorad_colpack.so, ad/colpack_plugin.h) now (solve_ipopt
