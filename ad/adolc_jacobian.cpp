@@ -37,8 +37,10 @@ void adolc_jacobian(const Model& model, const Representation& rep, const Eigen::
   if (jacobian(kTag, m, n, x.data(), rows.data()) < 0) throw std::runtime_error("ADOL-C jacobian failed");
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < n; ++j) {
-      if (i < L.size_e()) dE(i, j) = rows[i][j];
-      else dY(i - L.size_e(), j) = rows[i][j];
+      if (i < L.size_e())
+        dE(i, j) = rows[i][j];
+      else
+        dY(i - L.size_e(), j) = rows[i][j];
     }
 #endif
 }

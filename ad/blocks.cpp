@@ -5,10 +5,9 @@
 namespace rotorad::ad {
 
 const std::vector<Block>& all_blocks() {
-  static const std::vector<Block> b{Block::kRotorDof,   Block::kRotorRate,      Block::kRotorAccel,
-                                    Block::kFixedDof,   Block::kFixedRate,      Block::kFixedAccel,
-                                    Block::kAugmented,  Block::kAugmentedRate,  Block::kBladeControl,
-                                    Block::kFixedControl};
+  static const std::vector<Block> b{
+      Block::kRotorDof,   Block::kRotorRate, Block::kRotorAccel,    Block::kFixedDof,     Block::kFixedRate,
+      Block::kFixedAccel, Block::kAugmented, Block::kAugmentedRate, Block::kBladeControl, Block::kFixedControl};
   return b;
 }
 

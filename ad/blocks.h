@@ -9,16 +9,16 @@
 namespace rotorad::ad {
 
 enum class Block {
-  kRotorDof,        // r
-  kRotorRate,       // r'
-  kRotorAccel,      // r''
-  kFixedDof,        // f
-  kFixedRate,       // f'
-  kFixedAccel,      // f''
-  kAugmented,       // x
-  kAugmentedRate,   // x'
-  kBladeControl,    // theta
-  kFixedControl,    // u
+  kRotorDof,       // r
+  kRotorRate,      // r'
+  kRotorAccel,     // r''
+  kFixedDof,       // f
+  kFixedRate,      // f'
+  kFixedAccel,     // f''
+  kAugmented,      // x
+  kAugmentedRate,  // x'
+  kBladeControl,   // theta
+  kFixedControl,   // u
 };
 
 const std::vector<Block>& all_blocks();

@@ -14,8 +14,8 @@ extern "C" {
 // rows (row i: its count of columns, then their 0-based indices), largest-first ordering.
 // colours: cols entries, ColPack's colour of each column (not renumbered). 0 on success; nonzero
 // with a message in `error` (error_size bytes, NUL-terminated) when ColPack failed.
-typedef int (*rotorad_colpack_colour_fn)(int rows, int cols, unsigned int** compressed_rows, int* colours,
-                                         char* error, std::size_t error_size);
+typedef int (*rotorad_colpack_colour_fn)(int rows, int cols, unsigned int** compressed_rows, int* colours, char* error,
+                                         std::size_t error_size);
 int rotorad_colpack_colour_columns(int rows, int cols, unsigned int** compressed_rows, int* colours, char* error,
                                    std::size_t error_size);
 

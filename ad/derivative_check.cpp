@@ -26,8 +26,8 @@ DerivativeCheck check_derivatives(const Model& model, const Representation& rep,
   // be small results of large terms.
   Eigen::VectorXd EY0(E0.size() + Y0.size());
   EY0 << E0, Y0;
-  const int group_start[] = {L.r_eq(), L.f_eq(), L.x_eq(), L.size_e() + L.w(), L.size_e() + L.y(),
-                             L.size_e() + L.size_y()};
+  const int group_start[] = {L.r_eq(),           L.f_eq(),           L.x_eq(),
+                             L.size_e() + L.w(), L.size_e() + L.y(), L.size_e() + L.size_y()};
   Eigen::VectorXd magnitude(EY0.size());
   for (int g = 0; g < 5; ++g) {
     const int n = group_start[g + 1] - group_start[g];

@@ -6,8 +6,8 @@
 
 namespace rotorad::ad {
 
-void evaluate_double(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                     Eigen::VectorXd& E, Eigen::VectorXd& Y, RotorSummary<double>* summary) {
+void evaluate_double(const Model& model, const Representation& rep, const Eigen::VectorXd& X, Eigen::VectorXd& E,
+                     Eigen::VectorXd& Y, RotorSummary<double>* summary) {
   E.resize(model.layout().size_e());
   Y.resize(model.layout().size_y());
   evaluate<double>(model, rep, X, E, Y, summary);
@@ -147,17 +147,17 @@ int chunk_passes(int columns) {
   return (wide + kChunk - 1) / kChunk + (wide < columns ? 1 : 0);
 }
 
-void jacobian(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-              const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY,
-              Eigen::VectorXd* E, Eigen::VectorXd* Y) {
+void jacobian(const Model& model, const Representation& rep, const Eigen::VectorXd& X, const std::vector<int>& columns,
+              Eigen::MatrixXd& dE, Eigen::MatrixXd& dY, Eigen::VectorXd* E, Eigen::VectorXd* Y) {
 #ifdef ROTORAD_FEW_SCALARS
   jacobian_chunked<AutoDiffN<8>, 8>(model, rep, X, columns, dE, dY, E, Y);
 #else
   const int n = checked_and_sized(model, columns, dE, dY);
   const int wide = chunk_split(n);
   if (wide > 0 || n == 0) jacobian_range<AutoDiffN<16>, 16>(model, rep, X, columns, 0, wide, dE, dY, E, Y);
-  if (wide < n) jacobian_range<AutoDiffN<8>, 8>(model, rep, X, columns, wide, n, dE, dY, wide == 0 ? E : nullptr,
-                                                wide == 0 ? Y : nullptr);
+  if (wide < n)
+    jacobian_range<AutoDiffN<8>, 8>(model, rep, X, columns, wide, n, dE, dY, wide == 0 ? E : nullptr,
+                                    wide == 0 ? Y : nullptr);
 #endif
 }
 
@@ -211,8 +211,8 @@ int widest_chunk() {
 }
 
 void jacobian_with_chunk(int chunk, const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY,
-                         Eigen::VectorXd* E, Eigen::VectorXd* Y) {
+                         const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY, Eigen::VectorXd* E,
+                         Eigen::VectorXd* Y) {
   switch (chunk) {
     case 8: return jacobian_chunked<AutoDiffN<8>, 8>(model, rep, X, columns, dE, dY, E, Y);
 #ifndef ROTORAD_FEW_SCALARS
@@ -226,8 +226,8 @@ void jacobian_with_chunk(int chunk, const Model& model, const Representation& re
 }
 
 void central_difference(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                        const std::vector<int>& columns, const std::vector<double>& steps,
-                        Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
+                        const std::vector<int>& columns, const std::vector<double>& steps, Eigen::MatrixXd& dE,
+                        Eigen::MatrixXd& dY) {
   const Layout& L = model.layout();
   if (steps.size() != columns.size()) throw std::invalid_argument("central_difference: one step per column");
   dE.resize(L.size_e(), columns.size());
@@ -246,8 +246,8 @@ void central_difference(const Model& model, const Representation& rep, const Eig
 }
 
 void forward_difference(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                        const std::vector<int>& columns, const std::vector<double>& steps,
-                        Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
+                        const std::vector<int>& columns, const std::vector<double>& steps, Eigen::MatrixXd& dE,
+                        Eigen::MatrixXd& dY) {
   const Layout& L = model.layout();
   if (steps.size() != columns.size()) throw std::invalid_argument("forward_difference: one step per column");
   dE.resize(L.size_e(), columns.size());
@@ -264,20 +264,29 @@ void forward_difference(const Model& model, const Representation& rep, const Eig
   }
 }
 
-std::vector<double> finite_difference_steps(const Layout& L, const std::vector<int>& columns,
-                                            const Eigen::VectorXd& X, const FiniteDifferenceSteps& s) {
+std::vector<double> finite_difference_steps(const Layout& L, const std::vector<int>& columns, const Eigen::VectorXd& X,
+                                            const FiniteDifferenceSteps& s) {
   std::vector<double> h;
   for (int c : columns) {
     double base = s.fixed_control;
-    if (c < L.rd()) base = s.rotor;
-    else if (c < L.rdd()) base = s.rotor_rate;
-    else if (c < L.f()) base = s.rotor_accel;
-    else if (c < L.fd()) base = s.fixed;
-    else if (c < L.fdd()) base = s.fixed_rate;
-    else if (c < L.x()) base = s.fixed_accel;
-    else if (c < L.xd()) base = s.augmented;
-    else if (c < L.theta()) base = s.augmented_rate;
-    else if (c < L.u()) base = s.blade_control;
+    if (c < L.rd())
+      base = s.rotor;
+    else if (c < L.rdd())
+      base = s.rotor_rate;
+    else if (c < L.f())
+      base = s.rotor_accel;
+    else if (c < L.fd())
+      base = s.fixed;
+    else if (c < L.fdd())
+      base = s.fixed_rate;
+    else if (c < L.x())
+      base = s.fixed_accel;
+    else if (c < L.xd())
+      base = s.augmented;
+    else if (c < L.theta())
+      base = s.augmented_rate;
+    else if (c < L.u())
+      base = s.blade_control;
     h.push_back(base * (1.0 + std::abs(X(c))));
   }
   return h;

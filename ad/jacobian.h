@@ -23,9 +23,8 @@ inline constexpr int kChunk = 16;
 
 // d(E, Y)/dX(columns) at X. dE is size_e x columns.size(), dY size_y x columns.size().
 // E and Y (optional) receive the values at X.
-void jacobian(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-              const std::vector<int>& columns, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY,
-              Eigen::VectorXd* E = nullptr, Eigen::VectorXd* Y = nullptr);
+void jacobian(const Model& model, const Representation& rep, const Eigen::VectorXd& X, const std::vector<int>& columns,
+              Eigen::MatrixXd& dE, Eigen::MatrixXd& dY, Eigen::VectorXd* E = nullptr, Eigen::VectorXd* Y = nullptr);
 
 // The same with a chosen chunk width (8 or 16; 0 selects the heap-allocating dynamic-size
 // AutoDiffScalar<VectorXd>, which carries all columns at once), for benchmarks and for callers
@@ -60,13 +59,13 @@ int chunk_passes(int columns);
 
 // Two-point central differences with one step per column (eq. 225).
 void central_difference(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                        const std::vector<int>& columns, const std::vector<double>& steps,
-                        Eigen::MatrixXd& dE, Eigen::MatrixXd& dY);
+                        const std::vector<int>& columns, const std::vector<double>& steps, Eigen::MatrixXd& dE,
+                        Eigen::MatrixXd& dY);
 
 // One-sided (forward) differences, one evaluation per column plus one at X.
 void forward_difference(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                        const std::vector<int>& columns, const std::vector<double>& steps,
-                        Eigen::MatrixXd& dE, Eigen::MatrixXd& dY);
+                        const std::vector<int>& columns, const std::vector<double>& steps, Eigen::MatrixXd& dE,
+                        Eigen::MatrixXd& dY);
 
 // Perturbation sizes per block of X (the seed's Delta tables, e.g. Table 9: 1e-5 to 1e-6),
 // scaled by (1 + |x|) so that large inputs (positions, speeds) get proportionate steps.
@@ -77,8 +76,7 @@ struct FiniteDifferenceSteps {
   double blade_control = 1e-6, fixed_control = 1e-5;
 };
 std::vector<double> finite_difference_steps(const Layout& layout, const std::vector<int>& columns,
-                                            const Eigen::VectorXd& X,
-                                            const FiniteDifferenceSteps& steps = {});
+                                            const Eigen::VectorXd& X, const FiniteDifferenceSteps& steps = {});
 
 // Indices of X holding the accelerations: r'', f'' and the augmented rates x'.
 std::vector<int> acceleration_columns(const Layout& layout);
@@ -88,7 +86,7 @@ std::vector<int> acceleration_columns(const Layout& layout);
 Eigen::MatrixXd mass_matrix(const Model& model, const Representation& rep, const Eigen::VectorXd& X);
 
 // Evaluate in double: convenience wrapper that sizes E and Y.
-void evaluate_double(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                     Eigen::VectorXd& E, Eigen::VectorXd& Y, RotorSummary<double>* summary = nullptr);
+void evaluate_double(const Model& model, const Representation& rep, const Eigen::VectorXd& X, Eigen::VectorXd& E,
+                     Eigen::VectorXd& Y, RotorSummary<double>* summary = nullptr);
 
 }  // namespace rotorad::ad

@@ -59,7 +59,8 @@ struct SeededSprings {
     if constexpr (carries_seeds_v<T>) {
       Vec3<T> K, C;
       for (int i = 0; i < 3; ++i) {
-        K(i) = seed_input<T>(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
+        K(i) =
+            seed_input<T>(stiffness_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringStiffnessX) + i]);
         C(i) = seed_input<T>(damping_xyz(i), directions[static_cast<size_t>(ModelCoefficient::kSpringDampingX) + i]);
       }
       if constexpr (std::is_same_v<Springs, NonorthogonalSprings>) {  // (flap, lag, torsion) = (y, z, x)
@@ -81,10 +82,11 @@ struct SeededLagDamper {
   template <typename T>
   Vec3<T> operator()(const HingeState<T>& s) const {
     if constexpr (carries_seeds_v<T>) {
-      return LinearLagDamper::moments(s, seed_input<T>(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
-                                      seed_input<T>(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
-                                      seed_input<T>(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
-                                      seed_input<T>(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
+      return LinearLagDamper::moments(
+          s, seed_input<T>(base.stiffness, direction(directions, ModelCoefficient::kLagDamperStiffness)),
+          seed_input<T>(base.damping, direction(directions, ModelCoefficient::kLagDamperDamping)),
+          seed_input<T>(base.arm, direction(directions, ModelCoefficient::kLagDamperArm)),
+          seed_input<T>(base.zero_angle, direction(directions, ModelCoefficient::kLagDamperZeroAngle)));
     } else {
       return base(s);
     }
@@ -107,7 +109,8 @@ ModelSeed model_seed_of(ModelCoefficient c) {
 bool enters_section(ModelCoefficient c) {
   return component_of(c) == Component::kSection || c == ModelCoefficient::kAirDensity;
 }
-static_assert(static_cast<int>(ModelCoefficient::kTailSurfaceArea4) - static_cast<int>(ModelCoefficient::kFuselageMass) + 1 ==
+static_assert(static_cast<int>(ModelCoefficient::kTailSurfaceArea4) -
+                      static_cast<int>(ModelCoefficient::kFuselageMass) + 1 ==
                   kModelSeeds,
               "one model coefficient per model seed, in the same order");
 static_assert(static_cast<int>(ModelCoefficient::kCgWaterline) - static_cast<int>(ModelCoefficient::kFuselageMass) ==
@@ -128,7 +131,7 @@ bool can_seed(const Model& model, ModelCoefficient c) {
              (s.type == SpringType::kOrthogonal && spring == "orthogonal");
     case Component::kLagDamper:
       return s.type == SpringType::kUser && s.user_model == "linear-lag-damper" && spring == "linear-lag-damper";
-    case Component::kModelData: {  // read by the evaluation itself; a tail surface the model has
+    case Component::kModelData: {              // read by the evaluation itself; a tail surface the model has
       if (c == ModelCoefficient::kAirDensity)  // also in the section, and the fuselage's loads by their linearity
         return model.section_aero_model().name() == "greenberg" &&
                (model.fuselage_aero_model().name() == "drag-area" || model.fuselage_aero_model().name() == "table");
@@ -187,7 +190,8 @@ Model copy_with_seeded_components(const Model& model, const HelicopterParameters
     m.base.density = P.environment.air_density;
     m.base.velocity_epsilon = model.velocity_epsilon();
     m.directions = directions;
-    copy.set_section_aero_model(std::make_shared<SectionAeroModelAdapter<SeededGreenbergSection>>(m, "greenberg (seeded)"));
+    copy.set_section_aero_model(
+        std::make_shared<SectionAeroModelAdapter<SeededGreenbergSection>>(m, "greenberg (seeded)"));
   }
   if (springs) {  // as core/model.cpp's default_spring_model builds them
     const SpringParameters& s = P.rotor.springs;
@@ -198,7 +202,8 @@ Model copy_with_seeded_components(const Model& model, const HelicopterParameters
       m.stiffness_xyz = s.stiffness;
       m.damping_xyz = s.damping;
       m.directions = directions;
-      copy.set_spring_model(std::make_shared<SpringModelAdapter<SeededSprings<NonorthogonalSprings>>>(m, "nonorthogonal (seeded)"));
+      copy.set_spring_model(
+          std::make_shared<SpringModelAdapter<SeededSprings<NonorthogonalSprings>>>(m, "nonorthogonal (seeded)"));
     } else if (s.type == SpringType::kOrthogonal) {
       SeededSprings<OrthogonalSprings> m;
       m.base.stiffness_xyz = s.stiffness;
@@ -206,7 +211,8 @@ Model copy_with_seeded_components(const Model& model, const HelicopterParameters
       m.stiffness_xyz = s.stiffness;
       m.damping_xyz = s.damping;
       m.directions = directions;
-      copy.set_spring_model(std::make_shared<SpringModelAdapter<SeededSprings<OrthogonalSprings>>>(m, "orthogonal (seeded)"));
+      copy.set_spring_model(
+          std::make_shared<SpringModelAdapter<SeededSprings<OrthogonalSprings>>>(m, "orthogonal (seeded)"));
     } else {
       SeededLagDamper m;
       m.base = LinearLagDamper{s.lag_damper_stiffness, s.lag_damper_damping, s.lag_damper_arm, s.lag_damper_zero_angle};
@@ -216,7 +222,6 @@ Model copy_with_seeded_components(const Model& model, const HelicopterParameters
   }
   return copy;
 }
-
 
 }  // namespace
 
@@ -245,7 +250,8 @@ Model seeded_copy(const Model& model, const std::vector<ModelCoefficient>& coeff
 
 Model coefficient_copy(const Model& model, ModelCoefficient c, double value) {
   if (!can_seed(model, c))
-    throw std::invalid_argument("coefficient_copy: the model's component is not the built-in one its parameters describe");
+    throw std::invalid_argument(
+        "coefficient_copy: the model's component is not the built-in one its parameters describe");
   if (component_of(c) == Component::kModelData) {  // the copy's parameters hold the value
     HelicopterParameters P = model.parameters();
     if (c == ModelCoefficient::kAirDensity) P.environment.air_density = value;
@@ -276,8 +282,7 @@ Eigen::MatrixXd seed_derivatives(const VectorX<SeedScalar>& v, int n) {
 }
 
 void coefficient_partials(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                          const std::vector<ModelCoefficient>& coefficients, Eigen::MatrixXd& dE,
-                          Eigen::MatrixXd& dY) {
+                          const std::vector<ModelCoefficient>& coefficients, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY) {
   const Layout& L = model.layout();
   if (X.size() != L.size_x()) throw std::invalid_argument("coefficient_partials: X has the wrong size");
   const Eigen::Index n = static_cast<Eigen::Index>(coefficients.size());

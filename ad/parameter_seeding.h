@@ -44,25 +44,25 @@ enum class ModelCoefficient {
   kLagDamperArm,          // rotor.springs.lag_damper.arm
   kLagDamperZeroAngle,    // rotor.springs.lag_damper.zero_angle
   // the model's own data, read at evaluation time (core/model.h ModelSeed)
-  kFuselageMass,          // fuselage.mass
-  kFuselageIxx,           // fuselage.inertia.ixx
-  kFuselageIyy,           // fuselage.inertia.iyy
-  kFuselageIzz,           // fuselage.inertia.izz
-  kFuselageIxy,           // fuselage.inertia.ixy, .ixz, .iyz
+  kFuselageMass,  // fuselage.mass
+  kFuselageIxx,   // fuselage.inertia.ixx
+  kFuselageIyy,   // fuselage.inertia.iyy
+  kFuselageIzz,   // fuselage.inertia.izz
+  kFuselageIxy,   // fuselage.inertia.ixy, .ixz, .iyz
   kFuselageIxz,
   kFuselageIyz,
-  kAirDensity,            // environment.air_density (also the section's)
-  kBladeMass,             // rotor.blade.mass
-  kBladeCgX,              // rotor.blade.cg[0..2]
+  kAirDensity,  // environment.air_density (also the section's)
+  kBladeMass,   // rotor.blade.mass
+  kBladeCgX,    // rotor.blade.cg[0..2]
   kBladeCgY,
   kBladeCgZ,
-  kFirstOffset,           // rotor.first_offset
-  kTwistRoot,             // rotor.aero.twist_root
-  kTwistSlope,            // rotor.aero.twist_slope
-  kCgStation,             // fuselage.cg.station, .buttline, .waterline
+  kFirstOffset,  // rotor.first_offset
+  kTwistRoot,    // rotor.aero.twist_root
+  kTwistSlope,   // rotor.aero.twist_slope
+  kCgStation,    // fuselage.cg.station, .buttline, .waterline
   kCgButtline,
   kCgWaterline,
-  kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i, i < kMaxSeededTailSurfaces
+  kTailSurfaceArea0,  // tail.surfaces[i].area is kTailSurfaceArea0 + i, i < kMaxSeededTailSurfaces
   kTailSurfaceArea1,
   kTailSurfaceArea2,
   kTailSurfaceArea3,
@@ -96,8 +96,7 @@ Model coefficient_copy(const Model& model, ModelCoefficient c, double value);
 // The exact partials of E and Y at the double state X in `coefficients` (any number: passes of
 // kSeedDirections).
 void coefficient_partials(const Model& model, const Representation& rep, const Eigen::VectorXd& X,
-                          const std::vector<ModelCoefficient>& coefficients, Eigen::MatrixXd& dE,
-                          Eigen::MatrixXd& dY);
+                          const std::vector<ModelCoefficient>& coefficients, Eigen::MatrixXd& dE, Eigen::MatrixXd& dY);
 
 // X as a SeedScalar vector with zero derivatives.
 VectorX<SeedScalar> to_seed_scalar(const Eigen::VectorXd& X);

@@ -16,8 +16,8 @@ JacobianTangents jacobian_tangents(const Model&, const Representation&, const Ei
   throw std::logic_error("jacobian_tangents: this build (ROTORAD_FEW_SCALARS) has no second-order scalar");
 }
 
-JacobianTangents directional_tangents(const Model&, const Representation&, const Eigen::VectorXd&, const Eigen::MatrixXd&,
-                                      const Eigen::MatrixXd&) {
+JacobianTangents directional_tangents(const Model&, const Representation&, const Eigen::VectorXd&,
+                                      const Eigen::MatrixXd&, const Eigen::MatrixXd&) {
   throw std::logic_error("directional_tangents: this build (ROTORAD_FEW_SCALARS) has no second-order scalar");
 }
 
@@ -90,7 +90,8 @@ JacobianTangents jacobian_tangents(const Model& model, const Representation& rep
     if (c < 0 || c >= L.size_x()) throw std::out_of_range("jacobian_tangents: column out of range");
   return tangent_passes(model, rep, X, dX, static_cast<int>(columns.size()),
                         [&](VectorX<SecondOrderScalar>& Xa, int start, int width, bool on) {
-                          for (int j = 0; j < width; ++j) Xa(columns[static_cast<size_t>(start + j)]).j(j) = on ? 1.0 : 0.0;
+                          for (int j = 0; j < width; ++j)
+                            Xa(columns[static_cast<size_t>(start + j)]).j(j) = on ? 1.0 : 0.0;
                         });
 }
 

@@ -38,11 +38,9 @@ bool colouring_is_valid(const SparsityPattern& pattern, const std::vector<int>& 
 
 class SparseJacobian {
  public:
-  SparseJacobian(const Model& model, const Representation& rep, std::vector<int> columns,
-                 SparsityPattern pattern);
+  SparseJacobian(const Model& model, const Representation& rep, std::vector<int> columns, SparsityPattern pattern);
   // Convenience: detect the pattern around X.
-  SparseJacobian(const Model& model, const Representation& rep, std::vector<int> columns,
-                 const Eigen::VectorXd& X);
+  SparseJacobian(const Model& model, const Representation& rep, std::vector<int> columns, const Eigen::VectorXd& X);
 
   int rows() const { return pattern_.rows; }
   int cols() const { return pattern_.cols; }

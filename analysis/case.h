@@ -15,7 +15,7 @@
 namespace rotorad {
 
 struct Case {
-  std::string source;   // the file path, or "builtin:<name>"
+  std::string source;  // the file path, or "builtin:<name>"
   HelicopterParameters helicopter;
   TrimSettings trim;
   LinearizationSettings linearization;

@@ -32,10 +32,10 @@ struct FlightSpec {
   double climb_ft_per_min = 0.0;  // nondimensional cases: V_z / (Omega R)
   double track_deg = 0.0;
   std::optional<Wind> wind;
-  double heading_offset_deg = 0.0;      // theta_z minus the air-path direction
-  std::optional<double> sideslip_deg;   // prescribed body-axis side slip (frees theta_z)
-  double turn_rate_deg_per_s = 0.0;     // steady turn, positive to the right
-  std::vector<NamedValue> holds;        // inputs the trim does not adjust, at these values
+  double heading_offset_deg = 0.0;     // theta_z minus the air-path direction
+  std::optional<double> sideslip_deg;  // prescribed body-axis side slip (frees theta_z)
+  double turn_rate_deg_per_s = 0.0;    // steady turn, positive to the right
+  std::vector<NamedValue> holds;       // inputs the trim does not adjust, at these values
 };
 
 // Knots and feet per minute in a case's units (nondimensional cases: fractions of Omega R).

@@ -40,8 +40,10 @@ namespace {
 // What tangents of a linear model need: the open loop, the AD derivatives, a finite azimuth.
 void require_tangent_options(const LinearizeOptions& o) {
   if (o.closed_loop) throw OptionError("closed_loop", "the tangents are of the open-loop model");
-  if (o.derivatives != linear::Derivatives::kAD) throw OptionError("derivatives", "the tangents need the AD derivatives");
-  if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg)) throw OptionError("azimuth", "must be a finite angle in degrees");
+  if (o.derivatives != linear::Derivatives::kAD)
+    throw OptionError("derivatives", "the tangents need the AD derivatives");
+  if (o.azimuth_deg && !std::isfinite(*o.azimuth_deg))
+    throw OptionError("azimuth", "must be a finite angle in degrees");
 }
 
 // The tangents (evaluated, dV, tangents) are all given or none.
@@ -76,12 +78,13 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   linear::StateSpace ss = [&] {
     try {
       if (tangents)
-        return o.azimuth_deg ? linear::linearize_trim_with_tangents(*lin, hb, t.result.V, *dV, *o.azimuth_deg * kPi / 180.0,
-                                                                    *evaluated, *tangents)
-                             : linear::averaged_model_with_tangents(*lin, hb, t.result.V, *dV,
-                                                                    c.linearization.azimuth_points, *evaluated, *tangents);
-      return o.azimuth_deg ? linear::linearize_trim(*lin, hb, t.result.V, *o.azimuth_deg * kPi / 180.0, o.derivatives, step)
-                           : linear::averaged_model(*lin, hb, t.result.V, c.linearization.azimuth_points, o.derivatives, step);
+        return o.azimuth_deg ? linear::linearize_trim_with_tangents(*lin, hb, t.result.V, *dV,
+                                                                    *o.azimuth_deg * kPi / 180.0, *evaluated, *tangents)
+                             : linear::averaged_model_with_tangents(
+                                   *lin, hb, t.result.V, *dV, c.linearization.azimuth_points, *evaluated, *tangents);
+      return o.azimuth_deg
+                 ? linear::linearize_trim(*lin, hb, t.result.V, *o.azimuth_deg * kPi / 180.0, o.derivatives, step)
+                 : linear::averaged_model(*lin, hb, t.result.V, c.linearization.azimuth_points, o.derivatives, step);
     } catch (const linear::SingularMassMatrix& e) {
       throw CaseError(c.source, "linearization", e.what());
     }
@@ -89,7 +92,8 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   // the closed loop of the case's blocks (seed figure 22) around G's model, the blocks
   // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
   if (o.closed_loop) {
-    const Eigen::VectorXd X = linear::trim_point(*lin, hb, t.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
+    const Eigen::VectorXd X =
+        linear::trim_point(*lin, hb, t.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
     Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
     evaluate<double>(model, lin->representation(), X, E, Y);
     try {
@@ -106,8 +110,9 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
       throw OperationFailed(std::string(e.what()) + "; no closed-loop model");
     }
   }
-  r.pilot_inputs = !o.closed_loop && (o.inputs == LinearInputs::kPilot ||
-                                      (o.inputs == LinearInputs::kAuto && o.reduce == Reduction::kBody8 && !P.mixer.empty()));
+  r.pilot_inputs =
+      !o.closed_loop && (o.inputs == LinearInputs::kPilot ||
+                         (o.inputs == LinearInputs::kAuto && o.reduce == Reduction::kBody8 && !P.mixer.empty()));
   // (a selection without the controls the mixer drives: an input error of the case, not an
   // internal one)
   if (r.pilot_inputs) {
@@ -209,7 +214,8 @@ Eigen::MatrixXcd EigenvalueForms::to_eigenvalues(const Eigen::MatrixXcd& d) cons
     out.row(forms_[k]) = body8_ ? Eigen::RowVectorXcd(d.row(2 * i) + d.row(2 * i + 1)) : Eigen::RowVectorXcd(d.row(i));
   }
   for (Eigen::Index i = 0; i < eigenvalues_; ++i)
-    if (conjugate_of_[static_cast<size_t>(i)] >= 0) out.row(i) = out.row(conjugate_of_[static_cast<size_t>(i)]).conjugate();
+    if (conjugate_of_[static_cast<size_t>(i)] >= 0)
+      out.row(i) = out.row(conjugate_of_[static_cast<size_t>(i)]).conjugate();
   return out;
 }
 
@@ -221,7 +227,8 @@ Eigen::MatrixXcd EigenvalueForms::tangents(const std::vector<linear::TrimTangent
   }
 }
 
-Eigen::VectorXcd EigenvalueForms::functional(const Case& rebuilt, const Model& model, const trim::HarmonicBalance& balance) const {
+Eigen::VectorXcd EigenvalueForms::functional(const Case& rebuilt, const Model& model,
+                                             const trim::HarmonicBalance& balance) const {
   std::optional<linear::Linearizer> other;
   try {
     other.emplace(model, rebuilt.linearization.selection, options_.frame);
@@ -231,8 +238,8 @@ Eigen::VectorXcd EigenvalueForms::functional(const Case& rebuilt, const Model& m
   // (the forms are on this model's states: a case whose linear model has others is no neighbour)
   const auto& a = other->states();
   const auto& b = lin_->states();
-  const bool same = a.size() == b.size() &&
-                    std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) { return x.name == y.name; });
+  const bool same = a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                                       [](const auto& x, const auto& y) { return x.name == y.name; });
   if (!same) throw OptionError("param", "the rebuilt case's linear model has other states");
   return to_eigenvalues(jacobians_->functional(*other, balance)).col(0);
 }
@@ -241,8 +248,8 @@ LinearModel linearize_at(const Case& c, const Model& model, const TrimSolution& 
   return linearize_about(c, model, t, o, nullptr, nullptr, nullptr);
 }
 
-LinearModel linearize_at_with_tangents(const Case& c, const Model& model, const TrimSolution& t, const LinearizeOptions& o,
-                                       const Model& evaluated, const Eigen::MatrixXd& dV,
+LinearModel linearize_at_with_tangents(const Case& c, const Model& model, const TrimSolution& t,
+                                       const LinearizeOptions& o, const Model& evaluated, const Eigen::MatrixXd& dV,
                                        std::vector<linear::StateSpaceTangent>& tangents) {
   return linearize_about(c, model, t, o, &evaluated, &dV, &tangents);
 }

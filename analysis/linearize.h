@@ -62,8 +62,8 @@ struct LinearModel {
   std::optional<double> azimuth_deg;
   int averaged_over_points = 0;  // 0 at an azimuth
   bool pilot_inputs = false;
-  std::string time_unit;         // "s", or "1/Omega" for nondimensional cases
-  double wall_seconds = 0.0;     // the linearization, not the trim
+  std::string time_unit;      // "s", or "1/Omega" for nondimensional cases
+  double wall_seconds = 0.0;  // the linearization, not the trim
 };
 
 // Trims, then linearizes. TrimNotConverged when the trim does not converge; CaseError for a
@@ -124,19 +124,19 @@ namespace rotorad {
 template <>
 struct EnumNames<analysis::Reduction> {
   static constexpr const char* option = "reduce";
-  static constexpr std::array<EnumName<analysis::Reduction>, 3> names{{
-      {analysis::Reduction::kNone, "none"},
-      {analysis::Reduction::kQuasiStatic, "quasi-static"},
-      {analysis::Reduction::kBody8, "body8"}}};
+  static constexpr std::array<EnumName<analysis::Reduction>, 3> names{
+      {{analysis::Reduction::kNone, "none"},
+       {analysis::Reduction::kQuasiStatic, "quasi-static"},
+       {analysis::Reduction::kBody8, "body8"}}};
 };
 
 template <>
 struct EnumNames<analysis::LinearInputs> {
   static constexpr const char* option = "inputs";
-  static constexpr std::array<EnumName<analysis::LinearInputs>, 3> names{{
-      {analysis::LinearInputs::kAuto, "auto"},
-      {analysis::LinearInputs::kControls, "controls"},
-      {analysis::LinearInputs::kPilot, "pilot"}}};
+  static constexpr std::array<EnumName<analysis::LinearInputs>, 3> names{
+      {{analysis::LinearInputs::kAuto, "auto"},
+       {analysis::LinearInputs::kControls, "controls"},
+       {analysis::LinearInputs::kPilot, "pilot"}}};
 };
 
 }  // namespace rotorad

@@ -53,8 +53,8 @@ PeriodicModel periodic_model(const Case& c, const Model& model, const PeriodicOp
   }
   // the reconstruction checked at an azimuth between the quadrature nodes
   r.check_azimuth = 0.3 * r.period_azimuth;
-  r.reconstruction_error =
-      periodic::reconstruction_error(r.harmonics, linear::linearize_trim(*lin, hb, V, r.check_azimuth, o.derivatives, step));
+  r.reconstruction_error = periodic::reconstruction_error(
+      r.harmonics, linear::linearize_trim(*lin, hb, V, r.check_azimuth, o.derivatives, step));
   if (o.floquet) {
     periodic::MonodromyOptions mo;
     mo.steps = o.floquet_steps;

@@ -21,8 +21,8 @@ struct PeriodicOptions {
   periodic::HarmonicMethod method = periodic::HarmonicMethod::kGalerkin;
   linear::Derivatives derivatives = linear::Derivatives::kAD;
   bool floquet = false;
-  int floquet_steps = 0;            // uniform steps (even), 0: adaptive
-  double floquet_tolerance = 1e-10; // adaptive steps' error target
+  int floquet_steps = 0;             // uniform steps (even), 0: adaptive
+  double floquet_tolerance = 1e-10;  // adaptive steps' error target
 
   // The checks that need no case, the trim's included: OptionError naming the option.
   void validate() const;
@@ -32,10 +32,10 @@ struct PeriodicModel {
   TrimSolution trim;
   periodic::HarmonicModel harmonics;
   int points = 0;
-  double period_azimuth = 0.0;  // rad of blade-1 azimuth
-  double rotor_speed = 0.0;     // Omega, rad per time unit
-  std::string time_unit;        // "s" or "1/Omega"
-  double check_azimuth = 0.0;   // where the reconstruction was checked against the direct model
+  double period_azimuth = 0.0;        // rad of blade-1 azimuth
+  double rotor_speed = 0.0;           // Omega, rad per time unit
+  std::string time_unit;              // "s" or "1/Omega"
+  double check_azimuth = 0.0;         // where the reconstruction was checked against the direct model
   double reconstruction_error = 0.0;  // relative, on A
   std::optional<periodic::FloquetAnalysis> floquet;
   int floquet_lobatto_points = 0;

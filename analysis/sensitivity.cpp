@@ -243,9 +243,9 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   Eigen::MatrixXd dF_ad(hb.equations(), n_seeded), dV_ad(nv, n_seeded), outputs_ad(ts.output_values.size(), n_seeded);
   for (Eigen::Index first = 0; first < n_seeded; first += ad::kSeedDirections) {  // passes of kSeedDirections
     const Eigen::Index count = std::min<Eigen::Index>(ad::kSeedDirections, n_seeded - first);
-    const Model seeded_model = ad::seeded_copy(
-        model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + first,
-                                                 seeded.coefficients.begin() + first + count));
+    const Model seeded_model =
+        ad::seeded_copy(model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + first,
+                                                                 seeded.coefficients.begin() + first + count));
     const auto seeded_balance = harmonic_balance(c, seeded_model, o.linearize.trim);
     VectorX<ad::SeedScalar> F_ad;
     seeded_balance->residual<ad::SeedScalar>(ad::to_seed_scalar(V), F_ad);
@@ -299,7 +299,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       es.frequency(i) = std::abs(l);
       es.damping(i) = es.frequency(i) > 0.0 ? -l.real() / es.frequency(i) : 0.0;
       bool strip = false;
-      const int d = linear::dominant_state(es.decomposition.right.col(i), ss.states, es.frequency(i), reference_speed, &strip);
+      const int d =
+          linear::dominant_state(es.decomposition.right.col(i), ss.states, es.frequency(i), reference_speed, &strip);
       std::string label = ss.states[static_cast<size_t>(d)].name;
       if (strip) label.resize(label.size() - 4);
       es.labels.push_back(label);
@@ -317,7 +318,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
   // a few second-order evaluations per azimuth and pass), after the loop below, whose differenced
   // parameters add their trim tangents to the same passes and difference the forms' first-order
   // functional at their rebuilt cases (one pass of the forms' directions, not a linear model).
-  const auto seeded_passes = [&](std::vector<Model>& evaluated, const Eigen::MatrixXd& dV_all, Eigen::Index n_coefficients) {
+  const auto seeded_passes = [&](std::vector<Model>& evaluated, const Eigen::MatrixXd& dV_all,
+                                 Eigen::Index n_coefficients) {
     std::vector<linear::TrimTangentPass> passes;
     evaluated.reserve(static_cast<size_t>((dV_all.cols() + kTangentDirections - 1) / kTangentDirections));
     for (Eigen::Index first = 0; first < dV_all.cols(); first += kTangentDirections) {
@@ -342,7 +344,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     for (size_t p = 0; p < passes.size(); ++p) {
       std::vector<linear::StateSpaceTangent> tangents;
       linearize_at_with_tangents(c, model, r.trim, lo, *passes[p].evaluated, passes[p].dV, tangents);
-      for (size_t j = 0; j < tangents.size(); ++j) exact_linear[seeded.index[p * kTangentDirections + j]] = std::move(tangents[j]);
+      for (size_t j = 0; j < tangents.size(); ++j)
+        exact_linear[seeded.index[p * kTangentDirections + j]] = std::move(tangents[j]);
     }
   }
   std::optional<EigenvalueForms> eigenvalue_forms;
@@ -377,14 +380,17 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     if (direction >= 0) {
       rb.cases.assign(kCentral.offsets.size(), RebuiltCase{});
       for (size_t i = 0; i < kCentral.offsets.size(); ++i)
-        rb.cases[i] = {c, std::make_shared<const Model>(ad::coefficient_copy(model, seeded.coefficients[static_cast<size_t>(direction)],
-                                                                             p.value + kCentral.offsets[i] * h))};
+        rb.cases[i] = {
+            c, std::make_shared<const Model>(ad::coefficient_copy(
+                   model, seeded.coefficients[static_cast<size_t>(direction)], p.value + kCentral.offsets[i] * h))};
     } else {
       rb = rebuild_around(p, h, r.model_rebuilds);
     }
     const Stencil& st = *rb.stencil;
     r.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference",
-                            linear_exact ? "ad" : want_linear ? "difference" : ""});
+                            linear_exact  ? "ad"
+                            : want_linear ? "difference"
+                                          : ""});
     const size_t n = st.offsets.size();
 
     // the harmonic balance and the residual at the held trim, at each offset (0: the nominal one)
@@ -396,7 +402,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       } else {
         auto b = harmonic_balance(rb.cases[s].c, *rb.cases[s].model, o.linearize.trim);
         if (b->unknown_names() != hb.unknown_names() || b->equation_names() != hb.equation_names())
-          throw OptionError("param", p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
+          throw OptionError("param",
+                            p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
         balances[s] = std::move(b);
       }
       if (direction >= 0) continue;  // dF/dp is exact: no residual to difference
@@ -405,7 +412,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
         throw OperationFailed(p.name + " = " + std::to_string(p.value + st.offsets[s] * h) +
                               ": the trim residual is not finite there; no sensitivities");
     }
-    const Eigen::VectorXd dV = direction >= 0 ? Eigen::VectorXd(dV_ad.col(direction)) : Eigen::VectorXd(-lu.solve(apply(st, F, h)));
+    const Eigen::VectorXd dV =
+        direction >= 0 ? Eigen::VectorXd(dV_ad.col(direction)) : Eigen::VectorXd(-lu.solve(apply(st, F, h)));
     ts.d_dp.col(col) = dV;
     if (r.model_partials && direction >= 0) {  // exact
       r.model_partials->dE_dp.col(col) = dE_ad.col(direction);
@@ -485,9 +493,10 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       return apply(st, m, h);
     };
     // (an exact tangent never reaches here: its parameter is all exact, above)
-    add_linear_derivatives(r, col,
-                           linear::StateSpaceTangent{matrices(&linear::StateSpace::A), matrices(&linear::StateSpace::B),
-                                                     matrices(&linear::StateSpace::C), matrices(&linear::StateSpace::D)});
+    add_linear_derivatives(
+        r, col,
+        linear::StateSpaceTangent{matrices(&linear::StateSpace::A), matrices(&linear::StateSpace::B),
+                                  matrices(&linear::StateSpace::C), matrices(&linear::StateSpace::D)});
   }
   // the forms along every tangent: the seeded parameters' (and their coefficients), then the
   // differenced ones' (the state only), in shared passes
@@ -497,8 +506,8 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
     dV_all.leftCols(n_seeded) = dV_ad;
     for (Eigen::Index j = 0; j < nd; ++j) dV_all.col(n_seeded + j) = differenced_dV[static_cast<size_t>(j)];
     std::vector<Model> evaluated;
-    const Eigen::MatrixXcd d = dV_all.cols() > 0 ? eigenvalue_forms->tangents(seeded_passes(evaluated, dV_all, n_seeded))
-                                                 : Eigen::MatrixXcd();
+    const Eigen::MatrixXcd d =
+        dV_all.cols() > 0 ? eigenvalue_forms->tangents(seeded_passes(evaluated, dV_all, n_seeded)) : Eigen::MatrixXcd();
     for (Eigen::Index j = 0; j < n_seeded; ++j)
       add_eigenvalue_derivatives(r, static_cast<Eigen::Index>(seeded.index[static_cast<size_t>(j)]), d.col(j));
     for (Eigen::Index j = 0; j < nd; ++j)

@@ -96,7 +96,7 @@ struct TrimSensitivity {
   Eigen::MatrixXd outputs_d_dp;
 };
 
-struct LinearSensitivity {  // (kLinear)
+struct LinearSensitivity {                  // (kLinear)
   std::vector<Eigen::MatrixXd> A, B, C, D;  // one per parameter: dA/dp, ...
 };
 
@@ -105,7 +105,7 @@ struct EigenvalueSensitivity {
   std::vector<std::string> labels;  // dominant state
   linear::EigenDecomposition decomposition;
   Eigen::VectorXd frequency, damping;
-  Eigen::MatrixXcd d_dp;            // d lambda / dp (NaN where not simple)
+  Eigen::MatrixXcd d_dp;  // d lambda / dp (NaN where not simple)
   Eigen::MatrixXd frequency_d_dp, damping_d_dp;
 };
 
@@ -150,7 +150,6 @@ ModelSensitivity model_sensitivity(const Model& base, const std::vector<CasePara
                                    const Eigen::VectorXd& X, const Representation& representation,
                                    double relative_step = 1e-3);
 
-
 }  // namespace rotorad::analysis
 
 namespace rotorad {
@@ -158,11 +157,11 @@ namespace rotorad {
 template <>
 struct EnumNames<analysis::SensitivityOf> {
   static constexpr const char* option = "of";
-  static constexpr std::array<EnumName<analysis::SensitivityOf>, 4> names{{
-      {analysis::SensitivityOf::kTrim, "trim"},
-      {analysis::SensitivityOf::kLinear, "linear"},
-      {analysis::SensitivityOf::kEigenvalues, "eigenvalues"},
-      {analysis::SensitivityOf::kModel, "model"}}};
+  static constexpr std::array<EnumName<analysis::SensitivityOf>, 4> names{
+      {{analysis::SensitivityOf::kTrim, "trim"},
+       {analysis::SensitivityOf::kLinear, "linear"},
+       {analysis::SensitivityOf::kEigenvalues, "eigenvalues"},
+       {analysis::SensitivityOf::kModel, "model"}}};
 };
 
 }  // namespace rotorad

@@ -24,8 +24,8 @@ namespace rotorad::analysis {
 
 namespace {
 
-using units::kPi;
 using units::kDegPerRad;
+using units::kPi;
 constexpr double kMaxRevolutions = IntegrationSettings::kMaxRevolutions;
 constexpr double kMinTolerance = IntegrationSettings::kMinTolerance;
 constexpr int kMaxOutputPoints = IntegrationSettings::kMaxOutputPoints;
@@ -57,8 +57,8 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   const auto& P = c.helicopter;
   const Layout& L = model.layout();
   const bool cvode = o.integrator == Integrator::kCvode, ida = o.integrator == Integrator::kIda;
-  const sim::RkMethod method = o.integrator == Integrator::kVerner65 ? sim::RkMethod::kVerner65
-                                                                      : sim::RkMethod::kDormandPrince54;
+  const sim::RkMethod method =
+      o.integrator == Integrator::kVerner65 ? sim::RkMethod::kVerner65 : sim::RkMethod::kDormandPrince54;
   IntegrationSettings settings = c.integration;
   if (o.final_time) settings.final_time = *o.final_time;
   if (o.tolerance) settings.tolerance = *o.tolerance;
@@ -154,16 +154,21 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
       // the implicit form E(z', z, u) = 0 directly, inputs from the left at the segment's end
       const double t_input_max = std::nextafter(outs.back(), -INFINITY);
       const auto du = [&](double t) { return u(std::min(t, t_input_max)); };
-      const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& res) {
-        if (closed) closed->residual(*implicit, t, y, yp, du(t), res);
-        else implicit->residual(t, y, yp, du(t), res);
+      const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
+                                     Eigen::VectorXd& res) {
+        if (closed)
+          closed->residual(*implicit, t, y, yp, du(t), res);
+        else
+          implicit->residual(t, y, yp, du(t), res);
         if (o.progress) o.progress(t, settings.final_time);
       };
       const sim::DaeJacobian J = [&](double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
                                      Eigen::MatrixXd& Jm) { implicit->jacobian(t, cj, y, yp, du(t), Jm); };
       Eigen::VectorXd yp0;
-      if (closed) closed->derivative(a, za, u(a), yp0);
-      else yp0 = implicit->consistent_rates(a, za, u(a));
+      if (closed)
+        closed->derivative(a, za, u(a), yp0);
+      else
+        yp0 = implicit->consistent_rates(a, za, u(a));
       // the closed loop's iteration matrix by IDA's differences; the open loop's exact by AD
       return sim::ida_bdf(F, a, za, yp0, outs, rk, closed ? nullptr : &J);
     }
@@ -194,9 +199,10 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
       RotorSummary<double> rs;
       evaluate<double>(model, sim::Simulator::representation(), X_solved, E_check, Y_check, &rs);
       if (!rs.tail_rotor_converged)
-        throw OperationFailed(fmt::format("the tail-rotor solve did not converge at t = {} s (residual {:.3g}); the "
-                                          "simulation is not valid from there on",
-                                          sol.t[k], rs.tail_rotor_residual));
+        throw OperationFailed(
+            fmt::format("the tail-rotor solve did not converge at t = {} s (residual {:.3g}); the "
+                        "simulation is not valid from there on",
+                        sol.t[k], rs.tail_rotor_residual));
     }
   }
   r.t = sol.t;
@@ -221,12 +227,14 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
         const sim::BlockWiring wiring(diagram, sim::plant_signals(ss));
         ss = sim::closed_loop_model(ss, wiring, closed->initial_conditions());
       } catch (const InvalidInput& e) {
-        throw CaseError(blocks_source, "blocks", std::string("the closed-loop linear model (nonrotating): ") + e.what());
+        throw CaseError(blocks_source, "blocks",
+                        std::string("the closed-loop linear model (nonrotating): ") + e.what());
       }
     }
     std::vector<int> to_sim(ss.inputs.size());
     for (size_t i = 0; i < ss.inputs.size(); ++i)
-      to_sim[i] = static_cast<int>(std::find(input_names.begin(), input_names.end(), ss.inputs[i].name) - input_names.begin());
+      to_sim[i] =
+          static_cast<int>(std::find(input_names.begin(), input_names.end(), ss.inputs[i].name) - input_names.begin());
     auto du_lin = [&](double t) {
       const Eigen::VectorXd du = u(t);
       Eigen::VectorXd d(ss.inputs.size());
@@ -257,7 +265,8 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
     // G's fixed outputs are the last L.ny of its outputs (the closed loop appends the controls)
     const Eigen::MatrixXd C_fixed = ss.C.middleRows(ny_G - L.ny, L.ny), D_fixed = ss.D.middleRows(ny_G - L.ny, L.ny);
     std::vector<Eigen::VectorXd> y_lin;
-    for (size_t k = 0; k < ls.t.size(); ++k) y_lin.push_back(C_fixed * ls.z[k] + D_fixed * du_lin(ls.t[k]) + y_trim.tail(L.ny));
+    for (size_t k = 0; k < ls.t.size(); ++k)
+      y_lin.push_back(C_fixed * ls.z[k] + D_fixed * du_lin(ls.t[k]) + y_trim.tail(L.ny));
     for (int i = 0; i < L.ny; ++i) r.linear_output_names.push_back(names.y[L.y() + i]);
     r.linear_outputs = rows_of(y_lin, L.ny);
     r.linear_states = static_cast<int>(ss.A.rows());
@@ -271,9 +280,10 @@ Simulation simulate(const Case& case_in, const Model& model, const SimulateOptio
   // (e.g. a destabilising feedback gain). Reported, not hidden.
   auto check = [&](const std::string& name, double largest) {
     if (largest > 0.5 * kPi)
-      r.warnings.push_back(fmt::format("{} moved {:.0f} deg from its trim value; the response is outside the "
-                                       "range the model is built for (no blade stops, no control limits): check the inputs and blocks",
-                                       name, largest * kDegPerRad));
+      r.warnings.push_back(
+          fmt::format("{} moved {:.0f} deg from its trim value; the response is outside the "
+                      "range the model is built for (no blade stops, no control limits): check the inputs and blocks",
+                      name, largest * kDegPerRad));
   };
   for (int i = 0; i < s.inputs(); ++i) {
     if (!is_angle_input(s.input_names()[i])) continue;

@@ -27,9 +27,9 @@ struct SimulateOptions {
   // Inputs about trim in the grammar of sim/input_signals.h, e.g. "collective:step:1in@0.5",
   // "pitch_1s:doublet:0.5deg@1+0.5", "lateral:csv:FILE".
   std::vector<std::string> inputs;
-  std::optional<double> final_time;     // s; default the case's integration.final_time
-  std::optional<double> tolerance;      // TOLINT; default the case's
-  std::optional<int> output_points;     // NPTINT; default the case's
+  std::optional<double> final_time;  // s; default the case's integration.final_time
+  std::optional<double> tolerance;   // TOLINT; default the case's
+  std::optional<int> output_points;  // NPTINT; default the case's
   Integrator integrator = Integrator::kDormandPrince54;
   bool linear = false;     // also the linearized (averaged, nonrotating) model's response
   bool open_loop = false;  // ignore the case's blocks
@@ -50,15 +50,15 @@ struct BlockSummary {
 struct Simulation {
   TrimSolution trim;
   // Rows are output times.
-  std::vector<double> t;                 // s (nondimensional cases: 1/Omega)
-  std::vector<double> azimuth_deg;       // blade-1 azimuth
+  std::vector<double> t;                   // s (nondimensional cases: 1/Omega)
+  std::vector<double> azimuth_deg;         // blade-1 azimuth
   std::vector<std::string> control_names;  // G's controls
   Eigen::MatrixXd control_deltas;          // G's control deltas about trim, rad or case units
   std::vector<std::string> command_names;  // with blocks: the commands
   Eigen::MatrixXd commands;                // with blocks: the command perturbations
   std::vector<std::string> state_names;    // G's integration states, then the blocks' <role>_x<k>
   Eigen::MatrixXd states;
-  std::vector<std::string> output_names;   // Y (blade outputs, then fixed outputs)
+  std::vector<std::string> output_names;  // Y (blade outputs, then fixed outputs)
   Eigen::MatrixXd outputs;
   std::vector<std::string> linear_output_names;  // with linear: the fixed outputs
   Eigen::MatrixXd linear_outputs;                // with linear: trim value + the linear response
@@ -93,13 +93,12 @@ namespace rotorad {
 template <>
 struct EnumNames<analysis::Integrator> {
   static constexpr const char* option = "integrator";
-  static constexpr std::array<EnumName<analysis::Integrator>, 4> names{{
-      {analysis::Integrator::kDormandPrince54, "dopri54"},
-      {analysis::Integrator::kVerner65, "verner65"},
-      {analysis::Integrator::kCvode, "cvode"},
-      {analysis::Integrator::kIda, "ida"}}};
-  static constexpr std::array<EnumName<analysis::Integrator>, 1> aliases{{
-      {analysis::Integrator::kVerner65, "dverk"}}};
+  static constexpr std::array<EnumName<analysis::Integrator>, 4> names{
+      {{analysis::Integrator::kDormandPrince54, "dopri54"},
+       {analysis::Integrator::kVerner65, "verner65"},
+       {analysis::Integrator::kCvode, "cvode"},
+       {analysis::Integrator::kIda, "ida"}}};
+  static constexpr std::array<EnumName<analysis::Integrator>, 1> aliases{{{analysis::Integrator::kVerner65, "dverk"}}};
 };
 
 }  // namespace rotorad

@@ -81,9 +81,9 @@ trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalan
                                        ") than equations (" + std::to_string(hb.equations()) +
                                        "): choose the objective power or control-deviation");
   if (free < hb.equations())
-    throw CaseError(source, "trim",
-                    "more equations (" + std::to_string(hb.equations()) + ") than free unknowns (" +
-                        std::to_string(free) + ")");
+    throw CaseError(
+        source, "trim",
+        "more equations (" + std::to_string(hb.equations()) + ") than free unknowns (" + std::to_string(free) + ")");
   trim::TrimRunOptions run;
   run.solver = o.solver;
   run.limits = r.limits;
@@ -161,12 +161,18 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
   s.summary = std::move(run.summary);
   s.wall_seconds = run.wall_seconds;
   s.solver_status = s.result.solver_status;
-  if (s.result.V.size() != hb->unknowns()) s.status = TrimStatus::kNoPoint;
-  else if (s.summary.converged) s.status = TrimStatus::kConverged;
-  else if (!s.summary.tail_rotor_converged) s.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
-  else if (!s.summary.residual_finite) s.status = TrimStatus::kNonFinite;
-  else if (s.result.iteration_limit) s.status = TrimStatus::kIterationLimit;
-  else s.status = TrimStatus::kNotConverged;
+  if (s.result.V.size() != hb->unknowns())
+    s.status = TrimStatus::kNoPoint;
+  else if (s.summary.converged)
+    s.status = TrimStatus::kConverged;
+  else if (!s.summary.tail_rotor_converged)
+    s.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
+  else if (!s.summary.residual_finite)
+    s.status = TrimStatus::kNonFinite;
+  else if (s.result.iteration_limit)
+    s.status = TrimStatus::kIterationLimit;
+  else
+    s.status = TrimStatus::kNotConverged;
   if (s.status != TrimStatus::kNoPoint) s.budget = trim::moment_budget(*hb, s.result.V);
   s.balance = hb;
   return s;

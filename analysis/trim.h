@@ -30,13 +30,13 @@ struct NamedRange {
 struct TrimOptions {
   FlightSpec flight;
   TrimSolver solver = TrimSolver::kHybridAd;
-  trim::TrimObjective objective = trim::TrimObjective::kNone;  // Ipopt only
-  std::vector<NamedValue> references;  // control-deviation reference, deg for angles
-  std::vector<NamedRange> bounds;      // bounds on trim unknowns, deg for angles (Ipopt only)
-  bool stick_travel_bounds = true;     // Ipopt: sticks within 0-100 % of travel
-  double tolerance = trim::TrimLimits::kDefaultTolerance;     // max |F| (scaled residuals)
+  trim::TrimObjective objective = trim::TrimObjective::kNone;    // Ipopt only
+  std::vector<NamedValue> references;                            // control-deviation reference, deg for angles
+  std::vector<NamedRange> bounds;                                // bounds on trim unknowns, deg for angles (Ipopt only)
+  bool stick_travel_bounds = true;                               // Ipopt: sticks within 0-100 % of travel
+  double tolerance = trim::TrimLimits::kDefaultTolerance;        // max |F| (scaled residuals)
   int max_iterations = trim::TrimLimits::kDefaultMaxIterations;  // Ipopt iterations; hybrid: residual evaluations
-  int ipopt_print_level = 0;           // 0 (none) to 12
+  int ipopt_print_level = 0;                                     // 0 (none) to 12
   // A starting point (the unknowns in the harmonic balance's order); default its initial guess.
   std::optional<Eigen::VectorXd> initial_unknowns;
   // Adds the rotor-speed DOF (psi' a state, the shaft-torque equation) with the torque as a
@@ -89,7 +89,8 @@ std::shared_ptr<trim::HarmonicBalance> harmonic_balance(const Case& c, const Mod
 // The solver options of a trim in model units, names checked against the unknowns, and the
 // checks that the selection fits the solver (OptionError, or CaseError(source, "trim", ...) for
 // the case's selection).
-trim::TrimRunOptions run_options(const TrimOptions& options, const trim::HarmonicBalance& hb, const std::string& source);
+trim::TrimRunOptions run_options(const TrimOptions& options, const trim::HarmonicBalance& hb,
+                                 const std::string& source);
 
 // Trims. Throws OptionError for options that do not fit the case (names, bounds, objectives,
 // a selection the solver cannot pose); a trim that does not converge is a result with its
@@ -127,13 +128,13 @@ namespace rotorad {
 template <>
 struct EnumNames<analysis::TrimStatus> {
   static constexpr const char* option = "status";
-  static constexpr std::array<EnumName<analysis::TrimStatus>, 6> names{{
-      {analysis::TrimStatus::kConverged, "converged"},
-      {analysis::TrimStatus::kIterationLimit, "iteration limit"},
-      {analysis::TrimStatus::kNotConverged, "not converged"},
-      {analysis::TrimStatus::kTailRotorNotConverged, "tail rotor not converged"},
-      {analysis::TrimStatus::kNonFinite, "residual not finite"},
-      {analysis::TrimStatus::kNoPoint, "no point"}}};
+  static constexpr std::array<EnumName<analysis::TrimStatus>, 6> names{
+      {{analysis::TrimStatus::kConverged, "converged"},
+       {analysis::TrimStatus::kIterationLimit, "iteration limit"},
+       {analysis::TrimStatus::kNotConverged, "not converged"},
+       {analysis::TrimStatus::kTailRotorNotConverged, "tail rotor not converged"},
+       {analysis::TrimStatus::kNonFinite, "residual not finite"},
+       {analysis::TrimStatus::kNoPoint, "no point"}}};
 };
 
 }  // namespace rotorad

@@ -165,8 +165,10 @@ int main(int argc, char** argv) {
   std::string accuracy_out = "benchmarks/accuracy.json";
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--accuracy_out=", 15) == 0) accuracy_out = argv[i] + 15;
-    else args.push_back(argv[i]);
+    if (std::strncmp(argv[i], "--accuracy_out=", 15) == 0)
+      accuracy_out = argv[i] + 15;
+    else
+      args.push_back(argv[i]);
   }
   write_accuracy(accuracy_out);
   for (const std::string name : {"uh60a", "bousman"}) {

@@ -60,19 +60,22 @@ int main(int argc, char** argv) {
   out["points"] = points;
   out["repeats"] = repeats;
   linear::StateSpace ad, fd;
-  out["one_azimuth_ad_seconds"] = median_seconds(repeats, [&] { ad = linear::linearize_trim(lin, hb, run.result.V, 0.3); });
+  out["one_azimuth_ad_seconds"] =
+      median_seconds(repeats, [&] { ad = linear::linearize_trim(lin, hb, run.result.V, 0.3); });
   out["one_azimuth_fd_seconds"] = median_seconds(repeats, [&] {
     fd = linear::linearize_trim(lin, hb, run.result.V, 0.3, linear::Derivatives::kCentralDifference, step);
   });
   out["fd_max_relative_difference_A"] = (ad.A - fd.A).cwiseAbs().maxCoeff() / ad.A.cwiseAbs().maxCoeff();
-  out["averaged_ad_seconds"] = median_seconds(repeats, [&] { ad = linear::averaged_model(lin, hb, run.result.V, points); });
+  out["averaged_ad_seconds"] =
+      median_seconds(repeats, [&] { ad = linear::averaged_model(lin, hb, run.result.V, points); });
   out["averaged_fd_seconds"] = median_seconds(repeats, [&] {
     fd = linear::averaged_model(lin, hb, run.result.V, points, linear::Derivatives::kCentralDifference, step);
   });
   // the periodic model: harmonics (2, from the 20 azimuths) and the Floquet monodromy with a fixed
   // number of steps (64 Lobatto steps), so that AD and FD do the same work apart from derivatives
   periodic::HarmonicModel h_ad, h_fd;
-  out["harmonics_ad_seconds"] = median_seconds(repeats, [&] { h_ad = periodic::harmonic_model(lin, hb, run.result.V, 2, points); });
+  out["harmonics_ad_seconds"] =
+      median_seconds(repeats, [&] { h_ad = periodic::harmonic_model(lin, hb, run.result.V, 2, points); });
   out["harmonics_fd_seconds"] = median_seconds(repeats, [&] {
     h_fd = periodic::harmonic_model(lin, hb, run.result.V, 2, points, linear::Derivatives::kCentralDifference, step);
   });

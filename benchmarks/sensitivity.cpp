@@ -25,11 +25,13 @@ using namespace rotorad;
 // matrix expressions once this is declared (its derivatives' scalar is not double).
 namespace Eigen {
 template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
-struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, double, BinaryOp> {
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, double,
+                            BinaryOp> {
   using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
 };
 template <typename Inner, int Rows, int Options, int MaxRows, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>, BinaryOp> {
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>,
+                            BinaryOp> {
   using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1, Options, MaxRows, 1>>;
 };
 }  // namespace Eigen
@@ -74,18 +76,26 @@ double kernel_ns(const T& seed) {
   return best / 20000 * 1e9;
 }
 
-const std::vector<std::string> kParameters{
-    "environment.air_density",        "rotor.omega",
-    "rotor.first_offset",             "rotor.blade.mass",
-    "rotor.blade.cg[0]",              "rotor.aero.twist_root",
-    "rotor.aero.lift_slope",          "rotor.aero.semichord",
-    "rotor.aero.drag[0]",             "rotor.aero.twist_slope",
-    "rotor.springs.lag_damper.damping", "rotor.springs.lag_damper.stiffness",
-    "fuselage.mass",                  "fuselage.inertia.iyy",
-    "fuselage.inertia.ixx",           "fuselage.cg.station",
-    "fuselage.cg.waterline",          "fuselage.shaft_tilt.pitch",
-    "tail.surfaces[0].area",          "tail.surfaces[2].area"};
-
+const std::vector<std::string> kParameters{"environment.air_density",
+                                           "rotor.omega",
+                                           "rotor.first_offset",
+                                           "rotor.blade.mass",
+                                           "rotor.blade.cg[0]",
+                                           "rotor.aero.twist_root",
+                                           "rotor.aero.lift_slope",
+                                           "rotor.aero.semichord",
+                                           "rotor.aero.drag[0]",
+                                           "rotor.aero.twist_slope",
+                                           "rotor.springs.lag_damper.damping",
+                                           "rotor.springs.lag_damper.stiffness",
+                                           "fuselage.mass",
+                                           "fuselage.inertia.iyy",
+                                           "fuselage.inertia.ixx",
+                                           "fuselage.cg.station",
+                                           "fuselage.cg.waterline",
+                                           "fuselage.shaft_tilt.pitch",
+                                           "tail.surfaces[0].area",
+                                           "tail.surfaces[2].area"};
 
 Eigen::VectorXcd eigenvalues(const analysis::LinearModel& m) {
   Eigen::VectorXcd v(static_cast<Eigen::Index>(m.modes.size()));
@@ -167,7 +177,8 @@ int main(int argc, char** argv) {
   std::vector<double> t_fd;
   for (int r = 0; r < (differences ? repeats : 0); ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    analysis::TrimSolution nominal_trim = analysis::trim(c, model, so.linearize.trim);  // the nominal trim, as FD needs it too
+    analysis::TrimSolution nominal_trim =
+        analysis::trim(c, model, so.linearize.trim);  // the nominal trim, as FD needs it too
     for (size_t k = 0; k < count; ++k)
       fd[k] = differenced(params[k], 1e-4 * std::max(std::abs(params[k].value), 1e-300), so.linearize, nominal,
                           nominal_trim.result.V);
@@ -216,9 +227,11 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < exact.size(); ++k) {
         const Eigen::MatrixXd& A_ad = a.linear_sensitivity->A[k];
         const Eigen::MatrixXd& A_diff = d.linear_sensitivity->A[k];
-        agreement.push_back({{"parameter", exact[k].name}, {"linear", a.parameters[k].linear},
-                             {"max_abs_dA_dp", A_ad.cwiseAbs().maxCoeff()},
-                             {"relative_difference", (A_ad - A_diff).cwiseAbs().maxCoeff() / A_ad.cwiseAbs().maxCoeff()}});
+        agreement.push_back(
+            {{"parameter", exact[k].name},
+             {"linear", a.parameters[k].linear},
+             {"max_abs_dA_dp", A_ad.cwiseAbs().maxCoeff()},
+             {"relative_difference", (A_ad - A_diff).cwiseAbs().maxCoeff() / A_ad.cwiseAbs().maxCoeff()}});
       }
       so_json["agreement"] = agreement;
       // one linear model (body8, averaged) with 0..kTangentDirections tangents along dV of the first parameter
@@ -277,7 +290,10 @@ int main(int argc, char** argv) {
         err_ours = std::max(err_ours, std::abs(es.d_dp(i, static_cast<Eigen::Index>(k)) - ref(i)) / scale);
         err_fd = std::max(err_fd, std::abs(fd[k](i) - ref(i)) / scale);
       }
-      acc.push_back({{"parameter", params[k].name}, {"scale", scale}, {"error_sensitivity", err_ours}, {"error_differences", err_fd}});
+      acc.push_back({{"parameter", params[k].name},
+                     {"scale", scale},
+                     {"error_sensitivity", err_ours},
+                     {"error_differences", err_fd}});
     }
     out["accuracy"] = acc;
   }

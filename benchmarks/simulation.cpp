@@ -14,8 +14,8 @@
 // Newton, difference-quotient Jacobian), each at the given tolerances (TOLINT, relative and
 // absolute). Prints JSON: the real-time factor (simulated seconds per wall second; median and
 // best of the repetitions), step counts, the error of the final state against Dormand-Prince at
-// 1e-10 (max_i |z_i - z_ref,i| / (1 + |z_ref,i|)), and the split of the wall time between model evaluation, the mass-matrix AD, the linear solve
-// and the integrator.
+// 1e-10 (max_i |z_i - z_ref,i| / (1 + |z_ref,i|)), and the split of the wall time between model evaluation, the
+// mass-matrix AD, the linear solve and the integrator.
 //
 // Each z' costs what Simulator::derivative does for the mass matrix (AD passes of 8 over the
 // solved accelerations, every pass after the first evaluated at a unit acceleration of one more
@@ -116,8 +116,7 @@ int main(int argc, char** argv) {
   rotorad::tune_heap_for_repeated_solves();  // as the CLI does (core/heap_policy.h)
   const double simulated = argc > 1 ? std::atof(argv[1]) : 2.0;
   const Case c = load_case("uh60a");
-  const std::vector<double> tolerances =
-      argc > 2 ? parse_list(argv[2]) : std::vector<double>{c.integration.tolerance};
+  const std::vector<double> tolerances = argc > 2 ? parse_list(argv[2]) : std::vector<double>{c.integration.tolerance};
   const int repetitions = std::max(1, argc > 3 ? std::atoi(argv[3]) : 3);
   trim::FlightCondition flight;
   flight.speed = 100.0 * 1.6878098571;
@@ -313,19 +312,24 @@ int main(int argc, char** argv) {
     costs["derivative_linear_solve"] = 1e6 * derivative_timings.linear_solve / derivative_timings.evaluations;
     const double t_eval = 1e-6 * costs["double_evaluation"].get<double>();
     mj["costs_us"] = costs;
-    mj["previous_scheme"] = {{"ad_passes", (prev_cols.size() + 7) / 8}, {"width", 8}, {"double_evaluations", prev_left}};
-    mj["width_16_scheme"] = {{"ad_passes", (w16_cols.size() + 15) / 16}, {"width", 16}, {"double_evaluations", w16_left}};
+    mj["previous_scheme"] = {
+        {"ad_passes", (prev_cols.size() + 7) / 8}, {"width", 8}, {"double_evaluations", prev_left}};
+    mj["width_16_scheme"] = {
+        {"ad_passes", (w16_cols.size() + 15) / 16}, {"width", 16}, {"double_evaluations", w16_left}};
     {
       // derivative()'s plan (sim::mass_matrix_plan): q passes of its width w cover (w + 1) q - 1 columns
       // over the symmetric compression's directions when the simulator uses it
       const sim::MassMatrixPlan plan = sim::mass_matrix_plan(s.mass_matrix_directions());
-      mj["derivative_scheme"] = {{"ad_passes", plan.passes}, {"width", plan.width},
+      mj["derivative_scheme"] = {{"ad_passes", plan.passes},
+                                 {"width", plan.width},
                                  {"double_evaluations", plan.double_evaluations},
                                  {"compressed", s.mass_matrix_compressed()},
                                  {"directions", s.mass_matrix_directions()}};
       const sim::MassMatrixPlan dense = sim::mass_matrix_plan(n_cols);
-      mj["dense_scheme"] = {{"ad_passes", dense.passes}, {"width", dense.width},
-                            {"double_evaluations", dense.double_evaluations}, {"directions", n_cols}};
+      mj["dense_scheme"] = {{"ad_passes", dense.passes},
+                            {"width", dense.width},
+                            {"double_evaluations", dense.double_evaluations},
+                            {"directions", n_cols}};
     }
 
     // reference final state: Dormand-Prince at a tight tolerance
@@ -353,7 +357,8 @@ int main(int argc, char** argv) {
         const Eigen::VectorXd no_input = Eigen::VectorXd::Zero(s.inputs());
         double residual_seconds = 0.0, jacobian_seconds = 0.0;
         long residuals = 0;
-        const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) {
+        const sim::DaeResidual F = [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
+                                       Eigen::VectorXd& r) {
           const auto t1 = Clock::now();
           implicit.residual(t, y, yp, no_input, r);
           residual_seconds += seconds_since(t1);

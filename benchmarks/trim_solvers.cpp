@@ -77,7 +77,7 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   };
   double w0 = 0.0, c0 = 0.0;
   const trim::TrimRun first = cold(w0, c0);  // also warms the shared cache's code paths
-  timed(w0, c0);                              // fills the shared cache
+  timed(w0, c0);                             // fills the shared cache
   // Ipopt as it was before its structure cache (probe at every solve, L-BFGS), interleaved with the others so that
   // the machine's load changes alike
   trim::TrimRunOptions ob = o;
@@ -101,16 +101,24 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   if (first_walls.empty()) first_walls = walls, first_cpus = cpus, before_cpus = cpus;  // the hybrid method: no probe
   if (s != trim::TrimSolver::kIpopt) before_run = run;
   const double first_wall = median(first_walls), first_cpu = median(first_cpus);
-  return {{"solver", rotorad::to_string(s)}, {"converged", run.converged && first.converged},
-          {"residual_norm", run.result.residual_norm}, {"iterations", run.result.iterations},
+  return {{"solver", rotorad::to_string(s)},
+          {"converged", run.converged && first.converged},
+          {"residual_norm", run.result.residual_norm},
+          {"iterations", run.result.iterations},
           {"model_evaluations", run.result.model_evaluations},
           {"first_model_evaluations", first.result.model_evaluations},
           {"residual_evaluations", run.result.residual_evaluations},
-          {"jacobian_evaluations", run.result.jacobian_evaluations}, {"unknowns", hb.unknowns()},
-          {"azimuth_points", hb.azimuth_points()}, {"harmonics", hb.settings().harmonics},
-          {"median_seconds", median(walls)}, {"median_cpu_seconds", median(cpus)},
-          {"first_seconds", first_wall}, {"first_cpu_seconds", first_cpu}, {"repeats", repeats},
-          {"before_cpu_seconds", median(before_cpus)}, {"before_model_evaluations", before_run.result.model_evaluations},
+          {"jacobian_evaluations", run.result.jacobian_evaluations},
+          {"unknowns", hb.unknowns()},
+          {"azimuth_points", hb.azimuth_points()},
+          {"harmonics", hb.settings().harmonics},
+          {"median_seconds", median(walls)},
+          {"median_cpu_seconds", median(cpus)},
+          {"first_seconds", first_wall},
+          {"first_cpu_seconds", first_cpu},
+          {"repeats", repeats},
+          {"before_cpu_seconds", median(before_cpus)},
+          {"before_model_evaluations", before_run.result.model_evaluations},
           {"before_iterations", before_run.result.iterations},
           // the largest difference from the first solve's unknowns: repeated solves agree
           {"max_unknown_change", (run.result.V - first.result.V).cwiseAbs().maxCoeff()}};
@@ -132,12 +140,18 @@ int main(int argc, char** argv) {
   Variant variant;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("--repeats=", 0) == 0) repeats = std::max(1, std::atoi(argv[i] + 10));
-    else if (a.rfind("--only=", 0) == 0) only = a.substr(7);
-    else if (a == "--no-cache") variant.cache = false;
-    else if (a == "--lbfgs") variant.lbfgs = true;
-    else if (a == "--sizes") max_size = 320;
-    else if (a.rfind("--sizes=", 0) == 0) max_size = std::max(1, std::atoi(argv[i] + 8));
+    if (a.rfind("--repeats=", 0) == 0)
+      repeats = std::max(1, std::atoi(argv[i] + 10));
+    else if (a.rfind("--only=", 0) == 0)
+      only = a.substr(7);
+    else if (a == "--no-cache")
+      variant.cache = false;
+    else if (a == "--lbfgs")
+      variant.lbfgs = true;
+    else if (a == "--sizes")
+      max_size = 320;
+    else if (a.rfind("--sizes=", 0) == 0)
+      max_size = std::max(1, std::atoi(argv[i] + 8));
     else {
       std::cerr << "bench_trim_solvers: unknown option " << a << "\n";
       return 2;
@@ -174,7 +188,11 @@ int main(int argc, char** argv) {
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  struct Point { const char* name; const char* label; double speed; };  // speed in the case's unit
+  struct Point {
+    const char* name;
+    const char* label;
+    double speed;
+  };  // speed in the case's unit
   const std::vector<Point> points = {{"uh60a", "hover", 0.0},
                                      {"uh60a", "100 kt", 100.0 * 1.6878098571},
                                      {"flt-rotor", "hover", 0.0},

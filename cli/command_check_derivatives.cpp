@@ -46,7 +46,8 @@ int run_check(const CheckOptions& o) {
     X = hb.state_at(t.result.V, 0.0);
     rep.controls_nonrotating = true;  // the trim's controls are multiblade components
     if (o.nonrotating) {
-      throw CaseError(c.source, "--nonrotating", "not available with --at trim (the trim state is in rotating blade coordinates)");
+      throw CaseError(c.source, "--nonrotating",
+                      "not available with --at trim (the trim state is in rotating blade coordinates)");
     }
   }
   const ad::DerivativeCheck r = ad::check_derivatives(model, rep, X);
@@ -67,16 +68,16 @@ int run_check(const CheckOptions& o) {
                              {"seconds_central_difference", b.seconds_fd}});
     std::cout << j.dump(2) << "\n";
   } else {
-    fmt::print("case {} at {} ({} blade coordinates): AD against central differences\n",
-               c.helicopter.name, o.at, o.nonrotating ? "nonrotating" : "rotating");
-    fmt::print("{:<8} {:>5} {:>12} {:>12} {:>6} {:>10} {:>10}  {}\n", "block", "cols", "max |diff|",
-               "max rel", "bad", "AD [ms]", "FD [ms]", "worst entry");
+    fmt::print("case {} at {} ({} blade coordinates): AD against central differences\n", c.helicopter.name, o.at,
+               o.nonrotating ? "nonrotating" : "rotating");
+    fmt::print("{:<8} {:>5} {:>12} {:>12} {:>6} {:>10} {:>10}  {}\n", "block", "cols", "max |diff|", "max rel", "bad",
+               "AD [ms]", "FD [ms]", "worst entry");
     for (const auto& b : r.blocks)
-      fmt::print("{:<8} {:>5} {:>12.3e} {:>12.3e} {:>6} {:>10.3f} {:>10.3f}  {}\n", ad::block_name(b.block),
-                 b.columns, b.max_abs_difference, b.max_rel_difference, b.disagreements,
-                 1e3 * b.seconds_ad, 1e3 * b.seconds_fd, b.worst_entry);
+      fmt::print("{:<8} {:>5} {:>12.3e} {:>12.3e} {:>6} {:>10.3f} {:>10.3f}  {}\n", ad::block_name(b.block), b.columns,
+                 b.max_abs_difference, b.max_rel_difference, b.disagreements, 1e3 * b.seconds_ad, 1e3 * b.seconds_fd,
+                 b.worst_entry);
     fmt::print("{}\n", r.agrees() ? "AD and central differences agree to the differences' truncation error"
-                                   : "DISAGREEMENT beyond the truncation error of the differences");
+                                  : "DISAGREEMENT beyond the truncation error of the differences");
   }
   return r.agrees() ? 0 : 1;
 }
@@ -85,10 +86,11 @@ int run_check(const CheckOptions& o) {
 
 Runner register_check_derivatives(CLI::App& app) {
   auto o = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app.add_subcommand("check-derivatives",
-                                     "AD Jacobians against central differences for every block of X");
+  CLI::App* cmd =
+      app.add_subcommand("check-derivatives", "AD Jacobians against central differences for every block of X");
   add_case_options(cmd, o->c);
-  cmd->add_option("--speed", o->speed, "airspeed for --at trim (case velocity unit, default 0)")->check(finite_number());
+  cmd->add_option("--speed", o->speed, "airspeed for --at trim (case velocity unit, default 0)")
+      ->check(finite_number());
   cmd->add_option("--at", o->at, "where: rest, random, or trim (harmonic balance of the case's trim selection)")
       ->check(CLI::IsMember({"rest", "random", "trim"}));
   cmd->add_option("--seed", o->seed, "seed of the random state");

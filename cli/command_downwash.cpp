@@ -27,7 +27,8 @@ int run_downwash(const DownwashOptions& o) {
   try {
     write_downwash_file(path, model, set);
   } catch (const std::exception& e) {
-    throw CaseError(path, o.out.empty() ? "tail.wake.table_file" : "--out", std::string("cannot write file: ") + e.what());
+    throw CaseError(path, o.out.empty() ? "tail.wake.table_file" : "--out",
+                    std::string("cannot write file: ") + e.what());
   }
   size_t points = 0;
   for (const auto& t : set.surfaces) points += t.values.size();

@@ -70,18 +70,18 @@ int run_eval(const EvalOptions& o) {
     std::cout << j.dump(2) << "\n";
     return tail_ok ? 0 : 1;
   }
-  fmt::print("case {} at {} ({} blade coordinates)\n", c.helicopter.name,
-             o.at_rest ? "rest" : o.state_file, o.nonrotating ? "nonrotating" : "rotating");
+  fmt::print("case {} at {} ({} blade coordinates)\n", c.helicopter.name, o.at_rest ? "rest" : o.state_file,
+             o.nonrotating ? "nonrotating" : "rotating");
   fmt::print("equations E:\n");
   for (int i = 0; i < E.size(); ++i) fmt::print("  {:<24} {:>25.17g}\n", names.e[i], E(i));
   fmt::print("outputs Y:\n");
   for (int i = 0; i < Y.size(); ++i) fmt::print("  {:<24} {:>25.17g}\n", names.y[i], Y(i));
-  fmt::print("rotor: C_T {:.17g}  mu {:.17g}  lambda {:.17g}  shaft torque {:.17g}\n",
-             s.thrust_coefficient, s.advance_ratio, s.inflow_ratio, s.shaft_torque);
+  fmt::print("rotor: C_T {:.17g}  mu {:.17g}  lambda {:.17g}  shaft torque {:.17g}\n", s.thrust_coefficient,
+             s.advance_ratio, s.inflow_ratio, s.shaft_torque);
   if (model.has_tail_rotor())
-    fmt::print("tail rotor: thrust {:.17g}  torque {:.17g}  C_T {:.17g}  lambda {:.17g}  {}\n",
-               s.tail_rotor_thrust, s.tail_rotor_torque, s.tail_rotor_thrust_coefficient,
-               s.tail_rotor_inflow, s.tail_rotor_converged ? "converged" : "NOT CONVERGED");
+    fmt::print("tail rotor: thrust {:.17g}  torque {:.17g}  C_T {:.17g}  lambda {:.17g}  {}\n", s.tail_rotor_thrust,
+               s.tail_rotor_torque, s.tail_rotor_thrust_coefficient, s.tail_rotor_inflow,
+               s.tail_rotor_converged ? "converged" : "NOT CONVERGED");
   return tail_ok ? 0 : 1;
 }
 
@@ -91,10 +91,8 @@ Runner register_eval(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "equations E and outputs Y at an input X (full precision)");
   add_case_options(cmd, o->c);
-  auto* state = cmd->add_option("--state", o->state_file,
-                                "JSON file {\"values\": {name: value}} or {\"X\": [...]}");
-  auto* rest = cmd->add_flag("--at-rest", o->at_rest,
-                             "fuselage at rest, blades undeflected, rotor at nominal speed");
+  auto* state = cmd->add_option("--state", o->state_file, "JSON file {\"values\": {name: value}} or {\"X\": [...]}");
+  auto* rest = cmd->add_flag("--at-rest", o->at_rest, "fuselage at rest, blades undeflected, rotor at nominal speed");
   state->excludes(rest);
   rest->excludes(state);
   cmd->add_flag("--json", o->json, "write JSON");

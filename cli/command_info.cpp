@@ -53,12 +53,18 @@ int run_info(const InfoOptions& o) {
   const int ns = p.tail_surface_count;
 
   nlohmann::json j;
-  j["case"] = {{"name", p.name}, {"source", c.source}, {"description", p.description},
-               {"units", to_string(p.units)}};
-  j["sizes"] = {{"blades", L.nb},        {"rotor_dofs", L.nr},  {"fixed_dofs", L.nf},
-                {"augmented_states", L.nx}, {"blade_controls", L.ntheta}, {"fixed_controls", L.nu},
-                {"blade_outputs", L.nw}, {"fixed_outputs", L.ny}, {"X", L.size_x()},
-                {"E", L.size_e()},       {"Y", L.size_y()}};
+  j["case"] = {{"name", p.name}, {"source", c.source}, {"description", p.description}, {"units", to_string(p.units)}};
+  j["sizes"] = {{"blades", L.nb},
+                {"rotor_dofs", L.nr},
+                {"fixed_dofs", L.nf},
+                {"augmented_states", L.nx},
+                {"blade_controls", L.ntheta},
+                {"fixed_controls", L.nu},
+                {"blade_outputs", L.nw},
+                {"fixed_outputs", L.ny},
+                {"X", L.size_x()},
+                {"E", L.size_e()},
+                {"Y", L.size_y()}};
   j["components"] = {{"hinge_sequence", to_string(p.rotor.hinge_sequence)},
                      {"springs", model.spring_model().name()},
                      {"section_aerodynamics", model.section_aero_model().name()},
@@ -80,16 +86,16 @@ int run_info(const InfoOptions& o) {
     return 0;
   }
   fmt::print("case {} ({}), units {}\n  {}\n", p.name, c.source, to_string(p.units), p.description);
-  fmt::print("sizes: nb {}  rotor DOF {}  fixed DOF {}  augmented {}  blade controls {}  fixed controls {}\n",
-             L.nb, L.nr, L.nf, L.nx, L.ntheta, L.nu);
-  fmt::print("       blade outputs {}  fixed outputs {}  |X| {}  |E| {}  |Y| {}\n", L.nw, L.ny,
-             L.size_x(), L.size_e(), L.size_y());
-  fmt::print("components: hinges {}, springs {}, sections {} (reverse flow {}, apparent mass {}),\n"
-             "            inflow {}, fuselage aero {}, tail surfaces {}\n",
-             to_string(p.rotor.hinge_sequence), model.spring_model().name(),
-             model.section_aero_model().name(), to_string(p.rotor.aero.reverse_flow),
-             p.rotor.aero.apparent_mass ? "on" : "off", to_string(p.rotor.inflow.model),
-             model.fuselage_aero_model().name(), ns);
+  fmt::print("sizes: nb {}  rotor DOF {}  fixed DOF {}  augmented {}  blade controls {}  fixed controls {}\n", L.nb,
+             L.nr, L.nf, L.nx, L.ntheta, L.nu);
+  fmt::print("       blade outputs {}  fixed outputs {}  |X| {}  |E| {}  |Y| {}\n", L.nw, L.ny, L.size_x(), L.size_e(),
+             L.size_y());
+  fmt::print(
+      "components: hinges {}, springs {}, sections {} (reverse flow {}, apparent mass {}),\n"
+      "            inflow {}, fuselage aero {}, tail surfaces {}\n",
+      to_string(p.rotor.hinge_sequence), model.spring_model().name(), model.section_aero_model().name(),
+      to_string(p.rotor.aero.reverse_flow), p.rotor.aero.apparent_mass ? "on" : "off", to_string(p.rotor.inflow.model),
+      model.fuselage_aero_model().name(), ns);
   auto group = [](const char* title, const std::vector<std::string>& v, size_t from, size_t count) {
     std::vector<std::string> part(v.begin() + from, v.begin() + from + count);
     fmt::print("  {:<22} {}\n", title, fmt::join(part, " "));

@@ -27,7 +27,7 @@ struct LinearizeOptions {
   SolverOptions solver;
   LinearModelOptions linear;
   std::string derivatives = "ad";
-  std::vector<std::string> bode;            // INPUT:OUTPUT
+  std::vector<std::string> bode;               // INPUT:OUTPUT
   std::vector<double> bode_range{0.1, 100.0};  // rad/s
   int bode_points = 200;
   bool json = false;
@@ -54,7 +54,8 @@ int run(const LinearizeOptions& o) {
       throw CaseError("command line", "--bode", "expected INPUT:OUTPUT, got \"" + pair + "\"");
     lo.bode.emplace_back(pair.substr(0, colon), pair.substr(colon + 1));
   }
-  if (o.bode_range.size() != 2) throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
+  if (o.bode_range.size() != 2)
+    throw CaseError("command line", "--bode-range", "expected LO HI with 0 < LO < HI (rad/s)");
   lo.bode_low = o.bode_range[0];
   lo.bode_high = o.bode_range[1];
   lo.bode_points = o.bode_points;
@@ -70,9 +71,9 @@ int run(const LinearizeOptions& o) {
   fmt::print("linear model of {} at {} kt ({} frame, {}, {}): {} states, {} inputs, {} outputs ({:.3f} s)\n",
              c.helicopter.name, option_speed_kt(o.flight), ss.frame,
              o.linear.azimuth_deg ? fmt::format("azimuth {} deg", *o.linear.azimuth_deg)
-                           : fmt::format("averaged over {} azimuths", c.linearization.azimuth_points),
-             o.linear.reduce == "none" ? "full" : o.linear.reduce, ss.states.size(), ss.inputs.size(), ss.outputs.size(),
-             m.wall_seconds);
+                                  : fmt::format("averaged over {} azimuths", c.linearization.azimuth_points),
+             o.linear.reduce == "none" ? "full" : o.linear.reduce, ss.states.size(), ss.inputs.size(),
+             ss.outputs.size(), m.wall_seconds);
   fmt::print("  {:>14} {:>14} {:>12} {:>9}  {}\n", "real", "imag", "frequency", "damping", "dominant state");
   for (const auto& md : m.modes)
     fmt::print("  {:>14.6g} {:>14.6g} {:>12.6g} {:>9.4f}  {}\n", md.eigenvalue.real(), md.eigenvalue.imag(),
@@ -94,12 +95,14 @@ Runner register_linearize(CLI::App& app) {
   cmd->add_option("--bode", o->bode, "frequency response of INPUT:OUTPUT (names as in the model), repeatable");
   cmd->add_option("--bode-range", o->bode_range, "frequency range LO HI in rad per time unit (default 0.1 100)")
       ->expected(2);
-  cmd->add_option("--bode-points", o->bode_points, "log-spaced frequencies (default 200)")->check(CLI::Range(2, 100000));
+  cmd->add_option("--bode-points", o->bode_points, "log-spaced frequencies (default 200)")
+      ->check(CLI::Range(2, 100000));
   cmd->add_flag("--closed-loop", o->closed_loop,
                 "close the loop of the case's [[blocks]] (P, A, S, C) around the model: states G's and the blocks', "
                 "inputs the commands, outputs G's and the driven controls");
-  cmd->add_option("--blocks", o->blocks_file,
-                  "with --closed-loop: a TOML file of [[blocks]] (a control system kept apart from the case) replacing the case's");
+  cmd->add_option(
+      "--blocks", o->blocks_file,
+      "with --closed-loop: a TOML file of [[blocks]] (a control system kept apart from the case) replacing the case's");
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the model to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
   return [o] { return run(*o); };

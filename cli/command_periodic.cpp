@@ -68,7 +68,8 @@ int run(const PeriodicOptions& o) {
     // the trim's own report, so that the user sees which equations failed
     const json report = trim_json(*e.trim);
     const std::vector<std::string>& unsatisfied = e.trim->summary.unsatisfied_equations;
-    fmt::print(stderr, "rotorad: error: the trim did not converge, no periodic model: {}{}{}\n", e.trim->summary.message,
+    fmt::print(stderr, "rotorad: error: the trim did not converge, no periodic model: {}{}{}\n",
+               e.trim->summary.message,
                unsatisfied.empty() ? "" : "; unsatisfied equations: ", fmt::join(unsatisfied, " "));
     if (o.json) {
       json j;
@@ -119,10 +120,10 @@ int run(const PeriodicOptions& o) {
   }
   fmt::print("  reconstruction of A at psi = {:.4f} rad: relative error {:.3e}\n", psi_check, reconstruction_error);
   if (f) {
-    fmt::print("  Floquet: {} {} steps of order-6 Lobatto IIIA collocation, {} evaluations of A, error estimate {:.2e}{}\n",
-               f->monodromy.steps, o.floquet_steps ? "uniform" : "adaptive", f->monodromy.evaluations,
-               f->monodromy.error_estimate,
-               f->monodromy.converged ? "" : " (NOT below the tolerance)");
+    fmt::print(
+        "  Floquet: {} {} steps of order-6 Lobatto IIIA collocation, {} evaluations of A, error estimate {:.2e}{}\n",
+        f->monodromy.steps, o.floquet_steps ? "uniform" : "adaptive", f->monodromy.evaluations,
+        f->monodromy.error_estimate, f->monodromy.converged ? "" : " (NOT below the tolerance)");
     fmt::print("  {:>13} {:>13} {:>11} {:>9} {:>11}  {:<14} {:>13} {:>13}  (1/{})\n", "Re eta", "Im eta", "frequency",
                "damping", "|mu|", "label", "Re A0", "Im A0", tu);
     for (const auto& e : f->exponents)

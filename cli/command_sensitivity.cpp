@@ -40,7 +40,8 @@ void print_trim(const analysis::SensitivityResult& r) {
   const auto& ts = r.trim_sensitivity;
   fmt::print("trim sensitivities, p dq/dp (the change of q per unit relative change of p):\n");
   fmt::print("  {:<22} {:>14}", "quantity", "value");
-  for (const auto& p : r.parameters) fmt::print(" {:>14.14}", p.name.size() > 14 ? p.name.substr(p.name.size() - 14) : p.name);
+  for (const auto& p : r.parameters)
+    fmt::print(" {:>14.14}", p.name.size() > 14 ? p.name.substr(p.name.size() - 14) : p.name);
   fmt::print("\n");
   const auto rows = [&](const std::vector<std::string>& names, const Eigen::VectorXd& v, const Eigen::MatrixXd& d) {
     for (size_t i = 0; i < names.size(); ++i) {
@@ -58,12 +59,14 @@ void print_trim(const analysis::SensitivityResult& r) {
 void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
   const auto& es = *r.eigenvalue_sensitivity;
   const auto& d = es.decomposition;
-  fmt::print("eigenvalue sensitivities, ranked by |p d Re(lambda)/dp| (p d lambda/dp: the change per unit relative change of p):\n");
+  fmt::print(
+      "eigenvalue sensitivities, ranked by |p d Re(lambda)/dp| (p d lambda/dp: the change per unit relative change of "
+      "p):\n");
   for (Eigen::Index i = 0; i < d.eigenvalues.size(); ++i) {
     const std::complex<double> l = d.eigenvalues(i);
     if (l.imag() < 0.0) continue;  // one line per complex pair
-    fmt::print("  {:<16} {:>11.5g} {:+.5g}j  frequency {:.5g}, damping ratio {:.4f}\n", es.labels[static_cast<size_t>(i)],
-               l.real(), l.imag(), es.frequency(i), es.damping(i));
+    fmt::print("  {:<16} {:>11.5g} {:+.5g}j  frequency {:.5g}, damping ratio {:.4f}\n",
+               es.labels[static_cast<size_t>(i)], l.real(), l.imag(), es.frequency(i), es.damping(i));
     if (!d.simple[static_cast<size_t>(i)]) {
       fmt::print("      no derivative: {}\n", d.reason[static_cast<size_t>(i)]);
       continue;
@@ -92,17 +95,22 @@ void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
 // For each parameter the equations and outputs its partial derivative moves most (|p dq/dp|).
 void print_model(const analysis::SensitivityResult& r, int top) {
   const auto& mp = *r.model_partials;
-  fmt::print("model partial derivatives at the trim state (blade-1 azimuth {} deg; rotating rotor DOF, X held), "
-             "p dq/dp; all of them with --out or --json:\n",
-             mp.azimuth_deg);
-  const auto largest = [&](const std::vector<std::string>& names, const Eigen::MatrixXd& d, size_t k, const char* what) {
+  fmt::print(
+      "model partial derivatives at the trim state (blade-1 azimuth {} deg; rotating rotor DOF, X held), "
+      "p dq/dp; all of them with --out or --json:\n",
+      mp.azimuth_deg);
+  const auto largest = [&](const std::vector<std::string>& names, const Eigen::MatrixXd& d, size_t k,
+                           const char* what) {
     std::vector<size_t> order(names.size());
     std::iota(order.begin(), order.end(), 0);
     const double p = r.parameters[k].value != 0.0 ? r.parameters[k].value : 1.0;
-    const auto w = [&](size_t i) { return std::abs(p * d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k))); };
+    const auto w = [&](size_t i) {
+      return std::abs(p * d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)));
+    };
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return w(a) > w(b); });
     for (size_t n = 0; n < order.size() && n < static_cast<size_t>(top); ++n)
-      fmt::print("      {:<8} {:<32} {:>14.6g}\n", what, names[order[n]], p * d(static_cast<Eigen::Index>(order[n]), static_cast<Eigen::Index>(k)));
+      fmt::print("      {:<8} {:<32} {:>14.6g}\n", what, names[order[n]],
+                 p * d(static_cast<Eigen::Index>(order[n]), static_cast<Eigen::Index>(k)));
   };
   for (size_t k = 0; k < r.parameters.size(); ++k) {
     fmt::print("  {}{}\n", r.parameters[k].name, r.parameters[k].value == 0.0 ? " (p = 0: dq/dp itself)" : "");
@@ -134,11 +142,13 @@ int run(const SensitivityCliOptions& o) {
     fmt::print("  {} = {:.10g} (step {:.3g}{}{}{})\n", p.name, p.value, p.step,
                p.scheme == "central" ? "" : ", " + p.scheme + " differences: the case refuses values on the other side",
                p.partials == "ad" ? "; exact partials by AD" : "",
-               p.linear != "ad"                      ? ""
+               p.linear != "ad"                                ? ""
                : r.of == analysis::SensitivityOf::kEigenvalues ? "; exact eigenvalue derivatives by second-order AD"
                                                                : "; exact linear-model tangent by second-order AD");
-  if (r.eigenvalue_sensitivity) print_eigenvalues(r, o.top);
-  else if (r.model_partials) print_model(r, o.top);
+  if (r.eigenvalue_sensitivity)
+    print_eigenvalues(r, o.top);
+  else if (r.model_partials)
+    print_model(r, o.top);
   else if (r.linear_sensitivity)
     fmt::print("linear-model derivatives dA/dp, dB/dp, dC/dp, dD/dp of {} states: write them with --out or --json\n",
                r.linear->model.states.size());
@@ -166,7 +176,8 @@ Runner register_sensitivity(CLI::App& app) {
   cmd->add_option("--relative-step", o->relative_step,
                   "step in each parameter relative to its value (absolute where it is 0), default 1e-3")
       ->check(positive_number());
-  cmd->add_option("--top", o->top, "parameters listed per mode (model: equations and outputs per parameter), default 5")->check(CLI::Range(1, 1000));
+  cmd->add_option("--top", o->top, "parameters listed per mode (model: equations and outputs per parameter), default 5")
+      ->check(CLI::Range(1, 1000));
   cmd->add_flag("--json", o->json, "write JSON");
   cmd->add_option("--out", o->out, "also write the results to FILE.json, FILE.mat (MATLAB/Octave) or FILE.csv");
   return [o] { return run(*o); };

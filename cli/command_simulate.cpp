@@ -73,7 +73,8 @@ int run(const SimulateOptions& o) {
     return 0;
   }
   write_output_file(o.out, csv);
-  write_output_file(std::filesystem::path(o.out).replace_extension(".json").string(), simulation_json(sim).dump(2) + "\n");
+  write_output_file(std::filesystem::path(o.out).replace_extension(".json").string(),
+                    simulation_json(sim).dump(2) + "\n");
   fmt::print(stderr, "simulate: {} s of {} in {:.3f} s ({:.0f}x real time), {} steps; wrote {}\n", sim.final_time,
              c.helicopter.name, sim.wall_seconds, sim.final_time / sim.wall_seconds, sim.steps, o.out);
   return 0;
@@ -83,7 +84,8 @@ int run(const SimulateOptions& o) {
 
 Runner register_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "time integration of the nonlinear model from trim (seed eq. 217-224)");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "time integration of the nonlinear model from trim (seed eq. 217-224)");
   add_case_options(cmd, o->c);
   add_flight_options(cmd, o->flight, true);
   add_solver_options(cmd, o->solver);
@@ -95,8 +97,10 @@ Runner register_simulate(CLI::App& app) {
   cmd->add_option("--tolint", o->tolerance, "integrator tolerance TOLINT (default: the case's integration.tolerance)")
       ->check(positive_number());
   cmd->add_option("--points", o->points, "output points NPTINT (default: the case's)")->check(positive_number());
-  cmd->add_option("--integrator", o->integrator, "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS CVODE BDF, "
-                  "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0, the exact AD iteration matrix in open loop)")
+  cmd->add_option(
+         "--integrator", o->integrator,
+         "dopri54 (Dormand-Prince 5(4), default), dverk (Verner 6(5), the seed's), cvode (SUNDIALS CVODE BDF, "
+         "stiff), ida (SUNDIALS IDA BDF on the implicit form E = 0, the exact AD iteration matrix in open loop)")
       ->check(CLI::IsMember(accepted_names<analysis::Integrator>()));
   cmd->add_flag("--linear", o->linear,
                 "also the response of the linearized model (added to the trim values); with blocks, the closed loop's");

@@ -126,20 +126,22 @@ int run(const SweepCommandOptions& o) {
   if (state == "1") resumed = file.resume(existing_text);
   const std::vector<int> todo = file.missing();  // grid points without a row, in increasing speed
   if (writer && state == "1")
-    fmt::print(stderr, "sweep: resuming {}: {} of {} points already done, skipping them; {} to compute{}{}\n", o.out,
-               resumed.in_grid, sweep.speeds().size(), todo.size(),
-               resumed.outside ? fmt::format(" ({} rows outside this speed range kept)", resumed.outside) : std::string(),
-               resumed.recomputed ? fmt::format(" ({} rows of points a dead worker never computed are computed again)",
-                                                resumed.recomputed)
-                                  : std::string());
+    fmt::print(
+        stderr, "sweep: resuming {}: {} of {} points already done, skipping them; {} to compute{}{}\n", o.out,
+        resumed.in_grid, sweep.speeds().size(), todo.size(),
+        resumed.outside ? fmt::format(" ({} rows outside this speed range kept)", resumed.outside) : std::string(),
+        resumed.recomputed
+            ? fmt::format(" ({} rows of points a dead worker never computed are computed again)", resumed.recomputed)
+            : std::string());
 
   const ComputeBlock compute = [&](const std::vector<int>& indices, const EmitRow& emit) {
     sweep.run(indices, resumed.starts, [&](const analysis::SweepPoint& p) {
       emit(p.index, sweep_point_json(sweep, p, file.settings_hash()).dump());
     });
   };
-  const RowSink sink{[&](int index, const std::string& row) { print_progress(file, sweep.speeds().size(), file.add(index, row)); },
-                     [&](int index, const std::string& why) { file.lost(index, why); }};
+  const RowSink sink{
+      [&](int index, const std::string& row) { print_progress(file, sweep.speeds().size(), file.add(index, row)); },
+      [&](int index, const std::string& why) { file.lost(index, why); }};
 
   if (mpi) {
     const int status = mpi->run(
@@ -149,8 +151,10 @@ int run(const SweepCommandOptions& o) {
           return file.status();
         });
     if (mpi->rank() == 0) {
-      if (o.out.empty()) std::cout << file.text() << std::flush;
-      else fmt::print(stderr, "{}", summary_line(file, sweep, o.out, fmt::format(" ({} ranks)", mpi->size())));
+      if (o.out.empty())
+        std::cout << file.text() << std::flush;
+      else
+        fmt::print(stderr, "{}", summary_line(file, sweep, o.out, fmt::format(" ({} ranks)", mpi->size())));
     }
     return status;
   }
@@ -181,8 +185,10 @@ int run(const SweepCommandOptions& o) {
   }
   file.flush();
   print_lost(file, sweep);
-  if (o.out.empty()) std::cout << file.text() << std::flush;
-  else fmt::print(stderr, "{}", summary_line(file, sweep, o.out, ""));
+  if (o.out.empty())
+    std::cout << file.text() << std::flush;
+  else
+    fmt::print(stderr, "{}", summary_line(file, sweep, o.out, ""));
   return file.status();
 }
 

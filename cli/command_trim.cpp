@@ -50,8 +50,10 @@ int run(const TrimOptions& o) {
   // the text is the typed summary's (the JSON above is written from the same summary)
   const trim::TrimSummary& sm = t.summary;
   for (const auto& ctl : sm.controls) {
-    if (ctl.angle) fmt::print("  {:<12} {:>12.6f} deg\n", ctl.name, ctl.value * units::kDegPerRad);
-    else fmt::print("  {:<12} {:>12.6g}\n", ctl.name, ctl.value);
+    if (ctl.angle)
+      fmt::print("  {:<12} {:>12.6f} deg\n", ctl.name, ctl.value * units::kDegPerRad);
+    else
+      fmt::print("  {:<12} {:>12.6g}\n", ctl.name, ctl.value);
   }
   for (const auto& p : sm.pilot_controls)
     fmt::print("  {:<12} {:>8.2f} % of travel ({:.3f} in){}\n", p.name, p.percent, p.inches,

@@ -10,8 +10,9 @@ void add_linear_model_options(CLI::App* cmd, LinearModelOptions& o) {
       ->check(finite_number());
   cmd->add_option("--reduce", o.reduce, "none, quasi-static (rotor and inflow, eq. 233-238) or body8 (eq. 239-240)")
       ->check(CLI::IsMember(accepted_names<analysis::Reduction>()));
-  cmd->add_option("--inputs", o.inputs,
-                  "controls (blade and fixed controls, rad), pilot (the mixer's stick inches) or auto (pilot for body8)")
+  cmd->add_option(
+         "--inputs", o.inputs,
+         "controls (blade and fixed controls, rad), pilot (the mixer's stick inches) or auto (pilot for body8)")
       ->check(CLI::IsMember(accepted_names<analysis::LinearInputs>()));
 }
 

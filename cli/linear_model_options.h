@@ -12,10 +12,10 @@
 namespace rotorad::cli {
 
 struct LinearModelOptions {
-  std::string frame = "nonrotating";   // --frame
-  std::optional<double> azimuth_deg;   // --azimuth (none: the period average)
-  std::string reduce = "none";         // --reduce
-  std::string inputs = "auto";         // --inputs
+  std::string frame = "nonrotating";  // --frame
+  std::optional<double> azimuth_deg;  // --azimuth (none: the period average)
+  std::string reduce = "none";        // --reduce
+  std::string inputs = "auto";        // --inputs
 };
 
 void add_linear_model_options(CLI::App* cmd, LinearModelOptions& o);

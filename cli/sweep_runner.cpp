@@ -128,7 +128,8 @@ void run_forked(const std::vector<int>& todo, int jobs, const ComputeBlock& comp
       if (w.pid > 0) {
         ::kill(w.pid, SIGTERM);
         int st = 0;
-        while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {}
+        while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {
+        }
         w.pid = -1;
       }
     }
@@ -159,7 +160,9 @@ void run_forked(const std::vector<int>& todo, int jobs, const ComputeBlock& comp
       StopSignals::reset_in_child();
       int code = 0;
       try {
-        compute(block, [&](int index, const std::string& row) { write_all(fds[1], std::to_string(index) + " " + row + "\n"); });
+        compute(block, [&](int index, const std::string& row) {
+          write_all(fds[1], std::to_string(index) + " " + row + "\n");
+        });
       } catch (const std::exception& e) {
         std::string m = e.what();
         std::replace(m.begin(), m.end(), '\n', ' ');
@@ -232,15 +235,16 @@ void run_forked(const std::vector<int>& todo, int jobs, const ComputeBlock& comp
         ::close(w.fd);
         w.fd = -1;
         int status = 0;
-        while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
+        while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+        }
         const pid_t pid = w.pid;
         w.pid = -1;
         StopSignals::check();  // workers killed with the parent by a signal: nothing lost to report
         for (size_t i = 0; i < w.indices.size(); ++i)
           if (!w.reported[i]) {
             w.reported[i] = true;
-            sink.lost(w.indices[i], fmt::format("worker process {} ended ({}) before this point", pid,
-                                                describe_status(status)));
+            sink.lost(w.indices[i],
+                      fmt::format("worker process {} ended ({}) before this point", pid, describe_status(status)));
           }
       }
     }

@@ -67,7 +67,7 @@ MpiLaunch mpi_launch_from_environment();
 // the PMPI_ names).
 class MpiWorld {
  public:
-  static bool available();               // built with MPI
+  static bool available();                  // built with MPI
   static std::unique_ptr<MpiWorld> join();  // initializes MPI (std::runtime_error without MPI)
   virtual ~MpiWorld() = default;
   virtual int rank() const = 0;

@@ -37,9 +37,9 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
   if (with_speed) {
     auto* a = cmd->add_option("--speed", o.airspeed_kt,
                               "airspeed along the flight path in knots (nondimensional cases: V / (Omega R))")
-                 ->check(finite_number());
+                  ->check(finite_number());
     auto* g = cmd->add_option("--ground-speed", o.ground_speed_kt, "horizontal speed over the ground in knots")
-                 ->check(finite_number());
+                  ->check(finite_number());
     a->excludes(g);
   }
   cmd->add_option("--climb", o.climb_ft_min, "climb rate in ft/min (nondimensional cases: V_z / (Omega R))")
@@ -51,14 +51,15 @@ void add_flight_options(CLI::App* cmd, FlightOptions& o, bool with_speed) {
       ->check(finite_number());
   auto* h = cmd->add_option("--heading", o.heading_deg, "nose direction relative to the air-relative path, deg")
                 ->check(finite_number());
-  auto* b = cmd->add_option("--sideslip", o.sideslip_deg,
-                            "prescribed body-axis side slip, deg (frees the heading theta_z)")
-                ->check(finite_number());
+  auto* b =
+      cmd->add_option("--sideslip", o.sideslip_deg, "prescribed body-axis side slip, deg (frees the heading theta_z)")
+          ->check(finite_number());
   h->excludes(b);
   cmd->add_option("--turn-rate", o.turn_rate_deg_s, "steady turn rate, deg/s, positive to the right")
       ->check(finite_number());
-  cmd->add_option("--hold", o.holds,
-                  "set a model input the trim does not adjust, NAME=VALUE (deg for angles), e.g. pitch_0=9; repeatable");
+  cmd->add_option(
+      "--hold", o.holds,
+      "set a model input the trim does not adjust, NAME=VALUE (deg for angles), e.g. pitch_0=9; repeatable");
 }
 
 double option_speed_kt(const FlightOptions& o) {

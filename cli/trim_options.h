@@ -17,11 +17,11 @@ struct FlightOptions {
   std::optional<double> ground_speed_kt;  // --ground-speed
   double climb_ft_min = 0.0;
   double track_deg = 0.0;
-  std::vector<double> wind;               // --wind KT FROM_DEG
+  std::vector<double> wind;  // --wind KT FROM_DEG
   double heading_deg = 0.0;
   std::optional<double> sideslip_deg;
   double turn_rate_deg_s = 0.0;
-  std::vector<std::string> holds;         // --hold NAME=VALUE (deg for angles)
+  std::vector<std::string> holds;  // --hold NAME=VALUE (deg for angles)
 };
 
 // with_speed: add --speed/--ground-speed (the sweep sets the speed itself).

@@ -31,8 +31,11 @@ class LazyDownwashNodes {
   // compute(ia, ib, out): the node's speed.size() values into out
   using NodeFunction = std::function<void(size_t ia, size_t ib, double* out)>;
   LazyDownwashNodes(size_t n_alpha, size_t n_beta, size_t n_speed, NodeFunction compute)
-      : n_beta_(n_beta), n_speed_(n_speed), values_(n_alpha * n_beta * n_speed, 0.0),
-        ready_(new std::atomic<bool>[n_alpha * n_beta]), compute_(std::move(compute)) {
+      : n_beta_(n_beta),
+        n_speed_(n_speed),
+        values_(n_alpha * n_beta * n_speed, 0.0),
+        ready_(new std::atomic<bool>[n_alpha * n_beta]),
+        compute_(std::move(compute)) {
     for (size_t k = 0; k < n_alpha * n_beta; ++k) ready_[k].store(false, std::memory_order_relaxed);
   }
   double at(size_t ia, size_t ib, size_t iv) const {

@@ -16,8 +16,7 @@ namespace {
 using units::kPi;
 
 // Composite Gauss-Legendre rule on [a, b].
-void composite_rule(double a, double b, int panels, int order, std::vector<double>& x,
-                    std::vector<double>& w) {
+void composite_rule(double a, double b, int panels, int order, std::vector<double>& x, std::vector<double>& w) {
   std::vector<double> gx, gw;
   gauss_legendre(order, gx, gw);
   x.clear();
@@ -33,9 +32,7 @@ void composite_rule(double a, double b, int panels, int order, std::vector<doubl
 }
 
 void check_options(const FlatWakeOptions& opt) {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("flat wake: " + what);
-  };
+  auto fail = [](const std::string& what) { throw std::invalid_argument("flat wake: " + what); };
   if (opt.n_r < 1 || opt.r_panels < 1 || opt.n_psi < 1 || opt.psi_panels < 1)
     fail("quadrature orders and panel counts must be >= 1");
   if (!(opt.gap > 0.0) || !std::isfinite(opt.gap)) fail("gap must be finite and > 0");
@@ -70,8 +67,8 @@ FlatWakeParts integrate(const Eigen::Vector3d& p, double gamma0, const FlatWakeO
     const double dm = dx > 0.0 ? rho2 / (d + dx) : d - dx;  // |d| - dx without cancellation
     const double g = 1.0 / (d * dm);
     const Eigen::Vector3d I(-1.0 / d, dy * g, dz * g);
-    rot += wt * Eigen::Vector3d(0.0, -I.z(), I.y());              // x_V x I
-    conv += wt * Eigen::Vector3d(r * s, r * c, 0.0).cross(I);      // (mu-scaled part) x I
+    rot += wt * Eigen::Vector3d(0.0, -I.z(), I.y());           // x_V x I
+    conv += wt * Eigen::Vector3d(r * s, r * c, 0.0).cross(I);  // (mu-scaled part) x I
   };
 
   const double g_root = gamma0 * shape(opt.r_root, opt.loading);
@@ -126,8 +123,7 @@ FlatWakeParts flat_wake_parts_per_ct(const Eigen::Vector3d& p_over_R, const Flat
   return parts(p_over_R, flat_wake_gamma0(1.0, opt.loading), opt);
 }
 
-Eigen::Vector3d flat_wake_velocity(const Eigen::Vector3d& p_over_R, double gamma0,
-                                   const FlatWakeOptions& opt) {
+Eigen::Vector3d flat_wake_velocity(const Eigen::Vector3d& p_over_R, double gamma0, const FlatWakeOptions& opt) {
   if (!(opt.mu > 0.0) || !std::isfinite(opt.mu))
     throw std::invalid_argument("flat wake: mu must be finite and > 0 (edgewise flow)");
   const FlatWakeParts q = parts(p_over_R, gamma0, opt);

@@ -67,14 +67,14 @@ enum class FlatWakeLoading { kBaskin, kUniform };
 
 struct FlatWakeOptions {
   FlatWakeLoading loading = FlatWakeLoading::kBaskin;
-  double mu = 0.2;        // advance ratio V / (Omega R) (wake convection speed); > 0
-  int n_r = 8;            // Gauss-Legendre points per radial panel (n_r = 20, r_panels = 1 is
-                          // the seed's MPTDW = 20 rule, coarse within 0.1 R of the disk)
-  int r_panels = 4;       // radial panels on [r_root, 1]
-  int n_psi = 8;          // Gauss-Legendre points per azimuth panel
-  int psi_panels = 24;    // azimuth panels on [0, 2 pi)
-  double r_root = 0.0;    // inner limit r1 / R of the circulation (seed Table 10: r1 = 1.25 ft)
-  double gap = 0.05;      // half-thickness of the excluded layer around z = 0, units of R; > 0
+  double mu = 0.2;      // advance ratio V / (Omega R) (wake convection speed); > 0
+  int n_r = 8;          // Gauss-Legendre points per radial panel (n_r = 20, r_panels = 1 is
+                        // the seed's MPTDW = 20 rule, coarse within 0.1 R of the disk)
+  int r_panels = 4;     // radial panels on [r_root, 1]
+  int n_psi = 8;        // Gauss-Legendre points per azimuth panel
+  int psi_panels = 24;  // azimuth panels on [0, 2 pi)
+  double r_root = 0.0;  // inner limit r1 / R of the circulation (seed Table 10: r1 = 1.25 ft)
+  double gap = 0.05;    // half-thickness of the excluded layer around z = 0, units of R; > 0
 };
 
 // Split of the velocity per unit C_T: v = rotational + convected / mu.
@@ -90,8 +90,7 @@ double flat_wake_gamma0(double ct, FlatWakeLoading loading = FlatWakeLoading::kB
 double flat_wake_circulation(double r, double gamma0, const FlatWakeOptions& opt);
 
 // Induced velocity / (Omega R) in frame V at p (units of R) of the circulation amplitude gamma0.
-Eigen::Vector3d flat_wake_velocity(const Eigen::Vector3d& p_over_R, double gamma0,
-                                   const FlatWakeOptions& opt);
+Eigen::Vector3d flat_wake_velocity(const Eigen::Vector3d& p_over_R, double gamma0, const FlatWakeOptions& opt);
 // The same per unit C_T (gamma0 = flat_wake_gamma0(1, opt.loading)).
 Eigen::Vector3d flat_wake_velocity_per_ct(const Eigen::Vector3d& p_over_R, const FlatWakeOptions& opt);
 // Both parts per unit C_T (opt.mu is not used), so that tables over several speeds share one

@@ -55,8 +55,7 @@ struct DragAreaFuselageAero {
 // trims sit, and make their Jacobians one-sided; the |beta| tables are mirrored to -90 deg so
 // that they are smooth (zero slope) at beta = 0.
 struct TableFuselageAero {
-  MonotoneCubic drag_alpha, drag_beta, lift_alpha, lift_beta, side_beta, roll_beta, pitch_alpha,
-      pitch_beta, yaw_beta;
+  MonotoneCubic drag_alpha, drag_beta, lift_alpha, lift_beta, side_beta, roll_beta, pitch_alpha, pitch_beta, yaw_beta;
   bool against_psi = false;  // FuselageTableAero::lateral_tables_against_psi
 
   TableFuselageAero() = default;

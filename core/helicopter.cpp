@@ -26,8 +26,7 @@ using units::kPi;
 template <typename T>
 using BladeVector = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kRotorDofTypes * kMaxBlades, 1>;
 template <typename T>
-using OutputVector =
-    Eigen::Matrix<T, Eigen::Dynamic, 1, 0, (kMaxBladeAccelerometers + 3) * kMaxBlades, 1>;
+using OutputVector = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, (kMaxBladeAccelerometers + 3) * kMaxBlades, 1>;
 template <typename T>
 using GroupVector = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxBlades, 1>;
 
@@ -39,8 +38,7 @@ struct PointMotion {
 };
 
 template <typename T>
-PointMotion<T> body_point(const PointMotion<T>& origin, const Vec3<T>& w, const Vec3<T>& dw,
-                          const Vec3<T>& p) {
+PointMotion<T> body_point(const PointMotion<T>& origin, const Vec3<T>& w, const Vec3<T>& dw, const Vec3<T>& p) {
   const Vec3<T> wxp = cross3(w, p);
   return {origin.v + wxp, origin.a + cross3(dw, p) + cross3(w, wxp)};
 }
@@ -64,7 +62,7 @@ Vec3<T> cast3(const Vec3d& v) {
 template <typename T>
 struct InflowField {
   InflowModel model = InflowModel::kNone;
-  Mat3<T> C_FA;        // disk frame: H tilted by the cyclic flapping (figure 12), z_A down
+  Mat3<T> C_FA;  // disk frame: H tilted by the cyclic flapping (figure 12), z_A down
   T lambda0, lambda1s, lambda1c;
   double omega_r = 0, radius = 0;
 
@@ -93,7 +91,8 @@ T bilinear_table(const std::vector<double>& xs, const std::vector<double>& ys, c
   const T u = (x - xs[i]) / (xs[i + 1] - xs[i]);
   const T w = (y - ys[j]) / (ys[j + 1] - ys[j]);
   auto at = [&](int a, int b) { return z[static_cast<size_t>(a * ny + b)]; };
-  return T((1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) + u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1)));
+  return T((1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) +
+           u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1)));
 }
 
 // Piecewise-linear lookup y(x), held at the ends.
@@ -116,15 +115,15 @@ void euler_rate_matrix(const Vec3<T>& th, const Vec3<T>& thd, Mat3<T>& S, Mat3<T
   const T zero(0.0), one(1.0);
   S << one, zero, T(-sy), zero, cx, T(sx * cy), zero, T(-sx), T(cx * cy);
   const T xd = thd(0), yd = thd(1);
-  Sdot << zero, zero, T(-cy * yd), zero, T(-sx * xd), T(cx * cy * xd - sx * sy * yd), zero,
-      T(-cx * xd), T(-sx * cy * xd - cx * sy * yd);
+  Sdot << zero, zero, T(-cy * yd), zero, T(-sx * xd), T(cx * cy * xd - sx * sy * yd), zero, T(-cx * xd),
+      T(-sx * cy * xd - cx * sy * yd);
 }
 
 }  // namespace
 
 template <typename T>
-void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X, VectorX<T>& E,
-              VectorX<T>& Y, RotorSummary<T>* summary) {
+void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X, VectorX<T>& E, VectorX<T>& Y,
+              RotorSummary<T>* summary) {
   using std::cos;
   using std::sin;
   const Layout& L = model.layout();
@@ -142,8 +141,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const Vec3<T> R_ddot_I = X.template segment<3>(L.fdd() + 3);
   const T psi = X(L.f() + kPsi), psi_dot = X(L.fd() + kPsi), psi_ddot = X(L.fdd() + kPsi);
 
-  const Mat3<T> C_IF = rotation_about(Axis::kZ, theta(2)) * rotation_about(Axis::kY, theta(1)) *
-                       rotation_about(Axis::kX, theta(0));
+  const Mat3<T> C_IF =
+      rotation_about(Axis::kZ, theta(2)) * rotation_about(Axis::kY, theta(1)) * rotation_about(Axis::kX, theta(0));
   const Mat3<T> C_FI = C_IF.transpose();
   Mat3<T> S, S_dot;
   euler_rate_matrix(theta, theta_dot, S, S_dot);
@@ -238,8 +237,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const SpringModel& springs = model.spring_model();
   const SectionAeroModel& section_model = model.section_aero_model();
 
-  Vec3<T> Q_H = Vec3<T>::Zero();        // rotor force on the fuselage at h
-  Vec3<T> M_H = Vec3<T>::Zero();        // rotor moment about h
+  Vec3<T> Q_H = Vec3<T>::Zero();  // rotor force on the fuselage at h
+  Vec3<T> M_H = Vec3<T>::Zero();  // rotor moment about h
   Vec3<T> F_aero_rotor = Vec3<T>::Zero();
   Vec3<T> M_aero_rotor = Vec3<T>::Zero();  // about h
   // for the load budget only (summary): weight of blades and hub about h, and the part of M_H
@@ -275,27 +274,17 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     Vec3<T> w = w_R, dw = dw_R;  // of the frame reached so far along the chain
     Mat3<T> C_FL = C_FR, C_FS = C_FR;
     Vec3<T> w_L = w_R, dw_L = dw_R;
-    Mat3<T> axes;                          // columns: flap, lag, torsion axes in F
+    Mat3<T> axes;  // columns: flap, lag, torsion axes in F
     std::array<bool, 3> axis_at_f{false, false, true};
     for (const ChainRotation& rot : chain) {
       T q(0.0), qd(0.0), qdd(0.0);
       int dof = -1;
       switch (rot.source) {
-        case ChainRotation::Source::kConstant:
-          q = T(rot.constant_angle), qd = T(0.0), qdd = T(0.0);
-          break;
-        case ChainRotation::Source::kFlap:
-          q = angle_flap, qd = rate_flap, qdd = acc_flap, dof = kFlap;
-          break;
-        case ChainRotation::Source::kLag:
-          q = angle_lag, qd = rate_lag, qdd = acc_lag, dof = kLag;
-          break;
-        case ChainRotation::Source::kTorsion:
-          q = angle_tor, qd = rate_tor, qdd = acc_tor, dof = kTorsion;
-          break;
-        case ChainRotation::Source::kPitchControl:
-          q = pitch, qd = pitch_d, qdd = pitch_dd;
-          break;
+        case ChainRotation::Source::kConstant: q = T(rot.constant_angle), qd = T(0.0), qdd = T(0.0); break;
+        case ChainRotation::Source::kFlap: q = angle_flap, qd = rate_flap, qdd = acc_flap, dof = kFlap; break;
+        case ChainRotation::Source::kLag: q = angle_lag, qd = rate_lag, qdd = acc_lag, dof = kLag; break;
+        case ChainRotation::Source::kTorsion: q = angle_tor, qd = rate_tor, qdd = acc_tor, dof = kTorsion; break;
+        case ChainRotation::Source::kPitchControl: q = pitch, qd = pitch_d, qdd = pitch_dd; break;
       }
       const Vec3<T> a_F = C * cast3<T>(axis_vector(rot.axis));
       if (dof >= 0) {
@@ -337,7 +326,7 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
       const T twist(twist_slope * x + twist_root);
       const Mat3<T> C_FC = C_FB * rotation_about(Axis::kX, twist);
       const Vec3<T> V_c = V_G_F + inflow.induced_velocity_F(p_hf_F + p_fx_F) - x_motion.v;  // eq. 97
-      const Vec3<T> A_c = -x_motion.a;                                                       // eq. 98
+      const Vec3<T> A_c = -x_motion.a;                                                      // eq. 98
       SectionFlow<T> flow;
       flow.u_tangential = -V_c.dot(C_FC.col(1));
       flow.u_normal = V_c.dot(C_FC.col(2));
@@ -415,10 +404,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const double omega_r = rotor.omega * rotor.radius;
   const Mat3<T>& C_FA = inflow.C_FA;
   const Vec3<T> V_h_A = C_FA.transpose() * Vec3<T>(V_G_F - h_motion.v);  // eq. 113
-  const T mu_x = -V_h_A(0) / omega_r;   // mu cos(delta): delta = azimuth of the in-plane wind
-  const T mu_y = V_h_A(1) / omega_r;    // mu sin(delta)
+  const T mu_x = -V_h_A(0) / omega_r;  // mu cos(delta): delta = azimuth of the in-plane wind
+  const T mu_y = V_h_A(1) / omega_r;   // mu sin(delta)
   const T mu2 = mu_x * mu_x + mu_y * mu_y;
-  const T lambda_fs = V_h_A(2) / omega_r;  // eq. 116, positive down through the disk
+  const T lambda_fs = V_h_A(2) / omega_r;       // eq. 116, positive down through the disk
   const T lambda = lambda_fs + inflow.lambda0;  // eq. 117
   const SeedableValue<T> norm_force = density * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
   const bool has_air = value_of(norm_force) > 0;
@@ -441,8 +430,10 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
 
   // ---- Fuselage (eq. 1-13, 28-39) -----------------------------------------------------------
   Vec3<T> p_mc_F;
-  if constexpr (carries_seeds_v<T>) p_mc_F = model.seeded_p_mc_F<T>();
-  else p_mc_F = cast3<T>(model.p_mc_F());
+  if constexpr (carries_seeds_v<T>)
+    p_mc_F = model.seeded_p_mc_F<T>();
+  else
+    p_mc_F = cast3<T>(model.p_mc_F());
   const PointMotion<T> c_motion = body_point(m_motion, w_F, dw_F, p_mc_F);
   // (the mass and the principal moments as the sensitivities may seed them: Model::seeded_value)
   Mat3<T> I_F = cast3<T>(model.fuselage_inertia_F());
@@ -514,7 +505,8 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
       const T alpha_wf = atan2_t(T(-u(2)), T(-u(0))) * units::kDegPerRad;  // atan(w / |u|) of the body's velocity
       const T eps = linear_table(fdw.alpha_deg, fdw.epsilon_deg, alpha_wf) * units::kRadPerDeg;
       const T ce = cos(eps), se = sin(eps);
-      V_fuselage_downwash_F = Vec3<T>(T(u(0) * (ce - 1.0) + u(2) * se), T(0.0 * u(1)), T(u(2) * (ce - 1.0) - u(0) * se));
+      V_fuselage_downwash_F =
+          Vec3<T>(T(u(0) * (ce - 1.0) + u(2) * se), T(0.0 * u(1)), T(u(2) * (ce - 1.0) - u(0) * se));
     }
   }
   // Main-rotor downwash (eq. 161-165): wake angles of the air velocity at the hub, including
@@ -580,9 +572,9 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   const Vec3<T> Q_total = Q_H + Q_IG + aero.force_F + Q_M + Q_S + Q_R;
   const Vec3<T> L_total = M_H + cross3(p_mh_F, Q_H) + L_IG + L_A + L_M + L_S + L_R;
 
-  E.template segment<3>(L.f_eq()) = S.transpose() * L_total;   // eq. 8-10
-  E.template segment<3>(L.f_eq() + 3) = C_IF * Q_total;        // eq. 11-13
-  E(L.f_eq() + kPsi) = X(iu + kTorque) + M_H.dot(z_R_F);        // eq. 54
+  E.template segment<3>(L.f_eq()) = S.transpose() * L_total;  // eq. 8-10
+  E.template segment<3>(L.f_eq() + 3) = C_IF * Q_total;       // eq. 11-13
+  E(L.f_eq() + kPsi) = X(iu + kTorque) + M_H.dot(z_R_F);      // eq. 54
 
   // ---- Rotor equations and blade outputs, optionally nonrotating (eq. 191) ------------------
   if (rep.rotor_nonrotating) {
@@ -641,9 +633,9 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
     ld.main_rotor = {Q_H, Vec3<T>(M_H + cross3(p_mh_F, Q_H))};
     ld.main_rotor_aero = {F_aero_rotor, Vec3<T>(M_aero_rotor + cross3(p_mh_F, F_aero_rotor))};
     ld.main_rotor_gravity = {F_gravity_rotor, Vec3<T>(M_gravity_rotor + cross3(p_mh_F, F_gravity_rotor))};
-    ld.main_rotor_inertia = {Vec3<T>(ld.main_rotor.force_F - ld.main_rotor_aero.force_F - ld.main_rotor_gravity.force_F),
-                             Vec3<T>(ld.main_rotor.moment_m_F - ld.main_rotor_aero.moment_m_F -
-                                     ld.main_rotor_gravity.moment_m_F)};
+    ld.main_rotor_inertia = {
+        Vec3<T>(ld.main_rotor.force_F - ld.main_rotor_aero.force_F - ld.main_rotor_gravity.force_F),
+        Vec3<T>(ld.main_rotor.moment_m_F - ld.main_rotor_aero.moment_m_F - ld.main_rotor_gravity.moment_m_F)};
     ld.hub_moment_F = M_H;
     ld.hinge_offset_moment_F = M_offset;
     const Vec3<T> W_F = fuselage_mass * g_F;
@@ -656,9 +648,9 @@ void evaluate(const Model& model, const Representation& rep, const VectorX<T>& X
   }
 }
 
-#define ROTORAD_INSTANTIATE_EVALUATE(T)                                                \
-  template void evaluate<T>(const Model&, const Representation&, const VectorX<T>&, \
-                            VectorX<T>&, VectorX<T>&, RotorSummary<T>*);
+#define ROTORAD_INSTANTIATE_EVALUATE(T)                                                                       \
+  template void evaluate<T>(const Model&, const Representation&, const VectorX<T>&, VectorX<T>&, VectorX<T>&, \
+                            RotorSummary<T>*);
 ROTORAD_FOR_EACH_SCALAR(ROTORAD_INSTANTIATE_EVALUATE)
 #undef ROTORAD_INSTANTIATE_EVALUATE
 

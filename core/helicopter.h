@@ -42,16 +42,16 @@ struct ComponentLoads {
 // Quantities of interest computed along the way (diagnostics, trim reports).
 template <typename T>
 struct RotorSummary {
-  T thrust_coefficient;   // C_T in the disk frame A (eq. 128)
-  T roll_coefficient;     // C_s: moment coefficient of thrust weighted by sin psi (docs/model.md)
-  T pitch_coefficient;    // C_c: weighted by cos psi
-  T advance_ratio;        // mu (eq. 115)
-  T inflow_ratio;         // lambda = lambda_fs + lambda_0 (eq. 117)
-  T flap_1c, flap_1s;     // cyclic flapping that tilts the disk frame A
-  Vec3<T> hub_force_F;    // Q_H: rotor loads on the fuselage at the hub (eq. 52)
-  Vec3<T> hub_moment_F;   // M_H about the hub (eq. 53)
-  T shaft_torque;         // torque the drive supplies at constant speed: -M_H . z_R
-  T aerodynamic_torque;   // aerodynamic part of it
+  T thrust_coefficient;  // C_T in the disk frame A (eq. 128)
+  T roll_coefficient;    // C_s: moment coefficient of thrust weighted by sin psi (docs/model.md)
+  T pitch_coefficient;   // C_c: weighted by cos psi
+  T advance_ratio;       // mu (eq. 115)
+  T inflow_ratio;        // lambda = lambda_fs + lambda_0 (eq. 117)
+  T flap_1c, flap_1s;    // cyclic flapping that tilts the disk frame A
+  Vec3<T> hub_force_F;   // Q_H: rotor loads on the fuselage at the hub (eq. 52)
+  Vec3<T> hub_moment_F;  // M_H about the hub (eq. 53)
+  T shaft_torque;        // torque the drive supplies at constant speed: -M_H . z_R
+  T aerodynamic_torque;  // aerodynamic part of it
   // Tail rotor (zero without one): thrust along -z_T before blockage, torque, C_T, inflow,
   // and whether its inflow/flapping Newton solve converged (never silently used: callers
   // must check it).
@@ -62,12 +62,12 @@ struct RotorSummary {
 };
 
 template <typename T>
-void evaluate(const Model& model, const Representation& representation, const VectorX<T>& X,
-              VectorX<T>& E, VectorX<T>& Y, RotorSummary<T>* summary = nullptr);
+void evaluate(const Model& model, const Representation& representation, const VectorX<T>& X, VectorX<T>& E,
+              VectorX<T>& Y, RotorSummary<T>* summary = nullptr);
 
-#define ROTORAD_DECLARE_EVALUATE(T)                                                        \
-  extern template void evaluate<T>(const Model&, const Representation&, const VectorX<T>&, \
-                                   VectorX<T>&, VectorX<T>&, RotorSummary<T>*);
+#define ROTORAD_DECLARE_EVALUATE(T)                                                                                  \
+  extern template void evaluate<T>(const Model&, const Representation&, const VectorX<T>&, VectorX<T>&, VectorX<T>&, \
+                                   RotorSummary<T>*);
 ROTORAD_FOR_EACH_SCALAR(ROTORAD_DECLARE_EVALUATE)
 #undef ROTORAD_DECLARE_EVALUATE
 

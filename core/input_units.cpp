@@ -1,14 +1,13 @@
 #include "core/input_units.h"
 
-
 namespace rotorad {
 
 InputQuantity input_quantity(const Layout& L, int i) {
   if (i < 0 || i >= L.size_x()) return InputQuantity::kOther;
-  if (i < L.rd()) return InputQuantity::kAngle;                  // blade flap, lag, torsion
+  if (i < L.rd()) return InputQuantity::kAngle;  // blade flap, lag, torsion
   if (i < L.rdd()) return InputQuantity::kAngularRate;
-  if (i < L.f()) return InputQuantity::kOther;                   // blade accelerations
-  if (i < L.fd()) {                                              // theta_x..z, R_m, psi
+  if (i < L.f()) return InputQuantity::kOther;  // blade accelerations
+  if (i < L.fd()) {                             // theta_x..z, R_m, psi
     const int k = i - L.f();
     return k <= kThetaZ || k == kPsi ? InputQuantity::kAngle : InputQuantity::kOther;
   }
@@ -16,8 +15,8 @@ InputQuantity input_quantity(const Layout& L, int i) {
     const int k = i - L.fd();
     return k <= kThetaZ || k == kPsi ? InputQuantity::kAngularRate : InputQuantity::kOther;
   }
-  if (i < L.theta()) return InputQuantity::kOther;               // accelerations, inflow
-  if (i < L.u()) {                                               // blade controls by type
+  if (i < L.theta()) return InputQuantity::kOther;  // accelerations, inflow
+  if (i < L.u()) {                                  // blade controls by type
     const int type = (i - L.theta()) / L.nb;
     return type == kPitch ? InputQuantity::kAngle : InputQuantity::kOther;
   }
@@ -33,11 +32,10 @@ InputQuantity input_quantity(const std::string& name) {
   if (ends_with(name, "_ddot")) return InputQuantity::kOther;
   const bool rate = ends_with(name, "_dot");
   const std::string base = rate ? name.substr(0, name.size() - 4) : name;
-  const bool angle =
-      !starts_with(base, "flap_moment") && !starts_with(base, "lag_moment") &&
-      (starts_with(base, "flap_") || starts_with(base, "lag_") || starts_with(base, "torsion_") ||
-       starts_with(base, "pitch_") || base == "theta_x" || base == "theta_y" || base == "theta_z" || base == "psi" ||
-       base == "theta_0TR" || starts_with(base, "i_TS"));
+  const bool angle = !starts_with(base, "flap_moment") && !starts_with(base, "lag_moment") &&
+                     (starts_with(base, "flap_") || starts_with(base, "lag_") || starts_with(base, "torsion_") ||
+                      starts_with(base, "pitch_") || base == "theta_x" || base == "theta_y" || base == "theta_z" ||
+                      base == "psi" || base == "theta_0TR" || starts_with(base, "i_TS"));
   if (!angle) return InputQuantity::kOther;
   return rate ? InputQuantity::kAngularRate : InputQuantity::kAngle;
 }

@@ -35,8 +35,7 @@ const std::vector<std::string>& rotor_dof_type_names() {
 }
 
 const std::vector<std::string>& fixed_dof_names() {
-  static const std::vector<std::string> n{"theta_x", "theta_y", "theta_z", "R_mx",
-                                          "R_my",    "R_mz",    "psi"};
+  static const std::vector<std::string> n{"theta_x", "theta_y", "theta_z", "R_mx", "R_my", "R_mz", "psi"};
   return n;
 }
 
@@ -69,8 +68,7 @@ std::vector<std::string> blade_names(const std::string& base, int nb, bool nonro
   return out;
 }
 
-void append(std::vector<std::string>& to, const std::vector<std::string>& from,
-            const std::string& suffix = "") {
+void append(std::vector<std::string>& to, const std::vector<std::string>& from, const std::string& suffix = "") {
   for (const auto& s : from) to.push_back(s + suffix);
 }
 
@@ -96,17 +94,17 @@ LayoutNames layout_names(const Layout& L, bool rotor_nr, bool controls_nr, bool 
   append(n.e, augmented_state_names(L.nx), "_eq");
 
   for (int a = 1; a <= L.n_blade_accelerometers; ++a) {
-    const bool named = static_cast<int>(L.blade_accelerometer_names.size()) >= a &&
-                       !L.blade_accelerometer_names[a - 1].empty();
-    append(n.y, blade_names(named ? L.blade_accelerometer_names[a - 1] : "blade_accel" + std::to_string(a),
-                            L.nb, outputs_nr));
+    const bool named =
+        static_cast<int>(L.blade_accelerometer_names.size()) >= a && !L.blade_accelerometer_names[a - 1].empty();
+    append(n.y, blade_names(named ? L.blade_accelerometer_names[a - 1] : "blade_accel" + std::to_string(a), L.nb,
+                            outputs_nr));
   }
   append(n.y, blade_names("flap_hinge_moment", L.nb, outputs_nr));
   append(n.y, blade_names("lag_hinge_moment", L.nb, outputs_nr));
   append(n.y, blade_names("torsion_hinge_moment", L.nb, outputs_nr));
   for (int a = 1; a <= L.n_fuselage_accelerometers; ++a) {
-    const bool named = static_cast<int>(L.fuselage_accelerometer_names.size()) >= a &&
-                       !L.fuselage_accelerometer_names[a - 1].empty();
+    const bool named =
+        static_cast<int>(L.fuselage_accelerometer_names.size()) >= a && !L.fuselage_accelerometer_names[a - 1].empty();
     n.y.push_back(named ? L.fuselage_accelerometer_names[a - 1] : "accel_" + std::to_string(a));
   }
   append(n.y, {"u_cg", "v_cg", "w_cg", "p", "q", "r"});

@@ -19,10 +19,10 @@
 
 namespace rotorad {
 
-inline constexpr int kRotorDofTypes = 3;     // flap, lag, torsion
-inline constexpr int kFixedDofs = 7;         // theta_x..z, R_mx..z, psi
-inline constexpr int kBladeControlTypes = 3; // flap_moment, lag_moment, pitch
-inline constexpr int kFixedControlsBase = 5; // theta_0TR, torque, gust_x..z
+inline constexpr int kRotorDofTypes = 3;      // flap, lag, torsion
+inline constexpr int kFixedDofs = 7;          // theta_x..z, R_mx..z, psi
+inline constexpr int kBladeControlTypes = 3;  // flap_moment, lag_moment, pitch
+inline constexpr int kFixedControlsBase = 5;  // theta_0TR, torque, gust_x..z
 
 enum RotorDofType { kFlap = 0, kLag = 1, kTorsion = 2 };
 enum FixedDof { kThetaX = 0, kThetaY, kThetaZ, kRmx, kRmy, kRmz, kPsi };
@@ -34,14 +34,14 @@ enum FixedControl { kTailRotorCollective = 0, kTorque, kGustX, kGustY, kGustZ, k
 std::vector<std::string> multiblade_component_names(int nb);
 
 struct Layout {
-  int nb = 0;   // blades
-  int nr = 0;   // rotor DOF = 3 nb
+  int nb = 0;  // blades
+  int nr = 0;  // rotor DOF = 3 nb
   int nf = kFixedDofs;
-  int nx = 0;   // augmented states
+  int nx = 0;      // augmented states
   int ntheta = 0;  // blade controls = 3 nb
-  int nu = 0;   // fixed controls
-  int nw = 0;   // blade outputs
-  int ny = 0;   // fixed outputs
+  int nu = 0;      // fixed controls
+  int nw = 0;      // blade outputs
+  int ny = 0;      // fixed outputs
   int n_blade_accelerometers = 0;
   int n_fuselage_accelerometers = 0;
   // Names of the accelerometers (from the case; defaults blade_accel<n>, accel_<n>).
@@ -84,9 +84,9 @@ struct LayoutNames {
 LayoutNames layout_names(const Layout& layout, bool rotor_nonrotating, bool controls_nonrotating,
                          bool outputs_nonrotating);
 
-const std::vector<std::string>& rotor_dof_type_names();     // flap lag torsion
-const std::vector<std::string>& fixed_dof_names();          // theta_x ... psi
-const std::vector<std::string>& blade_control_type_names(); // flap_moment lag_moment pitch
+const std::vector<std::string>& rotor_dof_type_names();      // flap lag torsion
+const std::vector<std::string>& fixed_dof_names();           // theta_x ... psi
+const std::vector<std::string>& blade_control_type_names();  // flap_moment lag_moment pitch
 std::vector<std::string> fixed_control_names(int tail_surfaces);
 std::vector<std::string> augmented_state_names(int nx);
 

@@ -47,8 +47,8 @@ void compose_genhel_rigging(const GenHelRigging& r, const Eigen::Vector4d& trave
   const Eigen::Vector4d x0 = mid - sense.cwiseProduct(0.5 * travel);
   // rows THETA0, THETTR, A1S, B1S against columns XB, XA, XC, XP, then the biases (deg)
   Eigen::Matrix4d G;
-  G << 0, 0, kc, 0,  //
-      0, 0, kc, kp,  //
+  G << 0, 0, kc, 0,        //
+      0, 0, kc, kp,        //
       0, ka, mac * kc, 0,  //
       kb, 0, mbc * kc, mbp * kp;
   const Eigen::Vector4d bias0(bc, bp, ba, bb);
@@ -57,9 +57,9 @@ void compose_genhel_rigging(const GenHelRigging& r, const Eigen::Vector4d& trave
   // cyclic at the swashplate phase: theta_1c = -A1S cos DSP - B1S sin DSP, theta_1s = A1S sin DSP - B1S cos DSP
   const double cd = std::cos(dsp * units::kRadPerDeg), sd = std::sin(dsp * units::kRadPerDeg);
   Eigen::Matrix4d out;  // pitch_0, theta_0TR, pitch_1c, pitch_1s from THETA0, THETTR, A1S, B1S
-  out << 1, 0, 0, 0,  //
-      0, 1, 0, 0,  //
-      0, 0, -cd, -sd,  //
+  out << 1, 0, 0, 0,    //
+      0, 1, 0, 0,       //
+      0, 0, -cd, -sd,   //
       0, 0, sd, -cd;
   m.controls = {"pitch_0", "theta_0TR", "pitch_1c", "pitch_1s"};
   m.gain = units::kRadPerDeg * out * gain_X;

@@ -132,14 +132,12 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
   if (r.blade_count < 1 || r.blade_count > kMaxBlades)
     throw std::invalid_argument("blade count must be 1.." + std::to_string(kMaxBlades));
   if (static_cast<int>(r.blade_accelerometers.size()) > kMaxBladeAccelerometers)
-    throw std::invalid_argument("at most " + std::to_string(kMaxBladeAccelerometers) +
-                                " blade accelerometers");
+    throw std::invalid_argument("at most " + std::to_string(kMaxBladeAccelerometers) + " blade accelerometers");
   // the physical ranges the case loader applies, for parameters built in code too (the weight
   // coefficient needs the selection, which the model does not know: the loader checks it)
   validate(p_, "parameters", /*weight_on_rotor=*/false);
   const int nx = r.inflow.model == InflowModel::kPittPeters ? 3 : 0;
-  layout_ = Layout(r.blade_count, nx, p_.tail_surface_count,
-                   static_cast<int>(r.blade_accelerometers.size()),
+  layout_ = Layout(r.blade_count, nx, p_.tail_surface_count, static_cast<int>(r.blade_accelerometers.size()),
                    static_cast<int>(fu.accelerometers.size()));
   for (const auto& a : r.blade_accelerometers) layout_.blade_accelerometer_names.push_back(a.name);
   for (const auto& a : fu.accelerometers) layout_.fuselage_accelerometer_names.push_back(a.name);
@@ -199,8 +197,7 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
       fuselage_aero_ = std::make_shared<FuselageAeroLoadsModelAdapter<TableFuselageAero>>(m, "table");
       break;
     }
-    case FuselageAeroModel::kUser:
-      throw std::invalid_argument("a user fuselage aerodynamic model must be set in code");
+    case FuselageAeroModel::kUser: throw std::invalid_argument("a user fuselage aerodynamic model must be set in code");
   }
 }
 

@@ -43,8 +43,8 @@ inline constexpr int kMaxBladeAccelerometers = 8;
   X(double)                        \
   X(::rotorad::AutoDiffN<8>)       \
   X(::rotorad::AutoDiffN<16>)      \
-  X(::rotorad::AutoDiffDynamic)      \
-  X(::rotorad::SecondOrderScalar)    \
+  X(::rotorad::AutoDiffDynamic)    \
+  X(::rotorad::SecondOrderScalar)  \
   X(adouble)
 #endif
 
@@ -55,12 +55,12 @@ inline constexpr int kMaxBladeAccelerometers = 8;
 // Hinge state of one blade handed to a spring/damper model.
 template <typename T>
 struct HingeState {
-  int blade = 0;          // 0-based
-  T azimuth;              // psi_k
-  Vec3<T> angle;          // (flap beta_k, lag zeta_k, torsion theta_k)
-  Vec3<T> rate;           // their time derivatives
-  Mat3<T> axes_F;         // columns: flap, lag and torsion rotation axes, in F
-  Mat3<T> C_FS;           // the spring frame (the frame before the first hinge), in F
+  int blade = 0;   // 0-based
+  T azimuth;       // psi_k
+  Vec3<T> angle;   // (flap beta_k, lag zeta_k, torsion theta_k)
+  Vec3<T> rate;    // their time derivatives
+  Mat3<T> axes_F;  // columns: flap, lag and torsion rotation axes, in F
+  Mat3<T> C_FS;    // the spring frame (the frame before the first hinge), in F
 };
 
 // Spring/damper model: generalized moments (flap, lag, torsion) on the blade DOF, i.e. the
@@ -114,8 +114,7 @@ class SectionAeroModel {
  public:
   virtual ~SectionAeroModel() = default;
   virtual std::string name() const = 0;
-#define ROTORAD_DECLARE_SECTION_CALC(T) \
-  virtual SectionLoads<T> calc(const SectionFlow<T>& flow) const = 0;
+#define ROTORAD_DECLARE_SECTION_CALC(T) virtual SectionLoads<T> calc(const SectionFlow<T>& flow) const = 0;
   ROTORAD_FOR_EACH_SCALAR(ROTORAD_DECLARE_SECTION_CALC)
 #undef ROTORAD_DECLARE_SECTION_CALC
 };
@@ -154,9 +153,10 @@ class FuselageAeroLoadsModel {
 template <class Impl>
 class FuselageAeroLoadsModelAdapter final : public FuselageAeroLoadsModel {
  public:
-  explicit FuselageAeroLoadsModelAdapter(Impl impl, std::string name) : impl_(std::move(impl)), name_(std::move(name)) {}
+  explicit FuselageAeroLoadsModelAdapter(Impl impl, std::string name)
+      : impl_(std::move(impl)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
-#define ROTORAD_DEFINE_FUSE_CALC(T)                                                      \
+#define ROTORAD_DEFINE_FUSE_CALC(T) \
   FuselageAeroLoads<T> calc(const Vec3<T>& v, double rho) const override { return impl_(v, rho); }
   ROTORAD_FOR_EACH_SCALAR(ROTORAD_DEFINE_FUSE_CALC)
 #undef ROTORAD_DEFINE_FUSE_CALC
@@ -172,10 +172,10 @@ struct ChainRotation {
   enum class Source { kConstant, kFlap, kLag, kTorsion, kPitchControl };
   Axis axis = Axis::kX;
   Source source = Source::kConstant;
-  double constant_angle = 0.0;  // for kConstant (precone, cant, un-cant)
-  bool at_second_hinge = false; // the rotation axis passes through f (else e, or the hub)
-  bool ends_first_hinge = false;// the link frame L is the frame after this rotation
-  bool ends_spring_frame = false;// the orthogonal-spring frame is the frame after this one
+  double constant_angle = 0.0;     // for kConstant (precone, cant, un-cant)
+  bool at_second_hinge = false;    // the rotation axis passes through f (else e, or the hub)
+  bool ends_first_hinge = false;   // the link frame L is the frame after this rotation
+  bool ends_spring_frame = false;  // the orthogonal-spring frame is the frame after this one
 };
 
 // Representation of blade quantities (the seed's ISNROT, IINROT, IONROT flags).
@@ -192,25 +192,25 @@ struct Representation {
 // the value changes: set_seeded_parameter), which the tests check against rebuilt models
 // (tests/test_sensitivity.cpp).
 enum class ModelSeed {
-  kFuselageMass,          // fuselage.mass
-  kFuselageIxx,           // fuselage.inertia.ixx
-  kFuselageIyy,           // fuselage.inertia.iyy
-  kFuselageIzz,           // fuselage.inertia.izz
-  kFuselageIxy,           // fuselage.inertia.ixy, ixz, iyz: products of inertia (the tensor holds
-  kFuselageIxz,           // their negatives, both entries)
+  kFuselageMass,  // fuselage.mass
+  kFuselageIxx,   // fuselage.inertia.ixx
+  kFuselageIyy,   // fuselage.inertia.iyy
+  kFuselageIzz,   // fuselage.inertia.izz
+  kFuselageIxy,   // fuselage.inertia.ixy, ixz, iyz: products of inertia (the tensor holds
+  kFuselageIxz,   // their negatives, both entries)
   kFuselageIyz,
-  kAirDensity,            // environment.air_density (the section holds its own, seeded in its component)
-  kBladeMass,             // rotor.blade.mass
-  kBladeCgX,              // rotor.blade.cg[0..2]
+  kAirDensity,  // environment.air_density (the section holds its own, seeded in its component)
+  kBladeMass,   // rotor.blade.mass
+  kBladeCgX,    // rotor.blade.cg[0..2]
   kBladeCgY,
   kBladeCgZ,
-  kFirstOffset,           // rotor.first_offset
-  kTwistRoot,             // rotor.aero.twist_root
-  kTwistSlope,            // rotor.aero.twist_slope
-  kCgStation,             // fuselage.cg.station, .buttline, .waterline
+  kFirstOffset,  // rotor.first_offset
+  kTwistRoot,    // rotor.aero.twist_root
+  kTwistSlope,   // rotor.aero.twist_slope
+  kCgStation,    // fuselage.cg.station, .buttline, .waterline
   kCgButtline,
   kCgWaterline,
-  kTailSurfaceArea0,      // tail.surfaces[i].area is kTailSurfaceArea0 + i
+  kTailSurfaceArea0,  // tail.surfaces[i].area is kTailSurfaceArea0 + i
 };
 inline constexpr int kMaxSeededTailSurfaces = 5;  // (= kMaxTailSurfaces, core/helicopter.h)
 inline constexpr int kModelSeeds = static_cast<int>(ModelSeed::kTailSurfaceArea0) + kMaxSeededTailSurfaces;
@@ -307,7 +307,8 @@ class Model {
   Vec3<T> seeded_p_mc_F() const {
     static_assert(carries_seeds_v<T>, "seeded_p_mc_F: a seed-carrying scalar");
     const StationPoint& m = p_.fuselage.reference;  // as station_to_F
-    return Vec3<T>(T(m.station - seeded_value<T>(ModelSeed::kCgStation)), T(seeded_value<T>(ModelSeed::kCgButtline) - m.buttline),
+    return Vec3<T>(T(m.station - seeded_value<T>(ModelSeed::kCgStation)),
+                   T(seeded_value<T>(ModelSeed::kCgButtline) - m.buttline),
                    T(m.waterline - seeded_value<T>(ModelSeed::kCgWaterline)));
   }
 

@@ -52,9 +52,8 @@ void transform_row(int nb, const T& psi_k, Row* row, Row* drow, Row* ddrow, int 
 
 // One group of nb blade quantities from nonrotating to rotating, with rates (eq. 194-196).
 template <typename T, typename VecIn, typename VecOut>
-void to_rotating(int nb, const T& psi, const T& psi_dot, const T& psi_ddot, const VecIn& xN,
-                 const VecIn& xN_dot, const VecIn& xN_ddot, VecOut& xR, VecOut& xR_dot,
-                 VecOut& xR_ddot) {
+void to_rotating(int nb, const T& psi, const T& psi_dot, const T& psi_ddot, const VecIn& xN, const VecIn& xN_dot,
+                 const VecIn& xN_ddot, VecOut& xR, VecOut& xR_dot, VecOut& xR_ddot) {
   using RowT = Eigen::Matrix<T, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 16>;
   RowT row(nb), drow(nb), ddrow(nb);
   for (int k = 0; k < nb; ++k) {

@@ -78,8 +78,9 @@ void check_tip_speed(const Checker& c, UnitSystem units, const std::string& key,
 
 void check_lock_number(const Checker& c, const std::string& key, double gamma) {
   if (!(gamma >= kMinLockNumber && gamma <= kMaxLockNumber))
-    c.fail(key, fmt::format("gives a Lock number rho a c R^4 / I_beta of {}: must lie in [{}, {}] (real rotors: 3 to 15)",
-                            derived(gamma), kMinLockNumber, kMaxLockNumber));
+    c.fail(key,
+           fmt::format("gives a Lock number rho a c R^4 / I_beta of {}: must lie in [{}, {}] (real rotors: 3 to 15)",
+                       derived(gamma), kMinLockNumber, kMaxLockNumber));
 }
 
 // Gravity, weight and air against the main rotor (dimensionless, any unit system). The weight
@@ -142,8 +143,7 @@ void validate(const HelicopterParameters& h, const std::string& source, bool wei
   for (size_t k = 0; k < a.drag.size(); ++k)
     check_coefficient(c, indexed("rotor.aero.drag", k), a.drag[k], "a section drag coefficient; a flat plate has 2");
   for (size_t k = 0; k < a.camber_moment.size(); ++k)
-    check_coefficient(c, indexed("rotor.aero.camber_moment", k), a.camber_moment[k],
-                      "a section moment coefficient");
+    check_coefficient(c, indexed("rotor.aero.camber_moment", k), a.camber_moment[k], "a section moment coefficient");
   if (!(std::abs(a.twist_root) <= kHalfPi))
     c.fail("rotor.aero.twist_root", fmt::format("must satisfy |value| <= pi/2 (got {})", a.twist_root));
   if (!(std::abs(a.twist_slope) * a.x2 <= kHalfPi))
@@ -176,8 +176,7 @@ void validate(const HelicopterParameters& h, const std::string& source, bool wei
     c.fail("tail.rotor.semichord", fmt::format("must be < tail.rotor.radius = {} (got {})", p.radius, p.semichord));
   check_tip_speed(c, h.units, "tail.rotor.omega", p.omega, p.radius);
   const double rho = h.environment.air_density;
-  if (rho > 0.0)
-    check_lock_number(c, "tail.rotor.blade_flap_inertia", tail_rotor_lock_number(p, rho));
+  if (rho > 0.0) check_lock_number(c, "tail.rotor.blade_flap_inertia", tail_rotor_lock_number(p, rho));
   const double nu2 = tail_rotor_flap_frequency_squared(p);
   const double mass_term = tail_rotor_offset_stiffening(p);
   if (!(nu2 <= kMaxFlapFrequency * kMaxFlapFrequency)) {

@@ -34,10 +34,10 @@ enum class SpringType {
 };
 
 enum class ReverseFlow {
-  kMirrored,      // the section's chordwise geometry is mirrored when the flow comes from the
-                  // trailing edge (what the seed believes correct, figure 11)
-  kSignOmitted,   // forward-flow geometry used in reverse flow too (the model of the seed's
-                  // ref. 8, reproduced in its first comparison)
+  kMirrored,     // the section's chordwise geometry is mirrored when the flow comes from the
+                 // trailing edge (what the seed believes correct, figure 11)
+  kSignOmitted,  // forward-flow geometry used in reverse flow too (the model of the seed's
+                 // ref. 8, reproduced in its first comparison)
 };
 
 enum class InflowModel { kNone, kUniform, kPittPeters };
@@ -74,19 +74,19 @@ struct EnvironmentParameters {
 // Blade-section aerodynamics, eq. 92-104 (quasi-steady Greenberg).
 struct SectionAeroParameters {
   double lift_slope = 2.0 * units::kPi;  // a
-  double semichord = 0.0;                            // b
+  double semichord = 0.0;                // b
   // Torsion-axis position aft of the midchord in semichords (Theodorsen's a). The seed's
   // nomenclature calls x_A "distance behind 1/4 chord", but its eq. 100-102 use x_A b as
   // Theodorsen's a b; see docs/model.md.
-  double torsion_axis = 0.0;                         // x_A
-  std::array<double, 3> drag{0.0, 0.0, 0.0};         // d0, d1, d2 (eq. 103)
-  std::array<double, 2> camber_moment{0.0, 0.0};     // m0, m1 (eq. 104)
-  double twist_root = 0.0;                           // Tw_0 (eq. 96), rad
-  double twist_slope = 0.0;                          // Tw_x, rad per length
-  bool apparent_mass = false;                        // i_Aero
+  double torsion_axis = 0.0;                      // x_A
+  std::array<double, 3> drag{0.0, 0.0, 0.0};      // d0, d1, d2 (eq. 103)
+  std::array<double, 2> camber_moment{0.0, 0.0};  // m0, m1 (eq. 104)
+  double twist_root = 0.0;                        // Tw_0 (eq. 96), rad
+  double twist_slope = 0.0;                       // Tw_x, rad per length
+  bool apparent_mass = false;                     // i_Aero
   ReverseFlow reverse_flow = ReverseFlow::kMirrored;
-  double x1 = 0.0;         // inboard limit of the spanwise integration, from the second hinge
-  double x2 = 0.0;         // outboard limit
+  double x1 = 0.0;             // inboard limit of the spanwise integration, from the second hinge
+  double x2 = 0.0;             // outboard limit
   int quadrature_points = 10;  // MPT
 };
 
@@ -98,34 +98,34 @@ struct SpringParameters {
   // User model selection (type == kUser): name of a registered model and its parameters.
   std::string user_model;
   // Parameters of the built-in "linear-lag-damper" user model (UH-60A, notional data).
-  double lag_damper_stiffness = 0.0;       // moment per rad
-  double lag_damper_damping = 0.0;         // force per stroke velocity
-  double lag_damper_arm = 0.0;             // stroke = arm * lag angle
-  double lag_damper_zero_angle = 0.0;      // rad, in rotorad's lag convention (lead positive)
+  double lag_damper_stiffness = 0.0;   // moment per rad
+  double lag_damper_damping = 0.0;     // force per stroke velocity
+  double lag_damper_arm = 0.0;         // stroke = arm * lag angle
+  double lag_damper_zero_angle = 0.0;  // rad, in rotorad's lag convention (lead positive)
 };
 
 struct InflowParameters {
   InflowModel model = InflowModel::kPittPeters;
-  int mass_option = 0;        // the seed's "mass": 0 -> m0 = 128/(75 pi), 1 -> m0 = 8/(3 pi)
-  double uniform_value = 0.0; // lambda for InflowModel::kUniform (positive down)
+  int mass_option = 0;         // the seed's "mass": 0 -> m0 = 128/(75 pi), 1 -> m0 = 8/(3 pi)
+  double uniform_value = 0.0;  // lambda for InflowModel::kUniform (positive down)
 };
 
 struct RotorParameters {
-  int blade_count = 0;                 // nb
-  double radius = 0.0;                 // R
-  double omega = 0.0;                  // nominal rotation rate Omega (counter-clockwise from above)
+  int blade_count = 0;  // nb
+  double radius = 0.0;  // R
+  double omega = 0.0;   // nominal rotation rate Omega (counter-clockwise from above)
   HingeSequence hinge_sequence = HingeSequence::kFlpt;
-  double first_offset = 0.0;           // e, hub center to first hinge
-  double second_offset = 0.0;          // f, first to second hinge
-  double precone = 0.0;                // beta_p
-  double cant = 0.0;                   // zeta_p (delta-3 cant of the flap hinge)
-  double shaft_length = 0.0;           // h, from the tilt point t up to the hub center
-  double hub_mass = 0.0;               // M_R
-  Mat3d hub_inertia = Mat3d::Zero();   // I_R about the hub center, in the k = 1 rotor frame
+  double first_offset = 0.0;          // e, hub center to first hinge
+  double second_offset = 0.0;         // f, first to second hinge
+  double precone = 0.0;               // beta_p
+  double cant = 0.0;                  // zeta_p (delta-3 cant of the flap hinge)
+  double shaft_length = 0.0;          // h, from the tilt point t up to the hub center
+  double hub_mass = 0.0;              // M_R
+  Mat3d hub_inertia = Mat3d::Zero();  // I_R about the hub center, in the k = 1 rotor frame
   // Blade (rigid body behind the hinges).
-  double blade_mass = 0.0;             // M_B
-  Vec3d blade_cg = Vec3d::Zero();      // (x_b, y_b, z_b) in B from the second hinge f
-  Mat3d blade_inertia = Mat3d::Zero(); // I_B about the blade c.g., in B (x torsion, y flap, z lag)
+  double blade_mass = 0.0;              // M_B
+  Vec3d blade_cg = Vec3d::Zero();       // (x_b, y_b, z_b) in B from the second hinge f
+  Mat3d blade_inertia = Mat3d::Zero();  // I_B about the blade c.g., in B (x torsion, y flap, z lag)
   std::vector<BladeAccelerometer> blade_accelerometers;
   SectionAeroParameters aero;
   SpringParameters springs;
@@ -136,8 +136,8 @@ struct FuselageTableAero {
   // GenHel-style tables (seed-notes / shared data): force/q and moment/q at the reference
   // point, functions of angle of attack and side-slip in degrees.
   std::vector<double> alpha_deg, beta_deg, abs_beta_deg;
-  std::vector<double> drag_alpha, drag_abs_beta, lift_alpha, lift_beta, side_beta, roll_beta,
-      pitch_alpha, pitch_abs_beta, yaw_beta;
+  std::vector<double> drag_alpha, drag_abs_beta, lift_alpha, lift_beta, side_beta, roll_beta, pitch_alpha,
+      pitch_abs_beta, yaw_beta;
   // The angle the side-force, rolling- and yawing-moment (and beta-lift) tables are read against:
   // false (default): beta, with the side force read as acting to the left (rotorad's reading, kept
   // for the seed's uh60a); true: the wind tunnel's yaw angle psi = -beta of GenHel's tables, every
@@ -170,27 +170,27 @@ struct FuselageDownwashAtTail {
 };
 
 struct FuselageParameters {
-  double mass = 0.0;                   // M_F
-  Mat3d inertia = Mat3d::Zero();       // I_F about c, in F
-  StationPoint reference;              // point m (origin of F, translational DOF)
-  StationPoint cg;                     // point c
-  StationPoint aero_point;             // point a
-  StationPoint shaft_tilt_point;       // point t
-  double shaft_tilt_pitch = 0.0;       // theta_s, positive back
-  double shaft_tilt_roll = 0.0;        // phi_s, positive right
+  double mass = 0.0;              // M_F
+  Mat3d inertia = Mat3d::Zero();  // I_F about c, in F
+  StationPoint reference;         // point m (origin of F, translational DOF)
+  StationPoint cg;                // point c
+  StationPoint aero_point;        // point a
+  StationPoint shaft_tilt_point;  // point t
+  double shaft_tilt_pitch = 0.0;  // theta_s, positive back
+  double shaft_tilt_roll = 0.0;   // phi_s, positive right
   std::vector<FuselageAccelerometer> accelerometers;
   // Aerodynamics (eq. 30-34).
   FuselageAeroModel aero_model = FuselageAeroModel::kDragArea;
-  double drag_area = 0.0;              // S_f (equivalent flat-plate area when C_D = 1)
+  double drag_area = 0.0;  // S_f (equivalent flat-plate area when C_D = 1)
   FuselageTableAero table;
   std::string user_aero_model;
-  RotorWashOnFuselage rotor_wash;      // optional (not in the seed)
+  RotorWashOnFuselage rotor_wash;           // optional (not in the seed)
   FuselageDownwashAtTail downwash_at_tail;  // optional (not in the seed)
   // Mount (eq. 35-39): nonorthogonal springs and dampers on the Euler angles, given forces.
-  Vec3d mount_stiffness = Vec3d::Zero();  // K_Fx, K_Fy, K_Fz
-  Vec3d mount_damping = Vec3d::Zero();    // C_Fx, C_Fy, C_Fz
-  Vec3d mount_zero_angles = Vec3d::Zero();// theta_x0, theta_y0, theta_z0
-  Vec3d mount_forces = Vec3d::Zero();     // F_x, F_y, F_z in F
+  Vec3d mount_stiffness = Vec3d::Zero();    // K_Fx, K_Fy, K_Fz
+  Vec3d mount_damping = Vec3d::Zero();      // C_Fx, C_Fy, C_Fz
+  Vec3d mount_zero_angles = Vec3d::Zero();  // theta_x0, theta_y0, theta_z0
+  Vec3d mount_forces = Vec3d::Zero();       // F_x, F_y, F_z in F
 };
 
 // A steady incidence schedule of a surface (the UH-60A stabilator, GenHel figure 5.1.7): the
@@ -199,10 +199,10 @@ struct FuselageParameters {
 // ends, the result limited to [min, max]. Trims fly it (trim/incidence_schedule.h) unless i_TS is
 // held; the model itself keeps i_TS an input.
 struct IncidenceSchedule {
-  std::vector<double> airspeed;   // body-x airspeed, case units, strictly increasing
-  std::vector<double> position;   // fraction of the input's travel, strictly increasing
-  std::vector<double> incidence;  // rad, row-major: airspeed.size() x position.size()
-  double min = 0.0, max = 0.0;    // rad
+  std::vector<double> airspeed;      // body-x airspeed, case units, strictly increasing
+  std::vector<double> position;      // fraction of the input's travel, strictly increasing
+  std::vector<double> incidence;     // rad, row-major: airspeed.size() x position.size()
+  double min = 0.0, max = 0.0;       // rad
   std::string input = "collective";  // the mixer input whose position the schedule reads
   // The schedule reads airspeed_scale times the body-x true airspeed: 1 (the true airspeed), or
   // sqrt(rho / rho_SL) (the equivalent airspeed, which a pitot-static sensor reads at low Mach
@@ -214,10 +214,10 @@ struct IncidenceSchedule {
 // One empennage surface (seed eq. 136-141, figures 13-15).
 struct TailSurfaceParameters {
   std::string name;
-  double orientation = 0.0;   // a_x: tip tilt from horizontal (rotation about x_F), rad
-  double incidence = 0.0;     // a_y: pitch incidence at zero input i_TS, rad
-  StationPoint position;      // point s_j
-  double area = 0.0;          // S_TS
+  double orientation = 0.0;  // a_x: tip tilt from horizontal (rotation about x_F), rad
+  double incidence = 0.0;    // a_y: pitch incidence at zero input i_TS, rad
+  StationPoint position;     // point s_j
+  double area = 0.0;         // S_TS
   // Break-point curves (figures 14-15): C_L0..2 at alpha_L0..2; C_D0 at 0, C_D1..4 at
   // alpha_D1..4, C_D5 at 90 deg. Ignored when a table is given.
   std::array<double, 3> lift_values{0, 0, 0}, lift_angles{0, 0, 0};
@@ -226,36 +226,36 @@ struct TailSurfaceParameters {
   // Tabulated alternative: C_L, C_D at angles of attack from -90 to 90 deg.
   std::vector<double> table_alpha_deg, table_lift, table_drag;
   // Dynamic-pressure loss from fuselage blockage (eq. 140-141).
-  double loss_factor = 0.0;      // C_TS
-  double loss_alpha = 0.0;       // a_0TS, fuselage angle of attack of maximum loss
-  double loss_beta = 0.0;        // b_0TS, fuselage side-slip of maximum loss
-  double loss_alpha_width = 1.0; // a_TS
-  double loss_beta_width = 1.0;  // b_TS
-  IncidenceSchedule schedule;    // optional; empty: the incidence is a_y + i_TS as set
+  double loss_factor = 0.0;       // C_TS
+  double loss_alpha = 0.0;        // a_0TS, fuselage angle of attack of maximum loss
+  double loss_beta = 0.0;         // b_0TS, fuselage side-slip of maximum loss
+  double loss_alpha_width = 1.0;  // a_TS
+  double loss_beta_width = 1.0;   // b_TS
+  IncidenceSchedule schedule;     // optional; empty: the incidence is a_y + i_TS as set
 };
 
 // Quasi-static tail rotor (seed eq. 142-151; core/tail_rotor.h documents the model).
 struct TailRotorParameters {
-  int blade_count = 4;             // nb_TR
-  double radius = 5.5;             // R_TR
-  double omega = 124.62;           // Omega_TR (rad/s)
-  double semichord = 0.40625;      // b_TR (chord c = 2 b)
-  double lift_slope = 5.73;        // a_TR (1/rad)
-  double twist = -0.05458;         // theta_t (rad per unit length): theta(r) = theta_0 + twist r
-  double tan_delta3 = 0.7002;      // K1_TR: pitch change -K1 beta
-  double tip_loss = 0.92;          // B: no lift outboard of B R
-  double drag_d0 = 0.01;           // section profile drag c_d = d0 + d1 alpha + d2 alpha^2
+  int blade_count = 4;         // nb_TR
+  double radius = 5.5;         // R_TR
+  double omega = 124.62;       // Omega_TR (rad/s)
+  double semichord = 0.40625;  // b_TR (chord c = 2 b)
+  double lift_slope = 5.73;    // a_TR (1/rad)
+  double twist = -0.05458;     // theta_t (rad per unit length): theta(r) = theta_0 + twist r
+  double tan_delta3 = 0.7002;  // K1_TR: pitch change -K1 beta
+  double tip_loss = 0.92;      // B: no lift outboard of B R
+  double drag_d0 = 0.01;       // section profile drag c_d = d0 + d1 alpha + d2 alpha^2
   double drag_d1 = 0.0;
   double drag_d2 = 0.0;
-  double hinge_offset = 1.0;       // e_TR (length); the blade (and its lift) starts there
-  double blade_flap_inertia = 3.0; // I_bTR, about the flap hinge
-  double blade_mass = 0.467;       // M_bTR
-  double blade_cg = 2.0;           // x_bTR, blade c.g. outboard of the hinge
-  double flap_spring = -9920.8;    // K_bTR: hinge moment -K beta (moment per radian)
-  double thrust_loss = 0.7;        // TR_loss: thrust fraction at zero advance ratio
-  double blockage_break = 0.8;     // TR_brk: advance ratio where the blockage ends
-  double tolerance = 1e-4;         // EPSTR: momentum residual (nondimensional inflow)
-  int max_iterations = 40;         // MAXTR
+  double hinge_offset = 1.0;        // e_TR (length); the blade (and its lift) starts there
+  double blade_flap_inertia = 3.0;  // I_bTR, about the flap hinge
+  double blade_mass = 0.467;        // M_bTR
+  double blade_cg = 2.0;            // x_bTR, blade c.g. outboard of the hinge
+  double flap_spring = -9920.8;     // K_bTR: hinge moment -K beta (moment per radian)
+  double thrust_loss = 0.7;         // TR_loss: thrust fraction at zero advance ratio
+  double blockage_break = 0.8;      // TR_brk: advance ratio where the blockage ends
+  double tolerance = 1e-4;          // EPSTR: momentum residual (nondimensional inflow)
+  int max_iterations = 40;          // MAXTR
 };
 
 // The tail rotor's flap-hinge stiffening terms, per rev^2: e S_b / I_b from the offset hinge and
@@ -279,9 +279,9 @@ inline double tail_rotor_lock_number(const TailRotorParameters& p, double air_de
 // then about y by p_y (the tail-surface sequence); thrust acts along -z_T.
 struct TailRotorInstallation {
   bool present = false;
-  StationPoint position;   // point r
-  double cant = 0.0;       // p_x
-  double tilt = 0.0;       // p_y
+  StationPoint position;  // point r
+  double cant = 0.0;      // p_x
+  double tilt = 0.0;      // p_y
   TailRotorParameters rotor;
 };
 
@@ -295,9 +295,9 @@ struct TailWakeParameters {
   int middle_divisions = 8;  // n_mid
   double gap = 0.08;         // Delta_DW: table points kept this far from the wake layer, rad
   std::vector<double> speeds{20, 60, 100, 140, 180, 220};  // |V_V| of the tables
-  int quadrature_points = 20;  // MPTDW (Gauss points per radial and azimuthal panel)
-  double r1 = 0.0;             // inner radius of the circulation (length)
-  std::string table_file;      // where the tables are cached (default: next to the case)
+  int quadrature_points = 20;                              // MPTDW (Gauss points per radial and azimuthal panel)
+  double r1 = 0.0;                                         // inner radius of the circulation (length)
+  std::string table_file;                                  // where the tables are cached (default: next to the case)
 };
 
 // Everything a case defines about the helicopter.
@@ -311,24 +311,26 @@ struct HelicopterParameters {
   TailRotorInstallation tail_rotor;
   TailWakeParameters tail_wake;
   std::vector<TailSurfaceParameters> tail_surfaces;  // up to five; inputs i_TS1.. follow them
-  int tail_surface_count = 0;  // = tail_surfaces.size() (kept for the input layout)
-  MixerParameters mixer;       // optional pilot-control mixer (empty: none)
+  int tail_surface_count = 0;                        // = tail_surfaces.size() (kept for the input layout)
+  MixerParameters mixer;                             // optional pilot-control mixer (empty: none)
 };
 
 // The case file's names of the choices above (core/enum_names.h).
 template <>
 struct EnumNames<UnitSystem> {
   static constexpr const char* option = "units";
-  static constexpr std::array<EnumName<UnitSystem>, 3> names{{{UnitSystem::kSI, "SI"},
-                                                              {UnitSystem::kFtSlugS, "ft-slug-s"},
-                                                              {UnitSystem::kNondimensional, "nondimensional"}}};
+  static constexpr std::array<EnumName<UnitSystem>, 3> names{
+      {{UnitSystem::kSI, "SI"}, {UnitSystem::kFtSlugS, "ft-slug-s"}, {UnitSystem::kNondimensional, "nondimensional"}}};
 };
 template <>
 struct EnumNames<HingeSequence> {
   static constexpr const char* option = "rotor.hinge_sequence";
-  static constexpr std::array<EnumName<HingeSequence>, 6> names{
-      {{HingeSequence::kFlpt, "flpt"}, {HingeSequence::kFplt, "fplt"}, {HingeSequence::kPflt, "pflt"},
-       {HingeSequence::kLfpt, "lfpt"}, {HingeSequence::kLpft, "lpft"}, {HingeSequence::kPlft, "plft"}}};
+  static constexpr std::array<EnumName<HingeSequence>, 6> names{{{HingeSequence::kFlpt, "flpt"},
+                                                                 {HingeSequence::kFplt, "fplt"},
+                                                                 {HingeSequence::kPflt, "pflt"},
+                                                                 {HingeSequence::kLfpt, "lfpt"},
+                                                                 {HingeSequence::kLpft, "lpft"},
+                                                                 {HingeSequence::kPlft, "plft"}}};
 };
 template <>
 struct EnumNames<SpringType> {

@@ -34,18 +34,17 @@ Mat3<T> pitt_peters_L_disk(const T& mu_x, const T& mu_y, const T& lambda, const 
   const double floor = kPittPetersLambdaFloor;
   const T mu2 = mu_x * mu_x + mu_y * mu_y;
   const T lambda_m = value_of(lambda) > floor ? lambda : T(floor) + 0.0 * lambda;
-  const T V_T = sqrt(mu2 + lambda_m * lambda_m);               // eq. 134
-  T V = (mu2 + lambda_m * (lambda_m + lambda0)) / V_T;         // eq. 133
+  const T V_T = sqrt(mu2 + lambda_m * lambda_m);        // eq. 134
+  T V = (mu2 + lambda_m * (lambda_m + lambda0)) / V_T;  // eq. 133
   if (value_of(V) < floor) V = T(floor) + 0.0 * V;
-  const T skew_den = V_T + lambda_m;  // tan(chi/2) = mu / (V_T + lambda), chi = atan(mu / lambda)
-  const T tc = mu_x / skew_den;       // tan(chi/2) cos(delta)
-  const T ts = mu_y / skew_den;       // tan(chi/2) sin(delta)
+  const T skew_den = V_T + lambda_m;              // tan(chi/2) = mu / (V_T + lambda), chi = atan(mu / lambda)
+  const T tc = mu_x / skew_den;                   // tan(chi/2) cos(delta)
+  const T ts = mu_y / skew_den;                   // tan(chi/2) sin(delta)
   const T L33 = 4.0 * lambda_m / (skew_den * V);  // 4 cos(chi) / ((1 + cos(chi)) V)
   const double k = 15.0 * units::kPi / 64.0;
   Mat3<T> L;
-  L << 1.0 / (2.0 * V_T), -k * ts / V, -k * tc / V,
-       k * ts / V, L33 + 4.0 * tc * tc / V, -4.0 * tc * ts / V,
-       k * tc / V, -4.0 * tc * ts / V, L33 + 4.0 * ts * ts / V;
+  L << 1.0 / (2.0 * V_T), -k * ts / V, -k * tc / V, k * ts / V, L33 + 4.0 * tc * tc / V, -4.0 * tc * ts / V, k * tc / V,
+      -4.0 * tc * ts / V, L33 + 4.0 * ts * ts / V;
   return L;
 }
 

@@ -69,13 +69,17 @@ T seed_input(double value, int direction) {
   if constexpr (std::is_same_v<T, SeedScalar>) {
     SeedScalar s(value);
     s.derivatives().setZero();
-    if (direction >= kSeedDirections) s.value() = std::numeric_limits<double>::quiet_NaN();
-    else if (direction >= 0) s.derivatives()(direction) = 1.0;
+    if (direction >= kSeedDirections)
+      s.value() = std::numeric_limits<double>::quiet_NaN();
+    else if (direction >= 0)
+      s.derivatives()(direction) = 1.0;
     return s;
   } else {
     T s(value);
-    if (direction >= kTangentDirections) s = T(std::numeric_limits<double>::quiet_NaN());
-    else if (direction >= 0) s.t(direction) = 1.0;
+    if (direction >= kTangentDirections)
+      s = T(std::numeric_limits<double>::quiet_NaN());
+    else if (direction >= 0)
+      s.t(direction) = 1.0;
     return s;
   }
 }
@@ -95,8 +99,7 @@ inline double value_of(const Eigen::AutoDiffScalar<D>& x) {
 inline double atan2_t(double y, double x) { return std::atan2(y, x); }
 // (recursive: the value of a nested scalar is itself an AD scalar, whose atan2 this is too)
 template <typename D>
-inline Eigen::AutoDiffScalar<D> atan2_t(const Eigen::AutoDiffScalar<D>& y,
-                                        const Eigen::AutoDiffScalar<D>& x) {
+inline Eigen::AutoDiffScalar<D> atan2_t(const Eigen::AutoDiffScalar<D>& y, const Eigen::AutoDiffScalar<D>& x) {
   using Inner = typename Eigen::AutoDiffScalar<D>::Scalar;
   Eigen::AutoDiffScalar<D> r;
   r.value() = atan2_t(y.value(), x.value());

@@ -15,8 +15,15 @@ struct NumTraits<adouble> : NumTraits<double> {
   using NonInteger = adouble;
   using Nested = adouble;
   using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1,
-         AddCost = 3, MulCost = 3 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 3,
+    MulCost = 3
+  };
 };
 
 template <typename BinaryOp>

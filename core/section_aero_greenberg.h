@@ -70,10 +70,9 @@ SectionLoads<T> greenberg_section_loads(const SectionFlow<T>& flow, const Sectio
   // lift direction (sigma U_z, |U_T|) / U and drag direction (-U_T, U_z) / U in (y_C, z_C)
   out.force_y = (lift_circ * sigma_flow * uz - drag * ut) / speed;
   out.force_z = (lift_circ * abs_ut + drag * uz) / speed + lift_apparent;
-  const T moment_e =
-      rho * a * b *
-      (b * (a_e + 0.5) * abs_ut * Q +
-       i_aero * 0.5 * b * (a_e * b * P - 0.5 * abs_ut * b * pitch_rate_e - b * b * pitch_accel_e / 8.0));
+  const T moment_e = rho * a * b *
+                     (b * (a_e + 0.5) * abs_ut * Q +
+                      i_aero * 0.5 * b * (a_e * b * P - 0.5 * abs_ut * b * pitch_rate_e - b * b * pitch_accel_e / 8.0));
   const T camber = 2.0 * rho * speed * speed * b * b * (k.camber_moment[0] + k.camber_moment[1] * abs_alpha);
   out.moment_x = sigma_geo * moment_e + camber;
   return out;
@@ -85,7 +84,11 @@ struct GreenbergSection {
   double velocity_epsilon = 1e-9;  // regularises |U_T| and |U| at exactly zero
 
   GreenbergCoefficients<double> coefficients() const {
-    return {p.lift_slope, {p.drag[0], p.drag[1], p.drag[2]}, {p.camber_moment[0], p.camber_moment[1]}, p.semichord, density};
+    return {p.lift_slope,
+            {p.drag[0], p.drag[1], p.drag[2]},
+            {p.camber_moment[0], p.camber_moment[1]},
+            p.semichord,
+            density};
   }
   template <typename T>
   SectionLoads<T> operator()(const SectionFlow<T>& flow) const {

@@ -120,10 +120,10 @@
 // Defaults: the seed's Table 10 (UH-60A, ft-slug-s; twist -0.05458 rad/ft x 5.5 ft = -17.2 deg,
 // as in the notional set), tip loss 0.92 from the notional set; drag d0 = C0TR = 0.01 with
 // d1 = d2 = 0 (the notional polar is d0 0.0087, d1 -0.0216, d2 0.4). The seed's
-// K_TR = -9920.8 is taken as the hinge spring with its sign: with e = 1 ft, x_b = 2 ft, I_b = 3 slug ft^2, Omega = 124.62 rad/s it gives
-// nu^2 = 1 + 0.311 - 0.213 = 1.098 (nu = 1.048/rev), i.e. a negative spring that cancels part
-// of the stiffening of the (uncertain) equivalent hinge offset; with the opposite sign
-// nu = 1.23/rev. The seed's drag constants C0TR = 0.01, C1TR map to d0 and d2 (assumed).
+// K_TR = -9920.8 is taken as the hinge spring with its sign: with e = 1 ft, x_b = 2 ft, I_b = 3 slug ft^2, Omega =
+// 124.62 rad/s it gives nu^2 = 1 + 0.311 - 0.213 = 1.098 (nu = 1.048/rev), i.e. a negative spring that cancels part of
+// the stiffening of the (uncertain) equivalent hinge offset; with the opposite sign nu = 1.23/rev. The seed's drag
+// constants C0TR = 0.01, C1TR map to d0 and d2 (assumed).
 #pragma once
 
 #include "core/parameters.h"
@@ -142,28 +142,28 @@ namespace rotorad {
 
 template <typename T>
 struct TailRotorResult {
-  Vec3<T> force_T;         // force on the hub, in T (eq. 147)
-  Vec3<T> moment_T;        // moment on the hub about its centre, in T (eq. 148)
-  T thrust;                // T_TR along -z_T, before the blockage factor
-  T h_force;               // H (along -x_W)
-  T y_force;               // Y (along +y_W)
-  T roll_moment;           // L (about x_W)
-  T pitch_moment;          // M (about y_W)
-  T torque;                // Q (about +z_T)
-  T thrust_coefficient;    // C_T = T / (rho pi R^2 (Omega R)^2)
-  T blockage;              // f_blk
-  T lambda;                // total inflow, positive down through the rotor (along +z_T)
-  T lambda_induced;        // lambda - mu_z
-  T mu;                    // advance ratio
-  T mu_z;                  // V_z / (Omega R) = mu tan(alpha_r)
-  T wind_azimuth;          // beta_r
-  T flap_a0;               // coning
-  T flap_a1;               // longitudinal flapping in wind axes (back)
-  T flap_b1;               // lateral flapping in wind axes (toward +y_W)
-  T flap_a1_T;             // the same two in T axes (A1, B1)
+  Vec3<T> force_T;       // force on the hub, in T (eq. 147)
+  Vec3<T> moment_T;      // moment on the hub about its centre, in T (eq. 148)
+  T thrust;              // T_TR along -z_T, before the blockage factor
+  T h_force;             // H (along -x_W)
+  T y_force;             // Y (along +y_W)
+  T roll_moment;         // L (about x_W)
+  T pitch_moment;        // M (about y_W)
+  T torque;              // Q (about +z_T)
+  T thrust_coefficient;  // C_T = T / (rho pi R^2 (Omega R)^2)
+  T blockage;            // f_blk
+  T lambda;              // total inflow, positive down through the rotor (along +z_T)
+  T lambda_induced;      // lambda - mu_z
+  T mu;                  // advance ratio
+  T mu_z;                // V_z / (Omega R) = mu tan(alpha_r)
+  T wind_azimuth;        // beta_r
+  T flap_a0;             // coning
+  T flap_a1;             // longitudinal flapping in wind axes (back)
+  T flap_b1;             // lateral flapping in wind axes (toward +y_W)
+  T flap_a1_T;           // the same two in T axes (A1, B1)
   T flap_b1_T;
-  double residual = 0.0;   // |momentum residual| (and flap residual) at the double solution
-  int iterations = 0;      // Newton iterations used to reach the tolerance
+  double residual = 0.0;  // |momentum residual| (and flap residual) at the double solution
+  int iterations = 0;     // Newton iterations used to reach the tolerance
   bool converged = false;
 };
 
@@ -264,8 +264,8 @@ struct Sums {
 
 // (half_lock = lock / 2: k's, or of type S where a sensitivity seeds the density)
 template <typename S, typename HalfLock = double>
-Sums<S> blade_element_sums(const Constants& k, const S& mu_x, const S& mu_y, const S& theta0,
-                           const S& lambda, const S& a0, const S& A1, const S& B1, const HalfLock& half_lock) {
+Sums<S> blade_element_sums(const Constants& k, const S& mu_x, const S& mu_y, const S& theta0, const S& lambda,
+                           const S& a0, const S& A1, const S& B1, const HalfLock& half_lock) {
   Sums<S> sum{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
   for (int j = 0; j < kAzimuths; ++j) {
     const double c = k.cos_psi[j], s = k.sin_psi[j];
@@ -274,17 +274,17 @@ Sums<S> blade_element_sums(const Constants& k, const S& mu_x, const S& mu_y, con
     const S beta = a0 - A1 * c - B1 * s;
     const S dbeta = A1 * s - B1 * c;
     const S ddbeta = A1 * c + B1 * s;
-    const S t0 = theta0 - k.K1 * beta;                // theta = t0 + theta1 x
+    const S t0 = theta0 - k.K1 * beta;                 // theta = t0 + theta1 x
     const S p0 = lambda - k.eps * dbeta + u_r * beta;  // u_P = p0 + dbeta x
     const std::array<S, 2> u_T{w, S(1.0)};
     const std::array<S, 2> u_P{p0, dbeta};
     // theta u_T - u_P (= alpha u_T)
     const std::array<S, 3> n{t0 * w - p0, t0 + k.theta1 * w - dbeta, S(k.theta1)};
-    const auto lift = poly_mul(n, u_T);      // theta u_T^2 - u_P u_T
-    const auto induced = poly_mul(n, u_P);   // (theta u_T - u_P) u_P
+    const auto lift = poly_mul(n, u_T);     // theta u_T^2 - u_P u_T
+    const auto induced = poly_mul(n, u_P);  // (theta u_T - u_P) u_P
     const auto u_T2 = poly_mul(u_T, u_T);
     const auto n2 = poly_mul(n, n);
-    std::array<S, 5> profile;                // c_d u_T^2
+    std::array<S, 5> profile;  // c_d u_T^2
     for (std::size_t i = 0; i < 5; ++i) {
       profile[i] = k.d2 * n2[i];
       if (i < 3) profile[i] += k.d0 * u_T2[i];
@@ -293,8 +293,7 @@ Sums<S> blade_element_sums(const Constants& k, const S& mu_x, const S& mu_y, con
     const S L = poly_integral(lift, k.lift_moment);
     const S flap_moment = poly_integral(lift, k.lift_moment, 1) - k.eps * L;  // Int (x - eps) ...
     const S D = k.a * poly_integral(induced, k.lift_moment) + poly_integral(profile, k.profile_moment);
-    const S DQ = k.a * poly_integral(induced, k.lift_moment, 1) +
-                 poly_integral(profile, k.profile_moment, 1);
+    const S DQ = k.a * poly_integral(induced, k.lift_moment, 1) + poly_integral(profile, k.profile_moment, 1);
     const S E = ddbeta + k.nu2 * beta - half_lock * flap_moment;
     const S m_f = k.eps * half_lock * L - k.es_ratio * ddbeta + k.spring * beta;
     const S lift_tilt = k.a * beta * L;  // radial component of the tilted lift (along -e_r)
@@ -347,8 +346,8 @@ TailRotorResult<T> failed_result(const T& zero) {
 // Invalid parameters, non-finite inputs or a negative density give NaN loads (not converged),
 // never zero loads.
 template <typename T, typename Density = double>
-TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>& air_velocity_T,
-                                    const T& collective, const Density& density) {
+TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>& air_velocity_T, const T& collective,
+                                    const Density& density) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -357,10 +356,9 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   using Mat4 = Eigen::Matrix<double, 4, 4>;
   const double air_density = value_of(density);
 
-  const bool inputs_finite = std::isfinite(value_of(air_velocity_T.x())) &&
-                             std::isfinite(value_of(air_velocity_T.y())) &&
-                             std::isfinite(value_of(air_velocity_T.z())) &&
-                             std::isfinite(value_of(collective)) && std::isfinite(air_density);
+  const bool inputs_finite =
+      std::isfinite(value_of(air_velocity_T.x())) && std::isfinite(value_of(air_velocity_T.y())) &&
+      std::isfinite(value_of(air_velocity_T.z())) && std::isfinite(value_of(collective)) && std::isfinite(air_density);
   // zero with the inputs' derivative layout (a plain constant when an input is not finite)
   const T zero = inputs_finite ? T(0.0 * collective + 0.0 * air_velocity_T.x()) : T(0.0);
   if (!tail_rotor_parameters_valid(p) || !inputs_finite || !(air_density >= 0.0)) return d::failed_result(zero);
@@ -394,9 +392,8 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   const double floor2 = d::kVelocityFloor * d::kVelocityFloor;
 
   // 1. The affine maps x -> flap residuals and x -> C_T, exactly, from one evaluation at x = 0.
-  const d::Sums<AD4> s4 = d::blade_element_sums<AD4>(
-      k, AD4(mux_v), AD4(muy_v), AD4(theta_v), AD4(0.0, 4, 0), AD4(0.0, 4, 1), AD4(0.0, 4, 2),
-      AD4(0.0, 4, 3), 0.5 * k.lock);
+  const d::Sums<AD4> s4 = d::blade_element_sums<AD4>(k, AD4(mux_v), AD4(muy_v), AD4(theta_v), AD4(0.0, 4, 0),
+                                                     AD4(0.0, 4, 1), AD4(0.0, 4, 2), AD4(0.0, 4, 3), 0.5 * k.lock);
   Eigen::Matrix3d K;
   Eigen::Vector3d k_lambda, r_flap0;
   const AD4* rows[3] = {&s4.e0, &s4.ec, &s4.es};
@@ -411,7 +408,7 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   const Eigen::Vector3d flap_slope = -K_lu.solve(k_lambda);  //            + flap_slope lambda
   const Eigen::Vector4d ct_grad = ct_factor * s4.ct.derivatives();
   const double ct0 = ct_factor * s4.ct.value();
-  const double c0 = ct0 + ct_grad.tail<3>().dot(flap_const);     // C_T(lambda) = c0 + c1 lambda
+  const double c0 = ct0 + ct_grad.tail<3>().dot(flap_const);  // C_T(lambda) = c0 + c1 lambda
   const double c1 = ct_grad(0) + ct_grad.tail<3>().dot(flap_slope);
 
   // 2. Safeguarded Newton on the momentum residual g(lambda).
@@ -430,7 +427,10 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
   double g = g_of(lam, dg);
   int iterations = 0;
   while (!(std::abs(g) <= p.tolerance) && iterations < p.max_iterations) {
-    if (g < 0.0) lo = lam; else hi = lam;
+    if (g < 0.0)
+      lo = lam;
+    else
+      hi = lam;
     double next = lam - g / dg;
     if (!(dg > 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
     lam = next;
@@ -473,8 +473,7 @@ TailRotorResult<T> tail_rotor_loads(const TailRotorParameters& p, const Vec3<T>&
     for (int step = 0; step < kChordSteps; ++step) {
       const d::Sums<T> sr = d::blade_element_sums<T>(k, mu_x, mu_y, collective, x[0], x[1], x[2], x[3], half_lock);
       const T ct_r = ct_factor * sr.ct;
-      const std::array<T, 4> R{x[0] - mu_z - ct_r / (2.0 * sqrt(mu2 + x[0] * x[0] + floor2)), sr.e0,
-                               sr.ec, sr.es};
+      const std::array<T, 4> R{x[0] - mu_z - ct_r / (2.0 * sqrt(mu2 + x[0] * x[0] + floor2)), sr.e0, sr.ec, sr.es};
       std::array<T, 4> x_new = x;
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) x_new[i] -= J_inv(i, j) * R[j];

@@ -54,9 +54,13 @@ class TailSurfaceCoefficients {
 
   // Coefficients at alpha_z in [-90, 90] deg.
   template <typename T>
-  T lift(const T& alpha) const { return lift_full_(alpha); }
+  T lift(const T& alpha) const {
+    return lift_full_(alpha);
+  }
   template <typename T>
-  T drag(const T& alpha) const { return drag_full_(alpha); }
+  T drag(const T& alpha) const {
+    return drag_full_(alpha);
+  }
 
  private:
   MonotoneCubic lift_full_, drag_full_;

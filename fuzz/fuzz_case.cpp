@@ -98,7 +98,8 @@ void run_case(const std::string& text) {
   const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   if (!cheap_trim(hb)) return;
   const trim::TrimResult r = trim::solve_hybrid(hb, true, {1e-9, 2});
-  if (r.converged && !(r.residual_norm <= 1e-9)) finding("a trim reported converged with max |F| = " + std::to_string(r.residual_norm));
+  if (r.converged && !(r.residual_norm <= 1e-9))
+    finding("a trim reported converged with max |F| = " + std::to_string(r.residual_norm));
   if (r.converged && !r.V.allFinite()) finding("a trim reported converged with non-finite unknowns");
 }
 

@@ -35,8 +35,8 @@ nlohmann::json budget_json(const trim::MomentBudget& b) {
 }
 
 std::string budget_table(const trim::MomentBudget& b) {
-  std::string s = fmt::format("  load budget about the c.g., body axes ({}, mean of {} azimuths):\n", b.units,
-                              b.azimuth_points);
+  std::string s =
+      fmt::format("  load budget about the c.g., body axes ({}, mean of {} azimuths):\n", b.units, b.azimuth_points);
   s += fmt::format("    {:<18} {:>11} {:>11} {:>11} {:>12} {:>12} {:>12}\n", "component", "X", "Y", "Z", "L (roll)",
                    "M (pitch)", "N (yaw)");
   auto line = [&](const trim::BudgetEntry& e) {

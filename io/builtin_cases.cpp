@@ -34,8 +34,7 @@ const std::string& builtin_case_text(const std::string& name) {
   const auto& texts = detail::builtin_case_texts();
   const auto it = texts.find(name);
   if (it == texts.end())
-    throw CaseError("builtin:" + name, "",
-                    "unknown built-in case; known: " + join(builtin_case_names()));
+    throw CaseError("builtin:" + name, "", "unknown built-in case; known: " + join(builtin_case_names()));
   return it->second;
 }
 

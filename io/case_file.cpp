@@ -54,18 +54,16 @@ Case build_case(const toml::table& doc, const std::string& source) {
     h.environment.air_density = t.req_float("air_density");
     check_nonnegative(c, t.key("air_density"), h.environment.air_density);
   }
-  read_rotor(
-      root.req_table("rotor", {"blades", "radius", "omega", "hinge_sequence", "first_offset",
-                               "second_offset", "precone", "cant", "shaft_length", "hub_mass",
-                               "hub_inertia", "blade", "aero", "springs", "inflow"}),
-      h.rotor);
-  read_fuselage(root.req_table("fuselage", {"mass", "inertia", "reference", "cg", "aero_point",
-                                            "shaft_tilt_point", "shaft_tilt", "accelerometers",
-                                            "aero", "mount"}),
+  read_rotor(root.req_table("rotor",
+                            {"blades", "radius", "omega", "hinge_sequence", "first_offset", "second_offset", "precone",
+                             "cant", "shaft_length", "hub_mass", "hub_inertia", "blade", "aero", "springs", "inflow"}),
+             h.rotor);
+  read_fuselage(root.req_table("fuselage", {"mass", "inertia", "reference", "cg", "aero_point", "shaft_tilt_point",
+                                            "shaft_tilt", "accelerometers", "aero", "mount"}),
                 h.fuselage);
   if (auto t = root.opt_table("tail", {"surfaces", "rotor", "wake"})) read_tail(*t, h);
-  if (auto t = root.opt_table("mixer", {"inputs", "travel_in", "controls", "outputs", "gain_deg_per_in", "bias_deg",
-                                        "genhel", "rigging"}))
+  if (auto t = root.opt_table(
+          "mixer", {"inputs", "travel_in", "controls", "outputs", "gain_deg_per_in", "bias_deg", "genhel", "rigging"}))
     read_mixer(*t, h);
   {  // the fuselage downwash names surfaces that the [tail] section defines
     const FuselageDownwashAtTail& fd = h.fuselage.downwash_at_tail;
@@ -89,8 +87,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
   const SelectionContext ctx{h.rotor.blade_count, h.tail_surface_count, h.rotor.inflow.model};
   if (auto t = operation_table(root, "trim", "harmonics", "azimuth_points")) {
     TrimSettings& s = out.trim;
-    s.harmonics =
-        check_int_range(c, t->key("harmonics"), t->opt_int("harmonics", s.harmonics), 0, 20);
+    s.harmonics = check_int_range(c, t->key("harmonics"), t->opt_int("harmonics", s.harmonics), 0, 20);
     const int64_t points = t->opt_int("azimuth_points", s.azimuth_points);
     if (points < 2 * s.harmonics + 1)
       c.fail(t->key("azimuth_points"),
@@ -105,12 +102,12 @@ Case build_case(const toml::table& doc, const std::string& source) {
   validate(h, source, has_rmz(ts.fixed_equations) || has_rmz(ts.fixed_dofs) || has_rmz(ts.fixed_rate_dofs));
   if (auto t = operation_table(root, "linearization", "azimuth_points", "perturbation")) {
     LinearizationSettings& s = out.linearization;
-    s.azimuth_points = check_int_range(c, t->key("azimuth_points"),
-                                       t->opt_int("azimuth_points", s.azimuth_points), 1);
+    s.azimuth_points = check_int_range(c, t->key("azimuth_points"), t->opt_int("azimuth_points", s.azimuth_points), 1);
     s.perturbation = t->opt_float("perturbation", s.perturbation);
     if (!(s.perturbation > 0.0 && s.perturbation <= 0.1))
       c.fail(t->key("perturbation"),
-             fmt::format("must be in (0, 0.1]: a relative difference step, not a change of state (got {})", s.perturbation));
+             fmt::format("must be in (0, 0.1]: a relative difference step, not a change of state (got {})",
+                         s.perturbation));
     s.selection = read_selection(*t, ctx);
   }
   if (auto t = operation_table(root, "integration", "final_time", "tolerance", "output_points")) {
@@ -120,14 +117,15 @@ Case build_case(const toml::table& doc, const std::string& source) {
     // the bounds that keep a run finite in time and memory (sim/integration_settings.h)
     const double revolutions = s.final_time * h.rotor.omega / (2.0 * kPi);
     if (!(revolutions <= IntegrationSettings::kMaxRevolutions))
-      c.fail(t->key("final_time"), fmt::format("is {} rotor revolutions: must be at most {} (got {})", derived(revolutions),
-                                               IntegrationSettings::kMaxRevolutions, s.final_time));
+      c.fail(t->key("final_time"),
+             fmt::format("is {} rotor revolutions: must be at most {} (got {})", derived(revolutions),
+                         IntegrationSettings::kMaxRevolutions, s.final_time));
     s.tolerance = t->opt_float("tolerance", s.tolerance);
     if (!(s.tolerance >= IntegrationSettings::kMinTolerance && s.tolerance <= 1.0))
       c.fail(t->key("tolerance"), fmt::format("must be in [{}, 1]: a relative tolerance a double can resolve (got {})",
                                               IntegrationSettings::kMinTolerance, s.tolerance));
-    s.output_points = check_int_range(c, t->key("output_points"),
-                                      t->opt_int("output_points", s.output_points), 2, IntegrationSettings::kMaxOutputPoints);
+    s.output_points = check_int_range(c, t->key("output_points"), t->opt_int("output_points", s.output_points), 2,
+                                      IntegrationSettings::kMaxOutputPoints);
     s.selection = read_selection(*t, ctx);
   }
   out.blocks = read_blocks(root);
@@ -142,16 +140,15 @@ toml::table parse_document(const std::string& toml_text, const std::string& sour
     doc = toml::parse(toml_text, source);
   } catch (const toml::parse_error& e) {
     throw CaseError(source, "",
-                    fmt::format("TOML syntax error at line {}, column {}: {}",
-                                e.source().begin.line, e.source().begin.column, e.description()));
+                    fmt::format("TOML syntax error at line {}, column {}: {}", e.source().begin.line,
+                                e.source().begin.column, e.description()));
   }
   for (const auto& o : overrides) apply_override(doc, o, source);
   return doc;
 }
 }  // namespace
 
-Case parse_case(const std::string& toml_text, const std::string& source,
-                const std::vector<std::string>& overrides) {
+Case parse_case(const std::string& toml_text, const std::string& source, const std::vector<std::string>& overrides) {
   return build_case(parse_document(toml_text, source, overrides), source);
 }
 
@@ -162,8 +159,9 @@ std::vector<BlockParameters> load_blocks_file(const std::string& path) {
   try {
     doc = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw CaseError(path, "", fmt::format("TOML syntax error at line {}, column {}: {}", e.source().begin.line,
-                                          e.source().begin.column, e.description()));
+    throw CaseError(path, "",
+                    fmt::format("TOML syntax error at line {}, column {}: {}", e.source().begin.line,
+                                e.source().begin.column, e.description()));
   }
   const Checker c(path);
   const Table root(c, doc, "", {"blocks"});
@@ -182,8 +180,7 @@ std::string case_text(const std::string& name_or_path, std::string& source) {
   }
   source = name_or_path;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(name_or_path, ec))
-    throw CaseError(name_or_path, "", "cannot read file");
+  if (!std::filesystem::is_regular_file(name_or_path, ec)) throw CaseError(name_or_path, "", "cannot read file");
   std::ifstream in(name_or_path, std::ios::binary);
   if (!in) throw CaseError(name_or_path, "", "cannot read file");
   std::ostringstream ss;
@@ -243,18 +240,21 @@ double CaseDocument::number(const std::string& key) const {
       const toml::array* arr = cur->as_array();
       if (!arr) throw CaseError(source, key, fmt::format("{} is not an array", walked));
       if (*seg.index >= arr->size())
-        throw CaseError(source, key, fmt::format("index {} out of range ({} has {} entries)", *seg.index, walked, arr->size()));
+        throw CaseError(source, key,
+                        fmt::format("index {} out of range ({} has {} entries)", *seg.index, walked, arr->size()));
       walked = indexed(walked, *seg.index);
       cur = arr->get(*seg.index);
     }
   }
   if (const auto* f = cur->as_floating_point()) return f->get();
   if (const auto* i = cur->as_integer()) return static_cast<double>(i->get());
-  const char* what = cur->is_boolean() ? "a boolean" : cur->is_string() ? "a string" : cur->is_table() ? "a table"
-                     : cur->is_array() ? "an array (name one entry, e.g. KEY[0])" : "not a number";
+  const char* what = cur->is_boolean()  ? "a boolean"
+                     : cur->is_string() ? "a string"
+                     : cur->is_table()  ? "a table"
+                     : cur->is_array()  ? "an array (name one entry, e.g. KEY[0])"
+                                        : "not a number";
   throw CaseError(source, key, fmt::format("is {}, not a number: only numeric keys are parameters", what));
 }
-
 
 double case_number(const std::string& name_or_path, const std::vector<std::string>& overrides, const std::string& key) {
   return CaseDocument(name_or_path, overrides).number(key);

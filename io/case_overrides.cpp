@@ -17,8 +17,7 @@ std::string trim_spaces(std::string_view s) {
 }
 
 bool is_bare_key_char(char ch) {
-  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
-         ch == '_' || ch == '-';
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
 }
 
 }  // namespace
@@ -27,8 +26,7 @@ std::optional<std::vector<PathSegment>> split_path(const std::string& path) {
   size_t start = 0;
   while (true) {
     const size_t dot = path.find('.', start);
-    const std::string seg =
-        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string seg = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     PathSegment p;
     size_t i = 0;
     while (i < seg.size() && is_bare_key_char(seg[i])) ++i;
@@ -37,8 +35,8 @@ std::optional<std::vector<PathSegment>> split_path(const std::string& path) {
     if (i < seg.size()) {
       if (seg[i] != '[' || seg.back() != ']' || seg.size() < i + 3) return std::nullopt;
       const std::string digits = seg.substr(i + 1, seg.size() - i - 2);
-      if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(),
-                                            [](char ch) { return ch >= '0' && ch <= '9'; }))
+      if (digits.size() > 9 ||
+          !std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
         return std::nullopt;
       p.index = std::stoul(digits);
     }
@@ -51,13 +49,10 @@ std::optional<std::vector<PathSegment>> split_path(const std::string& path) {
 
 void apply_override(toml::table& doc, const std::string& text, const std::string& source) {
   const size_t eq = text.find('=');
-  if (eq == std::string::npos)
-    throw CaseError(source, trim_spaces(text), "override: expected key.path=VALUE");
+  if (eq == std::string::npos) throw CaseError(source, trim_spaces(text), "override: expected key.path=VALUE");
   const std::string key = trim_spaces(std::string_view(text).substr(0, eq));
   const std::string value_text = trim_spaces(std::string_view(text).substr(eq + 1));
-  const auto fail = [&](const std::string& reason) -> void {
-    throw CaseError(source, key, "override: " + reason);
-  };
+  const auto fail = [&](const std::string& reason) -> void { throw CaseError(source, key, "override: " + reason); };
   const auto path = split_path(key);
   if (!path) fail(fmt::format("invalid key path {}", in_quotes(key)));
   if (value_text.empty()) fail("missing value after '='");
@@ -69,8 +64,7 @@ void apply_override(toml::table& doc, const std::string& text, const std::string
     fail(fmt::format("invalid TOML value {} ({})", in_quotes(value_text), e.description()));
   }
   const toml::node* value = snippet.get("v");
-  if (!value || snippet.size() != 1)
-    fail(fmt::format("invalid TOML value {}", in_quotes(value_text)));
+  if (!value || snippet.size() != 1) fail(fmt::format("invalid TOML value {}", in_quotes(value_text)));
 
   toml::node* cur = &doc;
   std::string walked;
@@ -92,8 +86,7 @@ void apply_override(toml::table& doc, const std::string& text, const std::string
     toml::array* arr = tbl->get(seg.name) ? tbl->get(seg.name)->as_array() : nullptr;
     if (!arr) fail(fmt::format("{} is not an array", walked));
     if (*seg.index >= arr->size())
-      fail(fmt::format("index {} out of range ({} has {} entries)", *seg.index, walked,
-                       arr->size()));
+      fail(fmt::format("index {} out of range ({} has {} entries)", *seg.index, walked, arr->size()));
     walked = indexed(walked, *seg.index);
     if (last) {
       arr->replace(arr->cbegin() + static_cast<std::ptrdiff_t>(*seg.index), *value);

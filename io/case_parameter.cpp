@@ -87,7 +87,8 @@ analysis::CaseParameter case_parameter(const std::string& name_or_path, const st
                                   value, e.key(), e.reason()));
     }
     std::vector<std::string> warnings;
-    r.model = std::make_shared<const Model>(build_model(r.c, ModelBuildOptions{DownwashCache::kReadOnly, base.get()}, &warnings));
+    r.model = std::make_shared<const Model>(
+        build_model(r.c, ModelBuildOptions{DownwashCache::kReadOnly, base.get()}, &warnings));
     return r;
   };
   return p;

@@ -21,10 +21,10 @@ StationPoint read_point_table(const Table& parent, std::string_view k);
 void read_table_group(const Table& t, std::string_view breakpoints, std::vector<double>& bp,
                       const std::vector<std::pair<std::string_view, std::vector<double>*>>& values);
 
-void read_rotor(const Table& t, RotorParameters& r);           // io/read_rotor.cpp
-void read_fuselage(const Table& t, FuselageParameters& f);     // io/read_fuselage.cpp
-void read_tail(const Table& t, HelicopterParameters& h);       // io/read_tail.cpp
-void read_mixer(const Table& t, HelicopterParameters& h);      // io/read_mixer.cpp
+void read_rotor(const Table& t, RotorParameters& r);        // io/read_rotor.cpp
+void read_fuselage(const Table& t, FuselageParameters& f);  // io/read_fuselage.cpp
+void read_tail(const Table& t, HelicopterParameters& h);    // io/read_tail.cpp
+void read_mixer(const Table& t, HelicopterParameters& h);   // io/read_mixer.cpp
 
 // io/read_settings.cpp: the selections of the operation tables, which name DOFs, controls and
 // states by the case's own sizes.
@@ -44,8 +44,8 @@ std::optional<Table> operation_table(const Table& root, std::string_view k, Extr
   if (!n) return std::nullopt;
   // Allowed keys: the operation's own settings and the selection keys.
   return root.sub(*n, root.key(k),
-                  {"rotor_dofs", "fixed_dofs", "fixed_rate_dofs", "fixed_equations", "augmented",
-                   "blade_control_types", "blade_control_components", "fixed_controls", extra...});
+                  {"rotor_dofs", "fixed_dofs", "fixed_rate_dofs", "fixed_equations", "augmented", "blade_control_types",
+                   "blade_control_components", "fixed_controls", extra...});
 }
 std::vector<BlockParameters> read_blocks(const Table& root);
 

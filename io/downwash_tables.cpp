@@ -101,7 +101,8 @@ void compute_node(const NodeInputs& in, size_t ia, size_t ib, double* out) {
 
 NodeInputs node_inputs(const Model& model, const Element& e, const DownwashTable& grid) {
   const auto& P = model.parameters();
-  return NodeInputs{e, wake_options(model), P.rotor.radius, P.rotor.omega * P.rotor.radius, grid.alpha, grid.beta, grid.speed};
+  return NodeInputs{e,          wake_options(model), P.rotor.radius, P.rotor.omega * P.rotor.radius,
+                    grid.alpha, grid.beta,           grid.speed};
 }
 
 DownwashTable build_table(const Model& model, const Element& e) {
@@ -209,7 +210,8 @@ DownwashTable at_rotor_speed(const DownwashTable& base, double ratio) {
 }  // namespace
 
 std::optional<DownwashTableSet> downwash_tables_at_rotor_speed(const Model& base, const Model& model) {
-  if (!base.has_downwash() || downwash_inputs_hash(base, true) != downwash_inputs_hash(model, true)) return std::nullopt;
+  if (!base.has_downwash() || downwash_inputs_hash(base, true) != downwash_inputs_hash(model, true))
+    return std::nullopt;
   const std::vector<double>& speeds = model.parameters().tail_wake.speeds;
   if (speeds.size() < 2 || !(speeds.front() > 0.0) || !(speeds.back() > speeds.front())) return std::nullopt;
   const double ratio = model.parameters().rotor.omega / base.parameters().rotor.omega;
@@ -226,8 +228,10 @@ DownwashTableSet build_downwash_tables(const Model& model, DownwashBuild how) {
   const size_t ns = model.tail_surfaces().size();
   for (size_t j = 0; j < els.size(); ++j) {
     DownwashTable t = how == DownwashBuild::kLazy ? lazy_table(model, els[j]) : build_table(model, els[j]);
-    if (j < ns) set.surfaces.push_back(std::move(t));
-    else set.tail_rotor = std::move(t);
+    if (j < ns)
+      set.surfaces.push_back(std::move(t));
+    else
+      set.tail_rotor = std::move(t);
   }
   return set;
 }
@@ -237,10 +241,10 @@ void write_downwash_file(const std::string& path, const Model& model, const Down
   j["format"] = kFormat;
   j["hash"] = downwash_inputs_hash(model);
   j["case"] = model.parameters().name;
-  j["description"] = "main-rotor flat-wake downwash per unit C_T along each element's normal, "
-                     "nondimensional by Omega R, over (alpha_V, beta_V) [rad] and |V_V|";
-  for (size_t i = 0; i < tables.surfaces.size(); ++i)
-    j["surfaces"].push_back(table_json(tables.surfaces[i]));
+  j["description"] =
+      "main-rotor flat-wake downwash per unit C_T along each element's normal, "
+      "nondimensional by Omega R, over (alpha_V, beta_V) [rad] and |V_V|";
+  for (size_t i = 0; i < tables.surfaces.size(); ++i) j["surfaces"].push_back(table_json(tables.surfaces[i]));
   if (!tables.tail_rotor.empty()) j["tail_rotor"] = table_json(tables.tail_rotor);
   if (is_binary_downwash_path(path)) {
     const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
@@ -272,9 +276,7 @@ std::optional<DownwashTableSet> read_downwash_file(const std::string& path, cons
   }
 }
 
-bool is_binary_downwash_path(const std::string& path) {
-  return std::filesystem::path(path).extension() == ".cbor";
-}
+bool is_binary_downwash_path(const std::string& path) { return std::filesystem::path(path).extension() == ".cbor"; }
 
 std::string default_downwash_path(const Case& c) {
   namespace fs = std::filesystem;
@@ -290,8 +292,10 @@ std::string default_downwash_path(const Case& c) {
     return (p.parent_path() / (p.stem().string() + ".downwash.cbor")).string();
   }
   fs::path dir;
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) dir = fs::path(x) / "rotorad";
-  else if (const char* h = std::getenv("HOME"); h && *h) dir = fs::path(h) / ".cache" / "rotorad";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    dir = fs::path(x) / "rotorad";
+  else if (const char* h = std::getenv("HOME"); h && *h)
+    dir = fs::path(h) / ".cache" / "rotorad";
   else {
     std::error_code ec;
     const fs::path tmp = fs::temp_directory_path(ec);
@@ -324,7 +328,8 @@ DownwashAttach attach_downwash(const Case& c, Model& model, DownwashCache cache)
   }
   if (!set) {
     // a cache needs every node; a model that writes none computes the nodes it uses, on first use
-    set = build_downwash_tables(model, cache == DownwashCache::kReadWrite ? DownwashBuild::kEager : DownwashBuild::kLazy);
+    set =
+        build_downwash_tables(model, cache == DownwashCache::kReadWrite ? DownwashBuild::kEager : DownwashBuild::kLazy);
     out.built = true;
     if (cache == DownwashCache::kReadWrite) {
       std::string reasons;

@@ -70,9 +70,9 @@ enum class DownwashCache {
 
 // What attach_downwash did: warnings are for the caller to show (the CLI prints them).
 struct DownwashAttach {
-  bool built = false;           // tabulated in this call (no usable cache; lazily unless written)
-  std::string read_from;        // the cache file read, if any
-  std::string written_to;       // the cache file written, if any
+  bool built = false;                 // tabulated in this call (no usable cache; lazily unless written)
+  std::string read_from;              // the cache file read, if any
+  std::string written_to;             // the cache file written, if any
   std::vector<std::string> warnings;  // e.g. a failed write, with the reason
 };
 

@@ -52,16 +52,19 @@ nlohmann::json state_space_json(const linear::StateSpace& ss, const std::vector<
   j["D"] = matrix_json(ss.D);
   j["eigenvalues"] = nlohmann::json::array();
   for (const auto& m : modes)
-    j["eigenvalues"].push_back({{"re", m.eigenvalue.real()}, {"im", m.eigenvalue.imag()}, {"frequency", m.frequency},
-                                {"damping", m.damping}, {"label", m.label}});
+    j["eigenvalues"].push_back({{"re", m.eigenvalue.real()},
+                                {"im", m.eigenvalue.imag()},
+                                {"frequency", m.frequency},
+                                {"damping", m.damping},
+                                {"label", m.label}});
   return j;
 }
 
 ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss) {
   ExportSet e;
   e.matrices = {{"A", ss.A}, {"B", ss.B}, {"C", ss.C}, {"D", ss.D}};
-  e.name_lists = {{"states", signal_names(ss.states)},     {"inputs", signal_names(ss.inputs)},
-                  {"outputs", signal_names(ss.outputs)},   {"state_units", signal_units(ss.states)},
+  e.name_lists = {{"states", signal_names(ss.states)},      {"inputs", signal_names(ss.inputs)},
+                  {"outputs", signal_names(ss.outputs)},    {"state_units", signal_units(ss.states)},
                   {"input_units", signal_units(ss.inputs)}, {"output_units", signal_units(ss.outputs)}};
   // eigenvalues as an n x 4 matrix: re, im, frequency, damping
   if (j.contains("eigenvalues")) {
@@ -79,7 +82,8 @@ ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss) {
   if (j.contains("case")) e.strings.emplace_back("case_name", j["case"].get<std::string>());
   if (j.contains("time_unit")) e.strings.emplace_back("time_unit", j["time_unit"].get<std::string>());
   e.scalars = {{"azimuth_rad", ss.azimuth}};
-  if (j.contains("flight") && j["flight"].contains("airspeed_kt")) e.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
+  if (j.contains("flight") && j["flight"].contains("airspeed_kt"))
+    e.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
   return e;
 }
 
@@ -88,8 +92,10 @@ void write_linear_output(const std::string& path, const nlohmann::json& j, const
   if (ext != ".json" && ext != ".mat" && ext != ".csv")
     throw CaseError(path, "--out", "the output file must end in .json, .mat or .csv");
   try {
-    if (ext == ".json") write_file_atomically(path, j.dump(2) + "\n");
-    else if (ext == ".mat") write_mat(path, export_set(j, ss));
+    if (ext == ".json")
+      write_file_atomically(path, j.dump(2) + "\n");
+    else if (ext == ".mat")
+      write_mat(path, export_set(j, ss));
     else
       write_csv(path, export_set(j, ss), {{"A", "states"}, {"B", "states"}, {"C", "outputs"}, {"D", "outputs"}},
                 {{"A", "states"}, {"B", "inputs"}, {"C", "states"}, {"D", "inputs"}});
@@ -115,15 +121,20 @@ nlohmann::json linear_model_json(const analysis::LinearModel& m) {
     const auto& cl = *m.closed_loop;
     j["closed_loop"] = {
         {"commands", cl.commands},
-        {"command_trim_values", std::vector<double>(cl.command_trim_values.data(), cl.command_trim_values.data() + cl.command_trim_values.size())},
+        {"command_trim_values", std::vector<double>(cl.command_trim_values.data(),
+                                                    cl.command_trim_values.data() + cl.command_trim_values.size())},
         {"block_states", cl.block_states},
-        {"block_initial_states", std::vector<double>(cl.block_initial_states.data(), cl.block_initial_states.data() + cl.block_initial_states.size())}};
+        {"block_initial_states", std::vector<double>(cl.block_initial_states.data(),
+                                                     cl.block_initial_states.data() + cl.block_initial_states.size())}};
   }
   if (!m.frequency_responses.empty()) {
     j["frequency_response"] = nlohmann::json::array();
     for (const auto& fr : m.frequency_responses)
-      j["frequency_response"].push_back({{"input", fr.input}, {"output", fr.output}, {"omega", fr.omega},
-                                         {"magnitude_db", fr.magnitude_db}, {"phase_deg", fr.phase_deg}});
+      j["frequency_response"].push_back({{"input", fr.input},
+                                         {"output", fr.output},
+                                         {"omega", fr.omega},
+                                         {"magnitude_db", fr.magnitude_db},
+                                         {"phase_deg", fr.phase_deg}});
   }
   return j;
 }

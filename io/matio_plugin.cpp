@@ -160,9 +160,7 @@ bool read_char_row(const matvar_t* v, std::string& out) {
   if (n == 0 || v->nbytes == 0 || !v->data) return true;
   const auto* bytes = static_cast<const unsigned char*>(v->data);
   switch (v->data_type) {
-    case MAT_T_UTF8:
-      out.assign(reinterpret_cast<const char*>(bytes), v->nbytes);
-      return true;
+    case MAT_T_UTF8: out.assign(reinterpret_cast<const char*>(bytes), v->nbytes); return true;
     case MAT_T_UINT8:
     case MAT_T_INT8:  // character codes 0-255
       for (size_t i = 0; i < v->nbytes; ++i) append_utf8(out, bytes[i]);
@@ -196,8 +194,7 @@ bool read_char_row(const matvar_t* v, std::string& out) {
         append_utf8(out, cp);
       }
       return true;
-    default:
-      return false;
+    default: return false;
   }
 }
 

@@ -27,8 +27,8 @@ struct rotorad_mat_var {
 
 // Writes `n` variables to `path` (a new level-5 file with descriptive text `header`). 0 on
 // success; otherwise the reason in `error` (at most error_size bytes, NUL-terminated).
-int rotorad_matio_write(const char* path, const char* header, const rotorad_mat_var* vars, size_t n,
-                        char* error, size_t error_size);
+int rotorad_matio_write(const char* path, const char* header, const rotorad_mat_var* vars, size_t n, char* error,
+                        size_t error_size);
 
 // Reads `path`: on_header(ctx, text) once, then on_var(ctx, var) per variable in file order (the
 // var and its texts live only during the call; a nonzero return stops the reading). Char arrays

@@ -31,8 +31,8 @@ namespace {
 
 // MATLAB's iskeyword list: not valid variable names although they are identifiers.
 constexpr std::array<const char*, 20> kMatlabKeywords = {
-    "break", "case", "catch", "classdef", "continue", "else", "elseif", "end", "for", "function",
-    "global", "if", "otherwise", "parfor", "persistent", "return", "spmd", "switch", "try", "while"};
+    "break",  "case", "catch",     "classdef", "continue",   "else",   "elseif", "end",    "for", "function",
+    "global", "if",   "otherwise", "parfor",   "persistent", "return", "spmd",   "switch", "try", "while"};
 
 bool is_ascii_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_ascii_digit(char c) { return c >= '0' && c <= '9'; }
@@ -115,8 +115,8 @@ const MatioPlugin& matio_plugin() {
   static std::optional<MatioPlugin> plugin;
   std::lock_guard<std::mutex> lock(m);
   if (!plugin) {
-    const Plugin p = open_plugin("librotorad_matio.so", "the .mat file reader and writer, with libmatio",
-                                 RTLD_NOW | RTLD_LOCAL);
+    const Plugin p =
+        open_plugin("librotorad_matio.so", "the .mat file reader and writer, with libmatio", RTLD_NOW | RTLD_LOCAL);
     MatioPlugin f;
     f.write = reinterpret_cast<rotorad_matio_write_t>(plugin_symbol(p, "rotorad_matio_write"));
     f.read = reinterpret_cast<rotorad_matio_read_t>(plugin_symbol(p, "rotorad_matio_read"));
@@ -138,8 +138,8 @@ constexpr const char* kLayoutTag = "rotorad layout";
 std::string header_text(const ExportSet& set, const char* matio_version) {
   const std::string layout = fmt::format("{} m={} l={} s={} x={}", kLayoutTag, set.matrices.size(),
                                          set.name_lists.size(), set.strings.size(), set.scalars.size());
-  std::string text = fmt::format("MATLAB 5.0 MAT-file, Created by: rotorad with libmatio {}, {}",
-                                 matio_version, layout);
+  std::string text =
+      fmt::format("MATLAB 5.0 MAT-file, Created by: rotorad with libmatio {}, {}", matio_version, layout);
   if (text.size() > kHeaderLength) text = "MATLAB 5.0 MAT-file, " + layout;
   if (text.size() > kHeaderLength) throw std::invalid_argument("write_mat: too many variables");
   text.resize(kHeaderLength, ' ');
@@ -155,8 +155,8 @@ std::optional<Layout> parse_layout(const char* header) {
   const char* p = std::strstr(header, kLayoutTag);
   if (!p) return std::nullopt;
   Layout l;
-  if (std::sscanf(p + std::strlen(kLayoutTag), " m=%zu l=%zu s=%zu x=%zu", &l.matrices, &l.name_lists,
-                  &l.strings, &l.scalars) != 4)
+  if (std::sscanf(p + std::strlen(kLayoutTag), " m=%zu l=%zu s=%zu x=%zu", &l.matrices, &l.name_lists, &l.strings,
+                  &l.scalars) != 4)
     return std::nullopt;
   return l;
 }
@@ -202,10 +202,9 @@ std::string csv_field(const std::string& s) {
 }
 
 std::string csv_line(const std::string& block, const std::string& row, const std::string& column,
-                     const std::string& row_name, const std::string& column_name,
-                     const std::string& value) {
-  return fmt::format("{},{},{},{},{},{}\n", csv_field(block), row, column, csv_field(row_name),
-                     csv_field(column_name), value);
+                     const std::string& row_name, const std::string& column_name, const std::string& value) {
+  return fmt::format("{},{},{},{},{},{}\n", csv_field(block), row, column, csv_field(row_name), csv_field(column_name),
+                     value);
 }
 
 }  // namespace
@@ -218,11 +217,9 @@ void write_mat(const std::string& path, const ExportSet& set) {
   for (const auto& [name, list] : set.name_lists)
     for (size_t i = 0; i < list.size(); ++i)
       if (!utf8_length(list[i]))
-        throw std::invalid_argument(
-            fmt::format("write_mat: name list '{}': entry {} is not valid UTF-8", name, i + 1));
+        throw std::invalid_argument(fmt::format("write_mat: name list '{}': entry {} is not valid UTF-8", name, i + 1));
   for (const auto& [name, text] : set.strings)
-    if (!utf8_length(text))
-      throw std::invalid_argument(fmt::format("write_mat: string '{}' is not valid UTF-8", name));
+    if (!utf8_length(text)) throw std::invalid_argument(fmt::format("write_mat: string '{}' is not valid UTF-8", name));
 
   auto fail = [&](const std::string& reason) -> std::runtime_error {
     return std::runtime_error("write_mat: cannot write " + path + ": " + reason);
@@ -366,27 +363,25 @@ ExportSet read_mat(const std::string& path) {
                  set.strings.size() != layout->strings || set.scalars.size() != layout->scalars))
     read_error(path, fmt::format("the variables (m={} l={} s={} x={}) do not match the header's {} "
                                  "m={} l={} s={} x={}",
-                                 set.matrices.size(), set.name_lists.size(), set.strings.size(),
-                                 set.scalars.size(), kLayoutTag, layout->matrices, layout->name_lists,
-                                 layout->strings, layout->scalars));
+                                 set.matrices.size(), set.name_lists.size(), set.strings.size(), set.scalars.size(),
+                                 kLayoutTag, layout->matrices, layout->name_lists, layout->strings, layout->scalars));
   return st.set;
 }
 
-void write_csv(const std::string& path, const ExportSet& set,
-               const std::map<std::string, std::string>& row_names_for,
+void write_csv(const std::string& path, const ExportSet& set, const std::map<std::string, std::string>& row_names_for,
                const std::map<std::string, std::string>& col_names_for) {
   check_names("write_csv", set);
-  auto names_for = [&](const std::map<std::string, std::string>& map, const std::string& matrix,
-                       Eigen::Index size, const char* dimension) -> const std::vector<std::string>* {
+  auto names_for = [&](const std::map<std::string, std::string>& map, const std::string& matrix, Eigen::Index size,
+                       const char* dimension) -> const std::vector<std::string>* {
     const auto it = map.find(matrix);
     if (it == map.end()) return nullptr;
     for (const auto& [list_name, list] : set.name_lists) {
       if (list_name != it->second) continue;
       if (static_cast<Eigen::Index>(list.size()) != size)
-        throw std::invalid_argument(fmt::format("write_csv: {} names of '{}': name list '{}' has {} names, "
-                                                "the matrix {} {}",
-                                                dimension, matrix, list_name, list.size(), size,
-                                                dimension == std::string("row") ? "rows" : "columns"));
+        throw std::invalid_argument(fmt::format(
+            "write_csv: {} names of '{}': name list '{}' has {} names, "
+            "the matrix {} {}",
+            dimension, matrix, list_name, list.size(), size, dimension == std::string("row") ? "rows" : "columns"));
       return &list;
     }
     throw std::invalid_argument(

@@ -29,9 +29,9 @@ void write_export(const std::string& path, const json& j, const periodic::Harmon
                   const periodic::FloquetAnalysis* f) {
   ExportSet set;
   for (const auto& [name, m] : h.named()) set.matrices.emplace_back(name, *m);
-  set.name_lists = {{"states", signal_names(h.states)},       {"inputs", signal_names(h.inputs)},
-                    {"outputs", signal_names(h.outputs)},     {"state_units", signal_units(h.states)},
-                    {"input_units", signal_units(h.inputs)},  {"output_units", signal_units(h.outputs)}};
+  set.name_lists = {{"states", signal_names(h.states)},      {"inputs", signal_names(h.inputs)},
+                    {"outputs", signal_names(h.outputs)},    {"state_units", signal_units(h.states)},
+                    {"input_units", signal_units(h.inputs)}, {"output_units", signal_units(h.outputs)}};
   if (f) {
     set.matrices.emplace_back("Phi", f->monodromy.Phi);
     const int n = static_cast<int>(f->exponents.size());
@@ -58,7 +58,8 @@ void write_export(const std::string& path, const json& j, const periodic::Harmon
   set.scalars.emplace_back("period_azimuth_rad", j["period"]["azimuth_rad"].get<double>());
   set.scalars.emplace_back("period_time", j["period"]["time"].get<double>());
   set.scalars.emplace_back("rotor_speed", j["rotor_speed"].get<double>());
-  if (j["flight"].contains("airspeed_kt")) set.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
+  if (j["flight"].contains("airspeed_kt"))
+    set.scalars.emplace_back("airspeed_kt", j["flight"]["airspeed_kt"].get<double>());
   if (ends_with(path, ".mat")) {
     write_mat(path, set);
     return;
@@ -102,7 +103,8 @@ json periodic_json(const analysis::PeriodicModel& m) {
                {"iterations", run.result.iterations},
                {"solver", rotorad::to_string(run.solver)}};
   j["trim"]["unknowns"] = json::object();
-  for (int i = 0; i < run.balance->unknowns(); ++i) j["trim"]["unknowns"][run.balance->unknown_names()[i]] = run.result.V(i);
+  for (int i = 0; i < run.balance->unknowns(); ++i)
+    j["trim"]["unknowns"][run.balance->unknown_names()[i]] = run.result.V(i);
   j["states"] = signals_json(h.states);
   j["inputs"] = signals_json(h.inputs);
   j["outputs"] = signals_json(h.outputs);
@@ -122,9 +124,8 @@ json periodic_json(const analysis::PeriodicModel& m) {
                       {"label", e.label},
                       {"principal_im", e.principal.imag()},
                       {"shift", e.shift}});
-      cc.push_back({{"re", e.constant_coefficient.real()},
-                    {"im", e.constant_coefficient.imag()},
-                    {"label", e.constant_label}});
+      cc.push_back(
+          {{"re", e.constant_coefficient.real()}, {"im", e.constant_coefficient.imag()}, {"label", e.constant_label}});
     }
     j["floquet"] = {{"multipliers", mult},
                     {"exponents", expo},
@@ -149,8 +150,10 @@ void write_periodic_output(const std::string& path, const analysis::PeriodicMode
   if (!ends_with(path, ".json") && !ends_with(path, ".mat") && !ends_with(path, ".csv"))
     throw CaseError(path, "--out", "the output file must end in .json, .mat or .csv");
   try {
-    if (ends_with(path, ".json")) write_file_atomically(path, periodic_json(m).dump(2) + "\n");
-    else write_export(path, periodic_json(m), m.harmonics, m.floquet ? &*m.floquet : nullptr);
+    if (ends_with(path, ".json"))
+      write_file_atomically(path, periodic_json(m).dump(2) + "\n");
+    else
+      write_export(path, periodic_json(m), m.harmonics, m.floquet ? &*m.floquet : nullptr);
   } catch (const CaseError&) {
     throw;
   } catch (const std::exception& e) {

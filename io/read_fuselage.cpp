@@ -9,22 +9,20 @@
 namespace rotorad::case_reader {
 
 // One breakpoint array (strictly increasing) and the value arrays that go with it.
-void read_table_group(
-    const Table& t, std::string_view breakpoints, std::vector<double>& bp,
-    const std::vector<std::pair<std::string_view, std::vector<double>*>>& values) {
+void read_table_group(const Table& t, std::string_view breakpoints, std::vector<double>& bp,
+                      const std::vector<std::pair<std::string_view, std::vector<double>*>>& values) {
   const Checker& c = t.checker();
   const std::string bkey = t.key(breakpoints);
   bp = to_floats(c, t.require(breakpoints), bkey, 2, SIZE_MAX);
   for (size_t i = 1; i < bp.size(); ++i)
     if (!(bp[i] > bp[i - 1]))
-      c.fail(bkey, fmt::format("breakpoints must be strictly increasing (entry {} = {} after {})",
-                               i, bp[i], bp[i - 1]));
+      c.fail(bkey,
+             fmt::format("breakpoints must be strictly increasing (entry {} = {} after {})", i, bp[i], bp[i - 1]));
   for (const auto& [name, out] : values) {
     const std::string vkey = t.key(name);
     *out = to_floats(c, t.require(name), vkey, 0, SIZE_MAX);
     if (out->size() != bp.size())
-      c.fail(vkey, fmt::format("must have as many entries as {} ({}), got {}", breakpoints,
-                               bp.size(), out->size()));
+      c.fail(vkey, fmt::format("must have as many entries as {} ({}), got {}", breakpoints, bp.size(), out->size()));
   }
 }
 
@@ -32,9 +30,7 @@ namespace {
 
 void read_fuselage_table(const Table& t, FuselageTableAero& a) {
   read_table_group(t, "alpha_deg", a.alpha_deg,
-                   {{"drag_alpha", &a.drag_alpha},
-                    {"lift_alpha", &a.lift_alpha},
-                    {"pitch_alpha", &a.pitch_alpha}});
+                   {{"drag_alpha", &a.drag_alpha}, {"lift_alpha", &a.lift_alpha}, {"pitch_alpha", &a.pitch_alpha}});
   read_table_group(t, "beta_deg", a.beta_deg,
                    {{"lift_beta", &a.lift_beta},
                     {"side_beta", &a.side_beta},
@@ -44,7 +40,8 @@ void read_fuselage_table(const Table& t, FuselageTableAero& a) {
                    {{"drag_abs_beta", &a.drag_abs_beta}, {"pitch_abs_beta", &a.pitch_abs_beta}});
   const std::string angle = t.opt_string("lateral_angle").value_or("beta");
   if (angle != "beta" && angle != "psi")
-    t.checker().fail(t.key("lateral_angle"), fmt::format("unknown value {}; expected one of beta, psi", in_quotes(angle)));
+    t.checker().fail(t.key("lateral_angle"),
+                     fmt::format("unknown value {}; expected one of beta, psi", in_quotes(angle)));
   a.lateral_tables_against_psi = angle == "psi";
 }
 
@@ -58,8 +55,7 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
   {
     const Table in = t.req_table("inertia", {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
     const double ixx = in.req_float("ixx"), iyy = in.req_float("iyy"), izz = in.req_float("izz");
-    const double ixy = in.opt_float("ixy", 0.0), ixz = in.opt_float("ixz", 0.0),
-                 iyz = in.opt_float("iyz", 0.0);
+    const double ixy = in.opt_float("ixy", 0.0), ixz = in.opt_float("ixz", 0.0), iyz = in.opt_float("iyz", 0.0);
     // Products of inertia are integrals (e.g. ixz = int x z dm); the tensor holds their negatives.
     f.inertia << ixx, -ixy, -ixz,  //
         -ixy, iyy, -iyz,           //
@@ -80,8 +76,7 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
     const std::string key = t.key("accelerometers");
     const toml::array& a = to_array(c, *n, key, "an array of tables");
     for (size_t i = 0; i < a.size(); ++i) {
-      const Table e = t.sub(*a.get(i), indexed(key, i),
-                            {"name", "station", "buttline", "waterline", "direction"});
+      const Table e = t.sub(*a.get(i), indexed(key, i), {"name", "station", "buttline", "waterline", "direction"});
       FuselageAccelerometer acc;
       acc.name = e.opt_string("name").value_or(fmt::format("accel_{}", i + 1));
       acc.point = read_station_point(e);
@@ -90,15 +85,18 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
     }
   }
   if (auto aero = t.opt_table("aero", {"model", "drag_area", "table", "rotor_wash", "downwash_at_tail"})) {
-    if (auto w = aero->opt_table("downwash_at_tail", {"enabled", "alpha_deg", "epsilon_deg", "surfaces", "tail_rotor"})) {
+    if (auto w =
+            aero->opt_table("downwash_at_tail", {"enabled", "alpha_deg", "epsilon_deg", "surfaces", "tail_rotor"})) {
       FuselageDownwashAtTail& fd = f.downwash_at_tail;
       fd.enabled = w->opt_bool("enabled", true);
       fd.alpha_deg = to_floats(c, w->require("alpha_deg"), w->key("alpha_deg"), 2, 200);
       for (size_t i = 0; i < fd.alpha_deg.size(); ++i) {
         if (!(std::abs(fd.alpha_deg[i]) <= 180.0)) c.fail(indexed(w->key("alpha_deg"), i), "must be within +-180 deg");
-        if (i > 0 && !(fd.alpha_deg[i] > fd.alpha_deg[i - 1])) c.fail(w->key("alpha_deg"), "must be strictly increasing");
+        if (i > 0 && !(fd.alpha_deg[i] > fd.alpha_deg[i - 1]))
+          c.fail(w->key("alpha_deg"), "must be strictly increasing");
       }
-      fd.epsilon_deg = to_floats(c, w->require("epsilon_deg"), w->key("epsilon_deg"), fd.alpha_deg.size(), fd.alpha_deg.size());
+      fd.epsilon_deg =
+          to_floats(c, w->require("epsilon_deg"), w->key("epsilon_deg"), fd.alpha_deg.size(), fd.alpha_deg.size());
       for (size_t i = 0; i < fd.epsilon_deg.size(); ++i)
         if (!(std::abs(fd.epsilon_deg[i]) <= 45.0))
           c.fail(indexed(w->key("epsilon_deg"), i), "a downwash angle must be within +-45 deg");
@@ -139,8 +137,8 @@ void read_fuselage(const Table& t, FuselageParameters& f) {
     f.drag_area = aero->opt_float("drag_area", 0.0);
     check_nonnegative(c, aero->key("drag_area"), f.drag_area);
     const std::initializer_list<std::string_view> table_keys{
-        "alpha_deg", "beta_deg",  "abs_beta_deg", "drag_alpha",  "drag_abs_beta",  "lift_alpha",
-        "lift_beta", "side_beta", "roll_beta",    "pitch_alpha", "pitch_abs_beta", "yaw_beta", "lateral_angle"};
+        "alpha_deg", "beta_deg",  "abs_beta_deg", "drag_alpha",     "drag_abs_beta", "lift_alpha",   "lift_beta",
+        "side_beta", "roll_beta", "pitch_alpha",  "pitch_abs_beta", "yaw_beta",      "lateral_angle"};
     // A table is checked whenever given (it may stay in a case whose model is overridden).
     const std::optional<Table> tab = aero->opt_table("table", table_keys);
     if (!tab && f.aero_model == FuselageAeroModel::kTable)

@@ -25,7 +25,8 @@ void read_genhel_rigging(const Table& g, MixerParameters& m) {
   const Checker& c = g.checker();
   const std::vector<std::string> expected{"longitudinal", "lateral", "collective", "pedal"};
   if (m.inputs != expected)
-    c.fail(g.path().substr(0, g.path().rfind('.')) + ".inputs", "the rigging needs inputs = [\"longitudinal\", \"lateral\", \"collective\", \"pedal\"]");
+    c.fail(g.path().substr(0, g.path().rfind('.')) + ".inputs",
+           "the rigging needs inputs = [\"longitudinal\", \"lateral\", \"collective\", \"pedal\"]");
   const Table k = g.req_table("gains", {"KXCTH0", "KXAA1S", "KXBB1S", "KXPTHR"});
   const Table b = g.req_table("biases_deg", {"BIAS_C", "BIAS_A", "BIAS_B", "BIAS_P"});
   const Table x = g.req_table("mixing", {"MIX_AC", "MIX_BC", "MIX_BP"});
@@ -107,8 +108,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
   const bool direct = t.has("gain_deg_per_in");
   const std::optional<Table> chain =
       t.opt_table("genhel", {"link", "mix", "swash", "swash_bias_deg", "tail_gain", "tail_bias_deg"});
-  const std::optional<Table> rigging = t.opt_table(
-      "rigging", {"gains", "biases_deg", "mixing", "swashplate_phase_deg", "head_travel_limits_deg", "travel_reference"});
+  const std::optional<Table> rigging = t.opt_table("rigging", {"gains", "biases_deg", "mixing", "swashplate_phase_deg",
+                                                               "head_travel_limits_deg", "travel_reference"});
   if (int(direct) + int(chain.has_value()) + int(rigging.has_value()) != 1)
     c.fail(t.path(), "give exactly one of gain_deg_per_in with bias_deg, a genhel table or a rigging table");
   if (rigging) {
@@ -117,7 +118,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
     read_genhel_rigging(*rigging, m);
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(m.gain);
     if (lu.rank() < static_cast<int>(n) || !m.gain.allFinite())
-      c.fail(t.key("rigging"), "the mixer gain matrix is singular: stick positions could not be recovered from the controls");
+      c.fail(t.key("rigging"),
+             "the mixer gain matrix is singular: stick positions could not be recovered from the controls");
     return;
   }
   if (direct && t.has("outputs")) c.fail(t.key("outputs"), "only with a genhel chain; a direct gain uses controls");

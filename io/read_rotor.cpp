@@ -61,12 +61,10 @@ void read_rotor_aero(const Table& a, RotorParameters& r) {
   s.semichord = a.req_float("semichord");
   check_positive(c, a.key("semichord"), s.semichord);
   if (!(s.semichord < r.radius))
-    c.fail(a.key("semichord"),
-           fmt::format("must be < rotor.radius = {} (got {})", r.radius, s.semichord));
+    c.fail(a.key("semichord"), fmt::format("must be < rotor.radius = {} (got {})", r.radius, s.semichord));
   s.torsion_axis = a.opt_float("torsion_axis", 0.0);
   if (!(std::abs(s.torsion_axis) <= 1.0))
-    c.fail(a.key("torsion_axis"),
-           fmt::format("must satisfy |value| <= 1 (got {})", s.torsion_axis));
+    c.fail(a.key("torsion_axis"), fmt::format("must satisfy |value| <= 1 (got {})", s.torsion_axis));
   if (const toml::node* n = a.find("drag")) {
     const auto d = to_floats(c, *n, a.key("drag"), 1, 3);
     for (size_t i = 0; i < d.size(); ++i) s.drag[i] = d[i];
@@ -86,8 +84,7 @@ void read_rotor_aero(const Table& a, RotorParameters& r) {
     c.fail(a.key("x2"), fmt::format("must be <= R - e - f = {} (got {})", derived(span), s.x2));
   if (!(s.x1 < s.x2)) c.fail(a.key("x1"), fmt::format("must be < x2 = {} (got {})", s.x2, s.x1));
 
-  s.quadrature_points =
-      check_int_range(c, a.key("quadrature_points"), a.opt_int("quadrature_points", 10), 1, 64);
+  s.quadrature_points = check_int_range(c, a.key("quadrature_points"), a.opt_int("quadrature_points", 10), 1, 64);
   s.apparent_mass = a.opt_bool("apparent_mass", false);
   s.reverse_flow = a.opt_enum("reverse_flow", ReverseFlow::kMirrored);
 }
@@ -105,19 +102,16 @@ void read_springs(const std::optional<Table>& t, RotorParameters& r) {
 
   // user_model and lag_damper are checked whenever given, required only when used.
   if (auto m = t->opt_string("user_model")) {
-    if (std::find(kUserSpringModels.begin(), kUserSpringModels.end(), *m) ==
-        kUserSpringModels.end())
-      c.fail(t->key("user_model"), fmt::format("unknown user spring model {}; known: {}",
-                                               in_quotes(*m), join(kUserSpringModels)));
+    if (std::find(kUserSpringModels.begin(), kUserSpringModels.end(), *m) == kUserSpringModels.end())
+      c.fail(t->key("user_model"),
+             fmt::format("unknown user spring model {}; known: {}", in_quotes(*m), join(kUserSpringModels)));
     s.user_model = *m;
   } else if (s.type == SpringType::kUser) {
     t->require("user_model", " (needed when type = \"user\")");
   }
-  const std::optional<Table> ld =
-      t->opt_table("lag_damper", {"stiffness", "damping", "arm", "zero_angle"});
+  const std::optional<Table> ld = t->opt_table("lag_damper", {"stiffness", "damping", "arm", "zero_angle"});
   if (!ld && s.type == SpringType::kUser && s.user_model == "linear-lag-damper")
-    c.fail(t->key("lag_damper"),
-           "missing required table (needed when user_model = \"linear-lag-damper\")");
+    c.fail(t->key("lag_damper"), "missing required table (needed when user_model = \"linear-lag-damper\")");
   if (ld) {
     s.lag_damper_stiffness = ld->req_float("stiffness");
     check_nonnegative(c, ld->key("stiffness"), s.lag_damper_stiffness);
@@ -131,10 +125,8 @@ void read_springs(const std::optional<Table>& t, RotorParameters& r) {
   if (s.type == SpringType::kOrthogonal) {
     const std::string key = t->key("type");
     if (r.second_offset != 0.0)
-      c.fail(key,
-             fmt::format("orthogonal springs need second_offset = 0 (got {})", r.second_offset));
-    if (r.cant != 0.0)
-      c.fail(key, fmt::format("orthogonal springs need cant = 0 (got {})", r.cant));
+      c.fail(key, fmt::format("orthogonal springs need second_offset = 0 (got {})", r.second_offset));
+    if (r.cant != 0.0) c.fail(key, fmt::format("orthogonal springs need cant = 0 (got {})", r.cant));
     const HingeSequence q = r.hinge_sequence;
     if (q != HingeSequence::kFlpt && q != HingeSequence::kPflt && q != HingeSequence::kLfpt &&
         q != HingeSequence::kPlft)
@@ -170,8 +162,8 @@ void read_rotor(const Table& t, RotorParameters& r) {
   r.second_offset = t.opt_float("second_offset", 0.0);
   check_nonnegative(c, t.key("second_offset"), r.second_offset);
   if (!(r.first_offset + r.second_offset < r.radius))
-    c.fail(t.key("first_offset"), fmt::format("e + f must be < R = {} (got e + f = {})", r.radius,
-                                              derived(r.first_offset + r.second_offset)));
+    c.fail(t.key("first_offset"),
+           fmt::format("e + f must be < R = {} (got e + f = {})", r.radius, derived(r.first_offset + r.second_offset)));
   r.precone = t.opt_float("precone", 0.0);
   check_below_half_pi(c, t.key("precone"), r.precone);
   r.cant = t.opt_float("cant", 0.0);
@@ -187,12 +179,11 @@ void read_rotor(const Table& t, RotorParameters& r) {
   }
 
   read_blade(t.req_table("blade", {"mass", "cg", "inertia", "accelerometers"}), r);
-  read_rotor_aero(t.req_table("aero", {"lift_slope", "semichord", "torsion_axis", "drag",
-                                       "camber_moment", "twist_root", "twist_slope", "x1", "x2",
-                                       "quadrature_points", "apparent_mass", "reverse_flow"}),
-                  r);
-  read_springs(t.opt_table("springs", {"type", "stiffness", "damping", "user_model", "lag_damper"}),
-               r);
+  read_rotor_aero(
+      t.req_table("aero", {"lift_slope", "semichord", "torsion_axis", "drag", "camber_moment", "twist_root",
+                           "twist_slope", "x1", "x2", "quadrature_points", "apparent_mass", "reverse_flow"}),
+      r);
+  read_springs(t.opt_table("springs", {"type", "stiffness", "damping", "user_model", "lag_damper"}), r);
   read_inflow(t.opt_table("inflow", {"model", "mass", "uniform_value"}), r.inflow);
 }
 

@@ -12,9 +12,8 @@ namespace {
 
 // Names of one selection key: each must be a string, known and not repeated. Returns the
 // indices into `known`.
-std::vector<int> read_names(const Table& t, std::string_view k,
-                            const std::vector<std::string>& known, const std::string& hint,
-                            std::vector<std::string>* as_strings = nullptr) {
+std::vector<int> read_names(const Table& t, std::string_view k, const std::vector<std::string>& known,
+                            const std::string& hint, std::vector<std::string>* as_strings = nullptr) {
   std::vector<int> out;
   const toml::node* n = t.find(k);
   if (!n) return out;
@@ -49,9 +48,8 @@ Selection read_selection(const Table& t, const SelectionContext& ctx) {
   s.fixed_equations = read_names(t, "fixed_equations", fixed_dof_names(), "");
   s.augmented = read_names(t, "augmented", augmented_state_names(3), "");
   if (!s.augmented.empty() && ctx.inflow != InflowModel::kPittPeters)
-    c.fail(t.key("augmented"),
-           fmt::format("augmented states need rotor.inflow.model = \"pitt-peters\" (got {})",
-                       in_quotes(to_string(ctx.inflow))));
+    c.fail(t.key("augmented"), fmt::format("augmented states need rotor.inflow.model = \"pitt-peters\" (got {})",
+                                           in_quotes(to_string(ctx.inflow))));
   s.blade_control_types = read_names(t, "blade_control_types", blade_control_type_names(), "");
   read_names(t, "blade_control_components", multiblade_component_names(ctx.blade_count),
              fmt::format(" for {} blades", ctx.blade_count), &s.blade_control_components);
@@ -66,18 +64,20 @@ Selection read_selection(const Table& t, const SelectionContext& ctx) {
 void check_trim_selection(const Checker& c, const TrimSettings& t, bool present) {
   const Selection& s = t.selection;
   const size_t unknowns = s.fixed_dofs.size() + s.fixed_rate_dofs.size() + s.augmented.size() +
-                          s.blade_control_types.size() * s.blade_control_components.size() +
-                          s.fixed_controls.size() + s.rotor_dofs.size();
+                          s.blade_control_types.size() * s.blade_control_components.size() + s.fixed_controls.size() +
+                          s.rotor_dofs.size();
   if (!present)
     c.fail("trim", "missing required table (the trim selection: rotor_dofs, fixed_dofs, controls, equations)");
   if (unknowns == 0)
-    c.fail("trim", "the trim selection is empty: it adjusts no unknown (select rotor_dofs, fixed_dofs, "
-                   "fixed_rate_dofs, augmented, blade_control_types with blade_control_components, or "
-                   "fixed_controls)");
+    c.fail("trim",
+           "the trim selection is empty: it adjusts no unknown (select rotor_dofs, fixed_dofs, "
+           "fixed_rate_dofs, augmented, blade_control_types with blade_control_components, or "
+           "fixed_controls)");
   const size_t equations = s.rotor_dofs.size() + s.fixed_equations.size() + s.augmented.size();
   if (equations == 0)
-    c.fail("trim", "the trim selection is empty: it has no equation to satisfy (select fixed_equations, "
-                   "rotor_dofs or augmented)");
+    c.fail("trim",
+           "the trim selection is empty: it has no equation to satisfy (select fixed_equations, "
+           "rotor_dofs or augmented)");
 }
 
 namespace {
@@ -117,10 +117,12 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
     b.role = t.req_string("role");
     if (b.role != "P" && b.role != "A" && b.role != "S" && b.role != "C")
       c.fail(t.key("role"), fmt::format("unknown role {}; expected P (precompensation), A (actuator/mixer), "
-                                        "S (sensor) or C (feedback)", in_quotes(b.role)));
+                                        "S (sensor) or C (feedback)",
+                                        in_quotes(b.role)));
     for (const auto& other : out)
       if (other.role == b.role)
-        c.fail(t.key("role"), fmt::format("a second {} block (the first is {}); combine them into one", b.role, other.key));
+        c.fail(t.key("role"),
+               fmt::format("a second {} block (the first is {}); combine them into one", b.role, other.key));
     b.name = t.opt_string("name").value_or(b.role);
     b.inputs = read_signal_names(t, "inputs");
     b.outputs = read_signal_names(t, "outputs");
@@ -136,7 +138,8 @@ std::vector<BlockParameters> read_blocks(const Table& root) {
         if (!M[k] || M[k]->size() == 0) continue;
         const long s = rows ? M[k]->rows() : M[k]->cols();
         if (v >= 0 && s != v)
-          c.fail(t.key(names[k]), fmt::format("has {} {}, {} has {} ({})", s, rows ? "rows" : "columns", source, v, what));
+          c.fail(t.key(names[k]),
+                 fmt::format("has {} {}, {} has {} ({})", s, rows ? "rows" : "columns", source, v, what));
         v = s, source = names[k];
       }
       if (names_count >= 0 && v >= 0 && names_count != v)

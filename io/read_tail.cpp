@@ -17,8 +17,7 @@ void check_break_angles(const Checker& c, const std::string& key, const std::vec
     if (!(a[i] > 0.0 && a[i] < kHalfPi))
       c.fail(key, fmt::format("break angles must lie in (0, pi/2) (entry {} = {})", i, a[i]));
     if (i > 0 && !(a[i] > a[i - 1]))
-      c.fail(key, fmt::format("break angles must be strictly increasing (entry {} = {} after {})",
-                              i, a[i], a[i - 1]));
+      c.fail(key, fmt::format("break angles must be strictly increasing (entry {} = {} after {})", i, a[i], a[i - 1]));
   }
 }
 
@@ -36,8 +35,7 @@ void read_tail_surface(const Table& e, TailSurfaceParameters& s) {
     std::vector<double> alpha;
     read_table_group(*t, "alpha_deg", alpha, {{"lift", &s.table_lift}, {"drag", &s.table_drag}});
     s.table_alpha_deg = alpha;
-    if (alpha.front() > -90.0 || alpha.back() < 90.0)
-      c.fail(t->key("alpha_deg"), "must cover -90 to 90 deg");
+    if (alpha.front() > -90.0 || alpha.back() < 90.0) c.fail(t->key("alpha_deg"), "must cover -90 to 90 deg");
   }
   if (auto l = e.opt_table("lift", {"values", "angles"})) {
     const auto v = to_floats(c, l->require("values"), l->key("values"), 3, 3);
@@ -119,7 +117,8 @@ void read_tail_rotor(const Table& e, TailRotorInstallation& tr) {
   p.max_iterations = check_int_range(c, e.key("max_iterations"), e.opt_int("max_iterations", 40), 1, 1000);
   const double nu2 = tail_rotor_flap_frequency_squared(p);
   if (!(nu2 > 0.0))
-    c.fail(e.key("flap_spring"), fmt::format("gives a non-positive rotating flap frequency squared ({})", derived(nu2)));
+    c.fail(e.key("flap_spring"),
+           fmt::format("gives a non-positive rotating flap frequency squared ({})", derived(nu2)));
   if (!tail_rotor_parameters_valid(p)) c.fail(e.path(), "tail-rotor parameters are not valid");
 }
 
@@ -136,7 +135,8 @@ void read_tail_wake(const Table& e, TailWakeParameters& w, double radius) {
   bounds("alpha_bounds", w.alpha_bounds);
   bounds("beta_bounds", w.beta_bounds);
   w.end_divisions = check_int_range(c, e.key("end_divisions"), e.opt_int("end_divisions", w.end_divisions), 1, 50);
-  w.middle_divisions = check_int_range(c, e.key("middle_divisions"), e.opt_int("middle_divisions", w.middle_divisions), 1, 100);
+  w.middle_divisions =
+      check_int_range(c, e.key("middle_divisions"), e.opt_int("middle_divisions", w.middle_divisions), 1, 100);
   w.gap = e.opt_float("gap", w.gap);
   check_positive(c, e.key("gap"), w.gap);
   if (!(w.gap < -w.alpha_bounds[1] && w.gap < w.alpha_bounds[2]))
@@ -147,7 +147,8 @@ void read_tail_wake(const Table& e, TailWakeParameters& w, double radius) {
       if (!(w.speeds[i] > 0.0) || (i > 0 && !(w.speeds[i] > w.speeds[i - 1])))
         c.fail(e.key("speeds"), "must be positive and strictly increasing");
   }
-  w.quadrature_points = check_int_range(c, e.key("quadrature_points"), e.opt_int("quadrature_points", w.quadrature_points), 4, 64);
+  w.quadrature_points =
+      check_int_range(c, e.key("quadrature_points"), e.opt_int("quadrature_points", w.quadrature_points), 4, 64);
   w.r1 = e.opt_float("r1", 0.0);
   check_nonnegative(c, e.key("r1"), w.r1);
   if (w.r1 >= radius) c.fail(e.key("r1"), fmt::format("must be < rotor.radius = {} (got {})", radius, w.r1));
@@ -167,7 +168,8 @@ void read_incidence_schedule(const Table& e, UnitSystem units, double air_densit
   auto increasing = [&](std::string_view k) {
     auto v = to_floats(c, e.require(k), e.key(k), 2, 200);
     for (size_t i = 1; i < v.size(); ++i)
-      if (!(v[i] > v[i - 1])) c.fail(e.key(k), fmt::format("must be strictly increasing (entry {} = {} after {})", i, v[i], v[i - 1]));
+      if (!(v[i] > v[i - 1]))
+        c.fail(e.key(k), fmt::format("must be strictly increasing (entry {} = {} after {})", i, v[i], v[i - 1]));
     return v;
   };
   const auto speeds = increasing("airspeed_kt");
@@ -203,11 +205,12 @@ void read_tail(const Table& t, HelicopterParameters& h) {
   if (auto w = t.opt_table("wake", {"enabled", "alpha_bounds", "beta_bounds", "end_divisions", "middle_divisions",
                                     "gap", "speeds", "quadrature_points", "r1", "table_file"}))
     read_tail_wake(*w, h.tail_wake, h.rotor.radius);
-  if (auto r = t.opt_table("rotor", {"station", "buttline", "waterline", "cant", "tilt", "blades", "radius",
-                                     "omega", "semichord", "lift_slope", "twist", "tan_delta3", "tip_loss",
-                                     "drag", "hinge_offset", "blade_flap_inertia", "blade_mass", "blade_cg",
-                                     "flap_spring", "thrust_loss", "blockage_break", "tolerance",
-                                     "max_iterations"}))
+  if (auto r = t.opt_table("rotor", {"station",        "buttline",   "waterline",     "cant",
+                                     "tilt",           "blades",     "radius",        "omega",
+                                     "semichord",      "lift_slope", "twist",         "tan_delta3",
+                                     "tip_loss",       "drag",       "hinge_offset",  "blade_flap_inertia",
+                                     "blade_mass",     "blade_cg",   "flap_spring",   "thrust_loss",
+                                     "blockage_break", "tolerance",  "max_iterations"}))
     read_tail_rotor(*r, h.tail_rotor);
   if (const toml::node* n = t.find("surfaces")) {
     const std::string key = t.key("surfaces");
@@ -215,11 +218,12 @@ void read_tail(const Table& t, HelicopterParameters& h) {
     if (a.size() > 5) c.fail(key, fmt::format("at most five tail surfaces (got {})", a.size()));
     for (size_t i = 0; i < a.size(); ++i) {
       const Table e = t.sub(*a.get(i), indexed(key, i),
-                            {"name", "orientation", "incidence", "station", "buttline", "waterline",
-                             "area", "lift", "drag", "table", "loss", "schedule"});
+                            {"name", "orientation", "incidence", "station", "buttline", "waterline", "area", "lift",
+                             "drag", "table", "loss", "schedule"});
       TailSurfaceParameters s;
       read_tail_surface(e, s);
-      if (auto sc = e.opt_table("schedule", {"airspeed_kt", "position", "incidence_deg", "limits_deg", "input", "airspeed"}))
+      if (auto sc =
+              e.opt_table("schedule", {"airspeed_kt", "position", "incidence_deg", "limits_deg", "input", "airspeed"}))
         read_incidence_schedule(*sc, h.units, h.environment.air_density, s.schedule);
       if (s.name.empty()) s.name = fmt::format("surface_{}", i + 1);
       h.tail_surfaces.push_back(std::move(s));

@@ -42,10 +42,17 @@ nlohmann::json sensitivity_json(const analysis::SensitivityResult& r) {
       "model (steps below)";
   j["trim"] = trim_json(r.trim);
   nlohmann::json params = nlohmann::json::array();
-  for (const auto& p : r.parameters) params.push_back({{"name", p.name}, {"value", p.value}, {"step", p.step}, {"scheme", p.scheme}, {"partials", p.partials}, {"linear", p.linear}});
+  for (const auto& p : r.parameters)
+    params.push_back({{"name", p.name},
+                      {"value", p.value},
+                      {"step", p.step},
+                      {"scheme", p.scheme},
+                      {"partials", p.partials},
+                      {"linear", p.linear}});
   j["parameters"] = params;
   const auto& ts = r.trim_sensitivity;
-  const auto rows = [&](const std::vector<std::string>& names, const Eigen::VectorXd& values, const Eigen::MatrixXd& d) {
+  const auto rows = [&](const std::vector<std::string>& names, const Eigen::VectorXd& values,
+                        const Eigen::MatrixXd& d) {
     nlohmann::json a = nlohmann::json::array();
     for (size_t i = 0; i < names.size(); ++i) {
       nlohmann::json row{{"name", names[i]}, {"value", values(static_cast<Eigen::Index>(i))}};
@@ -112,11 +119,12 @@ nlohmann::json sensitivity_json(const analysis::SensitivityResult& r) {
   }
   if (r.model_partials) {
     const auto& mp = *r.model_partials;
-    j["model"] = {{"azimuth_deg", mp.azimuth_deg},
-                  {"representation", "rotating rotor DOF and blade outputs, nonrotating controls"},
-                  {"state", {{"names", mp.inputs}, {"values", std::vector<double>(mp.X.data(), mp.X.data() + mp.X.size())}}},
-                  {"equations", rows(mp.equations, mp.E, mp.dE_dp)},
-                  {"outputs", rows(mp.outputs, mp.Y, mp.dY_dp)}};
+    j["model"] = {
+        {"azimuth_deg", mp.azimuth_deg},
+        {"representation", "rotating rotor DOF and blade outputs, nonrotating controls"},
+        {"state", {{"names", mp.inputs}, {"values", std::vector<double>(mp.X.data(), mp.X.data() + mp.X.size())}}},
+        {"equations", rows(mp.equations, mp.E, mp.dE_dp)},
+        {"outputs", rows(mp.outputs, mp.Y, mp.dY_dp)}};
   }
   j["wall_seconds"] = r.wall_seconds;
   j["model_rebuilds"] = r.model_rebuilds;
@@ -136,7 +144,8 @@ ExportSet sensitivity_export_set(const analysis::SensitivityResult& r) {
   s.matrices.emplace_back("doutputs_dp", ts.outputs_d_dp);
   s.name_lists.emplace_back("parameters", parameter_names(r));
   std::vector<std::string> schemes, partials, linear;
-  for (const auto& p : r.parameters) schemes.push_back(p.scheme), partials.push_back(p.partials), linear.push_back(p.linear);
+  for (const auto& p : r.parameters)
+    schemes.push_back(p.scheme), partials.push_back(p.partials), linear.push_back(p.linear);
   s.name_lists.emplace_back("parameter_schemes", schemes);
   s.name_lists.emplace_back("parameter_partials", partials);
   if (r.linear) s.name_lists.emplace_back("parameter_linear", linear);
@@ -197,8 +206,10 @@ void write_sensitivity_output(const std::string& path, const analysis::Sensitivi
     } else if (ext == ".mat") {
       write_mat(path, sensitivity_export_set(r));
     } else if (ext == ".csv") {
-      std::map<std::string, std::string> rows{{"dV_dp", "unknowns"},          {"doutputs_dp", "trim_outputs"},
-                                              {"unknown_values", "unknowns"}, {"output_values", "trim_outputs"},
+      std::map<std::string, std::string> rows{{"dV_dp", "unknowns"},
+                                              {"doutputs_dp", "trim_outputs"},
+                                              {"unknown_values", "unknowns"},
+                                              {"output_values", "trim_outputs"},
                                               {"parameter_values", "parameters"}};
       std::map<std::string, std::string> cols{{"dV_dp", "parameters"}, {"doutputs_dp", "parameters"}};
       if (r.eigenvalue_sensitivity)

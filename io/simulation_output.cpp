@@ -63,7 +63,8 @@ nlohmann::json simulation_json(const analysis::Simulation& s) {
   if (s.closed_loop) {
     nlohmann::json blocks = nlohmann::json::array();
     for (const auto& b : s.blocks)
-      blocks.push_back({{"role", b.role}, {"name", b.name}, {"states", b.states}, {"inputs", b.inputs}, {"outputs", b.outputs}});
+      blocks.push_back(
+          {{"role", b.role}, {"name", b.name}, {"states", b.states}, {"inputs", b.inputs}, {"outputs", b.outputs}});
     meta["blocks"] = blocks;
     meta["commands"] = s.command_names;
     meta["initial_conditions"] = {{"commands", to_vector(s.initial_commands)},

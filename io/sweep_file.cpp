@@ -30,8 +30,8 @@ namespace rotorad {
 
 namespace {
 
-using nlohmann::json;
 using analysis::same_speed;
+using nlohmann::json;
 
 std::string full_precision(double v) { return fmt::format("{:.17g}", v); }
 
@@ -57,9 +57,12 @@ const json* nested(const json& row, const char* group, const std::string& key) {
 std::string quote(const std::string& s) {
   std::string q = "\"";
   for (char ch : s) {
-    if (ch == '"') q += "\"\"";
-    else if (ch == '\n' || ch == '\r') q += ' ';  // one line per row
-    else q += ch;
+    if (ch == '"')
+      q += "\"\"";
+    else if (ch == '\n' || ch == '\r')
+      q += ' ';  // one line per row
+    else
+      q += ch;
   }
   return q + "\"";
 }
@@ -143,7 +146,8 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
 // died: not converged, "worker process P ended (...) before this point", and in CSV without a
 // settings hash. They were never computed; a resume computes them.
 bool is_old_lost_row(bool converged, const std::string& message) {
-  return !converged && message.rfind("worker process ", 0) == 0 && message.find("before this point") != std::string::npos;
+  return !converged && message.rfind("worker process ", 0) == 0 &&
+         message.find("before this point") != std::string::npos;
 }
 
 std::optional<Eigen::VectorXd> unknowns_of(const json& row, const std::vector<std::string>& names) {
@@ -177,8 +181,10 @@ json sweep_settings_json(const analysis::SweepOptions& o, const std::vector<std:
   flight["climb_ft_per_min"] = f.climb_ft_per_min;
   flight["track_deg"] = f.track_deg;
   if (f.wind) flight["wind"] = {{"speed_kt", f.wind->speed_kt}, {"from_deg", f.wind->from_deg}};
-  if (f.sideslip_deg) flight["sideslip_deg"] = *f.sideslip_deg;
-  else flight["heading_offset_deg"] = f.heading_offset_deg;
+  if (f.sideslip_deg)
+    flight["sideslip_deg"] = *f.sideslip_deg;
+  else
+    flight["heading_offset_deg"] = f.heading_offset_deg;
   flight["turn_rate_deg_per_s"] = f.turn_rate_deg_per_s;
   if (!f.holds.empty()) {
     json holds = json::array();
@@ -190,13 +196,14 @@ json sweep_settings_json(const analysis::SweepOptions& o, const std::vector<std:
   for (const auto& b : o.base.bounds) bounds.push_back(fmt::format("{}={}:{}", b.name, b.lower, b.upper));
   return {{"flight", flight},
           {"set", overrides},
-          {"solver", {{"solver", rotorad::to_string(o.base.solver)},
-                      {"objective", rotorad::to_string(o.base.objective)},
-                      {"reference", references},
-                      {"bound", bounds},
-                      {"stick_bounds", o.base.stick_travel_bounds},
-                      {"tolerance", o.base.tolerance},
-                      {"max_iterations", o.base.max_iterations}}}};
+          {"solver",
+           {{"solver", rotorad::to_string(o.base.solver)},
+            {"objective", rotorad::to_string(o.base.objective)},
+            {"reference", references},
+            {"bound", bounds},
+            {"stick_bounds", o.base.stick_travel_bounds},
+            {"tolerance", o.base.tolerance},
+            {"max_iterations", o.base.max_iterations}}}};
 }
 
 std::string sweep_settings_hash(const std::string& case_name, const json& settings) {
@@ -255,8 +262,9 @@ OutputLock::OutputLock(const std::string& path) : lock_path_(lock_path(path)) {
     const auto it = held_paths().find(lock_path_);
     if (it != held_paths().end() && it->second == ::getpid())
       throw CaseError(path, "--out",
-                      "another sweep (process " + std::to_string(::getpid()) + ", this one) is writing this file (lock " +
-                          lock_path_ + "); wait for it to end, or use another --out");
+                      "another sweep (process " + std::to_string(::getpid()) +
+                          ", this one) is writing this file (lock " + lock_path_ +
+                          "); wait for it to end, or use another --out");
   }
   // Retry when the file was removed by the holder that released it between our open and our lock
   // (we would otherwise hold a lock on a file nobody else can find).
@@ -286,7 +294,8 @@ OutputLock::OutputLock(const std::string& path) : lock_path_(lock_path(path)) {
                             "); wait for it to end, or use another --out");
       throw CaseError(path, "--out", "cannot lock " + lock_path_ + ": " + std::strerror(err));
     }
-    struct stat mine {}, now {};
+    struct stat mine {
+    }, now{};
     if (::fstat(fd_, &mine) == 0 && ::stat(lock_path_.c_str(), &now) == 0 && mine.st_ino == now.st_ino &&
         mine.st_dev == now.st_dev)
       break;
@@ -344,8 +353,10 @@ SweepFile::SweepFile(const analysis::Sweep& sweep, std::string path, SweepFormat
     cols.push_back({key, [key](const json& r) { return member(r, key); }});
   for (const auto& c : templ.value("controls", json::array())) {
     const std::string name = c.at("name").get<std::string>();
-    if (c.contains("deg")) cols.push_back({name + "_deg", [name](const json& r) { return named(r, "controls", name, "deg"); }});
-    else cols.push_back({name, [name](const json& r) { return named(r, "controls", name, "value"); }});
+    if (c.contains("deg"))
+      cols.push_back({name + "_deg", [name](const json& r) { return named(r, "controls", name, "deg"); }});
+    else
+      cols.push_back({name, [name](const json& r) { return named(r, "controls", name, "value"); }});
   }
   for (const auto& p : templ.value("pilot_controls", json::array())) {
     const std::string name = p.at("name").get<std::string>();
@@ -413,7 +424,8 @@ SweepFile::Resumed SweepFile::resume_csv(const std::string& text) {
       throw CaseError(path, where, fmt::format("{} fields, the header has {}", rec.fields.size(), header.size()));
     Row row;
     const auto speed = parse_number_text(rec.fields[0]);
-    if (!speed || !std::isfinite(*speed)) throw CaseError(path, where, "speed_kt \"" + rec.fields[0] + "\" is not a number");
+    if (!speed || !std::isfinite(*speed))
+      throw CaseError(path, where, "speed_kt \"" + rec.fields[0] + "\" is not a number");
     row.speed_kt = *speed;
     if (rec.fields[1] != "true" && rec.fields[1] != "false")
       throw CaseError(path, where, "converged must be true or false, got \"" + rec.fields[1] + "\"");
@@ -442,8 +454,10 @@ SweepFile::Resumed SweepFile::resume_csv(const std::string& text) {
   }
   for (auto& row : rows) {
     const int index = add_existing(std::move(row));
-    if (index >= 0) ++res.in_grid;
-    else if (index == -1) ++res.outside;
+    if (index >= 0)
+      ++res.in_grid;
+    else if (index == -1)
+      ++res.outside;
   }
   return res;
 }
@@ -461,8 +475,9 @@ SweepFile::Resumed SweepFile::resume_json(const std::string& text) {
   const std::string name = sweep_.sweep_case().helicopter.name;
   const json file_case = j.contains("case") ? j["case"] : json();
   if (file_case != json(name))
-    throw CaseError(path, "case", "the file is a sweep of " + file_case.dump() + ", this is a sweep of \"" + name +
-                                      "\" (use --restart to overwrite it, or another --out)");
+    throw CaseError(path, "case",
+                    "the file is a sweep of " + file_case.dump() + ", this is a sweep of \"" + name +
+                        "\" (use --restart to overwrite it, or another --out)");
   const json unknowns(sweep_.unknown_names());
   if (j.contains("unknown_names") && j["unknown_names"] != unknowns)
     throw CaseError(path, "unknown_names",
@@ -496,15 +511,18 @@ SweepFile::Resumed SweepFile::resume_json(const std::string& text) {
     }
     if (row.converged && p.contains("unknowns")) {
       const auto V = unknowns_of(p, sweep_.unknown_names());
-      if (!V) throw CaseError(path, where + ".unknowns", "not the unknowns of this trim (use --restart to overwrite it)");
+      if (!V)
+        throw CaseError(path, where + ".unknowns", "not the unknowns of this trim (use --restart to overwrite it)");
       res.starts.push_back({row.speed_kt, *V});
     }
     rows.push_back(std::move(row));
   }
   for (auto& row : rows) {
     const int index = add_existing(std::move(row));
-    if (index >= 0) ++res.in_grid;
-    else if (index == -1) ++res.outside;
+    if (index >= 0)
+      ++res.in_grid;
+    else if (index == -1)
+      ++res.outside;
   }
   return res;
 }

@@ -66,16 +66,15 @@ std::optional<std::string> read_existing_output(const std::string& path);
 class SweepFile {
  public:
   // `path` empty: no file (text() goes to stdout). Only a `writer` writes (MPI: rank 0).
-  SweepFile(const analysis::Sweep& sweep, std::string path, SweepFormat format, nlohmann::json settings,
-            bool writer);
+  SweepFile(const analysis::Sweep& sweep, std::string path, SweepFormat format, nlohmann::json settings, bool writer);
 
   const std::string& settings_hash() const { return settings_hash_; }
   const nlohmann::json& settings() const { return settings_; }
 
   struct Resumed {
-    int in_grid = 0;       // grid points that already have a row (kept as they are)
-    int outside = 0;       // rows at speeds outside the grid (kept)
-    int recomputed = 0;    // rows an older version wrote for points a dead worker never computed
+    int in_grid = 0;                           // grid points that already have a row (kept as they are)
+    int outside = 0;                           // rows at speeds outside the grid (kept)
+    int recomputed = 0;                        // rows an older version wrote for points a dead worker never computed
     std::vector<analysis::SweepStart> starts;  // converged rows' unknowns
   };
   // Takes the rows of an existing file's text. CaseError(path, key, reason) when the file is not

@@ -55,26 +55,16 @@ inline std::string in_quotes(std::string_view s) {
 
 inline std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table:
-      return "table";
-    case toml::node_type::array:
-      return "array";
-    case toml::node_type::string:
-      return "string";
-    case toml::node_type::integer:
-      return "integer";
-    case toml::node_type::floating_point:
-      return "float";
-    case toml::node_type::boolean:
-      return "boolean";
-    case toml::node_type::date:
-      return "date";
-    case toml::node_type::time:
-      return "time";
-    case toml::node_type::date_time:
-      return "date-time";
-    case toml::node_type::none:
-      break;
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    case toml::node_type::none: break;
   }
   return "nothing";
 }
@@ -132,7 +122,7 @@ inline bool to_bool(const Checker& c, const toml::node& n, const std::string& ke
 }
 
 inline const toml::array& to_array(const Checker& c, const toml::node& n, const std::string& key,
-                            const std::string& what) {
+                                   const std::string& what) {
   auto a = n.as_array();
   if (!a) c.fail(key, "expected " + what + ", got " + type_name(n));
   return *a;
@@ -145,13 +135,12 @@ inline std::string count_phrase(size_t lo, size_t hi) {
   return fmt::format("{} to {}", lo, hi);
 }
 
-inline std::vector<double> to_floats(const Checker& c, const toml::node& n, const std::string& key,
-                              size_t lo, size_t hi) {
+inline std::vector<double> to_floats(const Checker& c, const toml::node& n, const std::string& key, size_t lo,
+                                     size_t hi) {
   const std::string counted = count_phrase(lo, hi) + (lo == 1 && hi == 1 ? " float" : " floats");
   const toml::array& a = to_array(c, n, key, "an array of " + counted);
   if (a.size() < lo || a.size() > hi)
-    c.fail(key, fmt::format("expected {}, got {} {}", counted, a.size(),
-                            a.size() == 1 ? "entry" : "entries"));
+    c.fail(key, fmt::format("expected {}, got {} {}", counted, a.size(), a.size() == 1 ? "entry" : "entries"));
   std::vector<double> out;
   out.reserve(a.size());
   for (size_t i = 0; i < a.size(); ++i) out.push_back(to_float(c, *a.get(i), indexed(key, i)));
@@ -187,14 +176,12 @@ inline void check_inertia(const Checker& c, const Mat3d& m, const std::string& k
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j)
       if (std::abs(m(i, j) - m(j, i)) > kInertiaTolerance * scale)
-        c.fail(key, fmt::format("must be symmetric (entry ({},{}) = {}, ({},{}) = {})", i, j,
-                                m(i, j), j, i, m(j, i)));
+        c.fail(key, fmt::format("must be symmetric (entry ({},{}) = {}, ({},{}) = {})", i, j, m(i, j), j, i, m(j, i)));
   if (scale == 0.0) return;
   Eigen::SelfAdjointEigenSolver<Mat3d> solver(m, Eigen::EigenvaluesOnly);
   const Vec3d l = solver.eigenvalues();  // ascending
   if (l(0) < -kInertiaTolerance * scale)
-    c.fail(key,
-           fmt::format("must be positive semidefinite (smallest eigenvalue {})", derived(l(0))));
+    c.fail(key, fmt::format("must be positive semidefinite (smallest eigenvalue {})", derived(l(0))));
   if (triangle) {
     const double trace = std::max(l.sum(), 0.0);
     if (l(2) > l(0) + l(1) + kTriangleTolerance * trace)
@@ -209,21 +196,17 @@ inline void check_inertia(const Checker& c, const Mat3d& m, const std::string& k
 
 class Table {
  public:
-  Table(const Checker& c, const toml::table& t, std::string path,
-        std::initializer_list<std::string_view> allowed)
+  Table(const Checker& c, const toml::table& t, std::string path, std::initializer_list<std::string_view> allowed)
       : c_(&c), t_(&t), path_(std::move(path)) {
     for (auto&& [k, v] : t) {
       const std::string_view name = k.str();
-      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-        c.fail(key(name), "unknown key");
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) c.fail(key(name), "unknown key");
     }
   }
 
   const Checker& checker() const { return *c_; }
   const std::string& path() const { return path_; }
-  std::string key(std::string_view k) const {
-    return path_.empty() ? std::string(k) : path_ + "." + std::string(k);
-  }
+  std::string key(std::string_view k) const { return path_.empty() ? std::string(k) : path_ + "." + std::string(k); }
   const toml::node* find(std::string_view k) const { return t_->get(k); }
   bool has(std::string_view k) const { return find(k) != nullptr; }
   const toml::node& require(std::string_view k, const std::string& why = "") const {
@@ -258,8 +241,7 @@ class Table {
     return n ? to_vec3(*c_, *n, key(k)) : def;
   }
 
-  Table sub(const toml::node& n, const std::string& full_key,
-            std::initializer_list<std::string_view> allowed) const {
+  Table sub(const toml::node& n, const std::string& full_key, std::initializer_list<std::string_view> allowed) const {
     auto t = n.as_table();
     if (!t) c_->fail(full_key, "expected a table, got " + type_name(n));
     return Table(*c_, *t, full_key, allowed);
@@ -270,8 +252,7 @@ class Table {
     if (!n) c_->fail(key(k), "missing required table" + why);
     return sub(*n, key(k), allowed);
   }
-  std::optional<Table> opt_table(std::string_view k,
-                                 std::initializer_list<std::string_view> allowed) const {
+  std::optional<Table> opt_table(std::string_view k, std::initializer_list<std::string_view> allowed) const {
     const toml::node* n = find(k);
     if (!n) return std::nullopt;
     return sub(*n, key(k), allowed);
@@ -309,8 +290,7 @@ class Table {
       if (name == s) return value;
       known.push_back(name);
     }
-    c_->fail(full_key,
-             fmt::format("unknown value {}; expected one of {}", in_quotes(s), join(known)));
+    c_->fail(full_key, fmt::format("unknown value {}; expected one of {}", in_quotes(s), join(known)));
   }
 
   const Checker* c_;
@@ -333,8 +313,7 @@ inline void check_nonnegative(const Checker& c, const std::string& key, const Ve
 inline void check_below_half_pi(const Checker& c, const std::string& key, double v) {
   if (!(std::abs(v) < kHalfPi)) c.fail(key, fmt::format("must satisfy |value| < pi/2 (got {})", v));
 }
-inline int check_int_range(const Checker& c, const std::string& key, int64_t v, int64_t lo,
-                    int64_t hi = INT_MAX) {
+inline int check_int_range(const Checker& c, const std::string& key, int64_t v, int64_t lo, int64_t hi = INT_MAX) {
   if (v < lo || v > hi) {
     if (hi == INT_MAX) c.fail(key, fmt::format("must be >= {} (got {})", lo, v));
     c.fail(key, fmt::format("must be in {}..{} (got {})", lo, hi, v));
@@ -349,7 +328,7 @@ inline Vec3d check_direction(const Checker& c, const std::string& key, const Vec
 }
 
 inline Eigen::MatrixXd to_float_matrix(const Checker& c, const toml::node& n, const std::string& key, size_t rows,
-                                size_t cols) {
+                                       size_t cols) {
   const std::string what = fmt::format("a {}x{} array of floats", rows, cols);
   const toml::array& a = to_array(c, n, key, what);
   if (a.size() != rows) c.fail(key, fmt::format("expected {}, got {} rows", what, a.size()));
@@ -373,6 +352,5 @@ inline Eigen::MatrixXd read_any_matrix(const Checker& c, const toml::node& n, co
   const toml::array& first = to_array(c, *a.get(0), indexed(key, 0), "an array of floats");
   return to_float_matrix(c, n, key, a.size(), first.size());
 }
-
 
 }  // namespace rotorad::case_reader

@@ -15,13 +15,17 @@ using units::kDegPerRad;
 
 nlohmann::json flight_json(const analysis::FlightSpec& f) {
   nlohmann::json j;
-  if (f.ground_speed) j["ground_speed_kt"] = f.speed_kt;
-  else j["airspeed_kt"] = f.speed_kt;
+  if (f.ground_speed)
+    j["ground_speed_kt"] = f.speed_kt;
+  else
+    j["airspeed_kt"] = f.speed_kt;
   j["climb_ft_per_min"] = f.climb_ft_per_min;
   j["track_deg"] = f.track_deg;
   if (f.wind) j["wind"] = {{"speed_kt", f.wind->speed_kt}, {"from_deg", f.wind->from_deg}};
-  if (f.sideslip_deg) j["sideslip_deg"] = *f.sideslip_deg;
-  else j["heading_offset_deg"] = f.heading_offset_deg;
+  if (f.sideslip_deg)
+    j["sideslip_deg"] = *f.sideslip_deg;
+  else
+    j["heading_offset_deg"] = f.heading_offset_deg;
   j["turn_rate_deg_per_s"] = f.turn_rate_deg_per_s;
   if (!f.holds.empty()) {
     nlohmann::json h = nlohmann::json::object();
@@ -31,7 +35,8 @@ nlohmann::json flight_json(const analysis::FlightSpec& f) {
   return j;
 }
 
-nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimResult& r, const trim::TrimSummary& s) {
+nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimResult& r,
+                                 const trim::TrimSummary& s) {
   nlohmann::json j;
   j["converged"] = s.converged;
   j["tail_rotor_converged"] = s.tail_rotor_converged;
@@ -58,22 +63,34 @@ nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::Tr
   if (!s.pilot_controls.empty()) {
     j["pilot_controls"] = nlohmann::json::array();
     for (const auto& p : s.pilot_controls)
-      j["pilot_controls"].push_back({{"name", p.name}, {"percent", p.percent}, {"inches", p.inches},
-                                     {"travel_in", p.travel_in}, {"within_travel", p.within_travel}});
+      j["pilot_controls"].push_back({{"name", p.name},
+                                     {"percent", p.percent},
+                                     {"inches", p.inches},
+                                     {"travel_in", p.travel_in},
+                                     {"within_travel", p.within_travel}});
   }
-  j["attitude"] = {{"roll_deg", s.attitude.roll_deg}, {"pitch_deg", s.attitude.pitch_deg}, {"yaw_deg", s.attitude.yaw_deg}};
+  j["attitude"] = {
+      {"roll_deg", s.attitude.roll_deg}, {"pitch_deg", s.attitude.pitch_deg}, {"yaw_deg", s.attitude.yaw_deg}};
   j["air_data"] = {{"airspeed", s.air_data.airspeed},
                    {"angle_of_attack_deg", s.air_data.angle_of_attack_deg},
                    {"sideslip_deg", s.air_data.sideslip_deg},
                    {"advance_ratio", s.air_data.advance_ratio}};
-  if (s.inflow) j["inflow"] = {{"lambda_0", s.inflow->lambda_0}, {"lambda_1s", s.inflow->lambda_1s}, {"lambda_1c", s.inflow->lambda_1c}};
-  else j["inflow"] = nlohmann::json::object();
+  if (s.inflow)
+    j["inflow"] = {
+        {"lambda_0", s.inflow->lambda_0}, {"lambda_1s", s.inflow->lambda_1s}, {"lambda_1c", s.inflow->lambda_1c}};
+  else
+    j["inflow"] = nlohmann::json::object();
   const trim::TrimPower& p = s.power;
-  j["power"] = {{"main_rotor_thrust", p.main_rotor_thrust}, {"main_rotor_torque", p.main_rotor_torque},
-                {"main_rotor", p.main_rotor},               {"tail_rotor_thrust", p.tail_rotor_thrust},
-                {"tail_rotor_torque", p.tail_rotor_torque}, {"tail_rotor", p.tail_rotor},
-                {"total", p.total},                         {"thrust_coefficient", p.thrust_coefficient}};
-  for (const auto& [name, deg] : s.scheduled_incidence_deg) j["scheduled_incidence"].push_back({{"name", name}, {"deg", deg}});
+  j["power"] = {{"main_rotor_thrust", p.main_rotor_thrust},
+                {"main_rotor_torque", p.main_rotor_torque},
+                {"main_rotor", p.main_rotor},
+                {"tail_rotor_thrust", p.tail_rotor_thrust},
+                {"tail_rotor_torque", p.tail_rotor_torque},
+                {"tail_rotor", p.tail_rotor},
+                {"total", p.total},
+                {"thrust_coefficient", p.thrust_coefficient}};
+  for (const auto& [name, deg] : s.scheduled_incidence_deg)
+    j["scheduled_incidence"].push_back({{"name", name}, {"deg", deg}});
   j["unknowns"] = nlohmann::json::object();
   for (int i = 0; i < hb.unknowns(); ++i) j["unknowns"][hb.unknown_names()[i]] = r.V(i);
   if (!s.converged) j["unsatisfied_equations"] = s.unsatisfied_equations;

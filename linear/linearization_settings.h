@@ -8,8 +8,8 @@ namespace rotorad {
 
 struct LinearizationSettings {
   Selection selection;
-  int azimuth_points = 10;    // MPTLIN
-  double perturbation = 1e-5; // central-difference step (eq. 225), relative to the unit system
+  int azimuth_points = 10;     // MPTLIN
+  double perturbation = 1e-5;  // central-difference step (eq. 225), relative to the unit system
 };
 
 }  // namespace rotorad

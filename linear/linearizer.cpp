@@ -22,7 +22,6 @@ int index_of(const std::vector<Signal>& signals, const std::string& name) {
   return -1;
 }
 
-
 namespace {
 
 struct Units {
@@ -60,7 +59,8 @@ Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : mo
   auto signal_of = [&](int xi) {
     Signal sg;
     sg.name = names.x[xi];
-    const bool is_rate = (xi >= L.rd() && xi < L.rdd()) || (xi >= L.fd() && xi < L.fdd()) || (xi >= L.xd() && xi < L.theta());
+    const bool is_rate =
+        (xi >= L.rd() && xi < L.rdd()) || (xi >= L.fd() && xi < L.fdd()) || (xi >= L.xd() && xi < L.theta());
     if (xi < L.f()) {
       sg.unit = is_rate ? "rad" + rate : "rad";
       sg.frame = rotor_frame;
@@ -96,9 +96,12 @@ Linearizer::Linearizer(const Model& model, const Selection& s, Frame frame) : mo
       sg.frame = rotor_frame;
     } else {
       const int j = i - L.y();
-      if (j < L.n_fuselage_accelerometers) sg.unit = un.length + "/" + un.time + "^2";
-      else if (j < L.n_fuselage_accelerometers + 3) sg.unit = un.length + rate;
-      else sg.unit = "rad" + rate;
+      if (j < L.n_fuselage_accelerometers)
+        sg.unit = un.length + "/" + un.time + "^2";
+      else if (j < L.n_fuselage_accelerometers + 3)
+        sg.unit = un.length + rate;
+      else
+        sg.unit = "rad" + rate;
       sg.frame = "body";
     }
     outputs_.push_back(sg);
@@ -167,9 +170,8 @@ namespace {
     for (Eigen::Index i = 0; i < m->rows(); ++i)
       for (Eigen::Index j = 0; j < m->cols(); ++j)
         if (!std::isfinite((*m)(i, j)))
-          throw OperationFailed("linearization: d" + (m == &dE ? names.e[i] : names.y[i]) + "/d" +
-                                   names.x[columns[j]] + " is not finite (" + std::to_string((*m)(i, j)) +
-                                   ") at this state");
+          throw OperationFailed("linearization: d" + (m == &dE ? names.e[i] : names.y[i]) + "/d" + names.x[columns[j]] +
+                                " is not finite (" + std::to_string((*m)(i, j)) + ") at this state");
   throw OperationFailed("linearization: a derivative is not finite");
 }
 
@@ -177,7 +179,8 @@ namespace {
 
 std::vector<int> Linearizer::columns() const {
   std::vector<int> columns;
-  for (const auto* block : {&sel_.q, &sel_.v, &sel_.x, &sel_.u, &sel_.a, &sel_.xd}) columns.insert(columns.end(), block->begin(), block->end());
+  for (const auto* block : {&sel_.q, &sel_.v, &sel_.x, &sel_.u, &sel_.a, &sel_.xd})
+    columns.insert(columns.end(), block->begin(), block->end());
   return columns;
 }
 
@@ -194,8 +197,8 @@ StateSpace Linearizer::linearize(const Eigen::VectorXd& X, Derivatives d, double
   return assemble(X, cols, dE, dY, nullptr, nullptr, nullptr);
 }
 
-StateSpace Linearizer::linearize_with_tangents(const Eigen::VectorXd& X, const Eigen::MatrixXd& dX, const Model& evaluated,
-                                               std::vector<StateSpaceTangent>& tangents) const {
+StateSpace Linearizer::linearize_with_tangents(const Eigen::VectorXd& X, const Eigen::MatrixXd& dX,
+                                               const Model& evaluated, std::vector<StateSpaceTangent>& tangents) const {
   const Layout& L = model_->layout();
   if (X.size() != L.size_x()) throw std::invalid_argument("linearize: X has the wrong size");
   if (!same_layout(evaluated))
@@ -221,7 +224,8 @@ StateSpace Linearizer::linear_model(const JacobianAt& J) const {
 Linearizer::FormsAt Linearizer::forms_at(const JacobianAt& Jx, const BilinearForms& forms) const {
   using cd = std::complex<double>;
   const Layout& L = model_->layout();
-  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
+  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()),
+            nx = static_cast<int>(sel_.x.size());
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
   const int nforms = static_cast<int>(forms.size()), ny = L.size_y();
   const bool with_C = forms.left_C.rows() > 0;
@@ -248,7 +252,8 @@ Linearizer::FormsAt Linearizer::forms_at(const JacobianAt& Jx, const BilinearFor
     const Eigen::VectorXcd r = forms.right.col(i);
     const Eigen::VectorXcd acc = lower_z.cast<cd>() * r;
     Eigen::VectorXd re = Eigen::VectorXd::Zero(L.size_x()), im = Eigen::VectorXd::Zero(L.size_x());
-    for (int j = 0; j < nz; ++j) re(cols[static_cast<size_t>(j)]) = r(j).real(), im(cols[static_cast<size_t>(j)]) = r(j).imag();
+    for (int j = 0; j < nz; ++j)
+      re(cols[static_cast<size_t>(j)]) = r(j).real(), im(cols[static_cast<size_t>(j)]) = r(j).imag();
     for (int k = 0; k < nv + nx; ++k) {
       const int xi = cols[static_cast<size_t>(nz + nu + k)];
       re(xi) = acc(k).real(), im(xi) = acc(k).imag();
@@ -284,7 +289,8 @@ Eigen::VectorXcd forms_of(const Linearizer::FormsAt& f, const std::vector<int>& 
   Eigen::VectorXcd out(nforms);
   for (Eigen::Index i = 0; i < nforms; ++i) {
     cd sum = 0.0;
-    for (size_t r = 0; r < equations.size(); ++r) sum -= f.c_t(static_cast<Eigen::Index>(r), i) * along(g_E, equations[r], i);
+    for (size_t r = 0; r < equations.size(); ++r)
+      sum -= f.c_t(static_cast<Eigen::Index>(r), i) * along(g_E, equations[r], i);
     if (f.left_C.rows() > 0)
       for (Eigen::Index y = 0; y < f.left_C.cols(); ++y)
         if (f.left_C(i, y) != 0.0) sum += f.left_C(i, y) * along(g_Y, y, i);
@@ -314,7 +320,8 @@ Eigen::MatrixXcd Linearizer::bilinear_tangents(const FormsAt& f, const std::vect
   return out;
 }
 
-Eigen::VectorXcd Linearizer::bilinear_functional(const FormsAt& f, const Model& evaluated, const Eigen::VectorXd& X) const {
+Eigen::VectorXcd Linearizer::bilinear_functional(const FormsAt& f, const Model& evaluated,
+                                                 const Eigen::VectorXd& X) const {
   if (!same_layout(evaluated))
     throw std::invalid_argument("bilinear_functional: the evaluated model's inputs and outputs are not this one's");
   const Eigen::Index nforms = static_cast<Eigen::Index>(f.re_direction.size());
@@ -332,7 +339,8 @@ bool Linearizer::same_layout(const Model& other) const {
 }
 
 Linearizer::Blocks Linearizer::split(const Eigen::MatrixXd& J) const {
-  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
+  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()),
+            nx = static_cast<int>(sel_.x.size());
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size()), neq = static_cast<int>(sel_.equations.size());
   Blocks b;
   b.Ez.resize(neq, nz), b.Eu.resize(neq, nu), b.Macc.resize(neq, nv + nx);
@@ -366,14 +374,16 @@ Eigen::FullPivLU<Eigen::MatrixXd> Linearizer::factor_mass(const Eigen::MatrixXd&
 
 StateSpace Linearizer::assemble(const Eigen::VectorXd& X, const std::vector<int>& cols, const Eigen::MatrixXd& dE,
                                 const Eigen::MatrixXd& dY, const std::vector<Eigen::MatrixXd>* dE_t,
-                                const std::vector<Eigen::MatrixXd>* dY_t, std::vector<StateSpaceTangent>* tangents) const {
+                                const std::vector<Eigen::MatrixXd>* dY_t,
+                                std::vector<StateSpaceTangent>* tangents) const {
   const Layout& L = model_->layout();
   const Representation rep = representation();
   if (!dE.allFinite() || !dY.allFinite()) throw_not_finite(L, rep, cols, dE, dY);
   if (dE_t)
     for (size_t t = 0; t < dE_t->size(); ++t)
       if (!(*dE_t)[t].allFinite() || !(*dY_t)[t].allFinite()) throw_not_finite(L, rep, cols, (*dE_t)[t], (*dY_t)[t]);
-  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()), nx = static_cast<int>(sel_.x.size());
+  const int nq = static_cast<int>(sel_.q.size()), nv = static_cast<int>(sel_.v.size()),
+            nx = static_cast<int>(sel_.x.size());
   const int nz = nq + nv + nx, nu = static_cast<int>(sel_.u.size());
   const Blocks J = split(dE);
   const Eigen::MatrixXd &Ez = J.Ez, &Eu = J.Eu;

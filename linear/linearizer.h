@@ -96,10 +96,10 @@ class Linearizer {
   // parts, `directions`; a part that is zero takes none).
   struct FormsAt {
     Eigen::VectorXd X;
-    Eigen::MatrixXd directions;           // size_x x (real directions)
+    Eigen::MatrixXd directions;                   // size_x x (real directions)
     std::vector<int> re_direction, im_direction;  // per form: its parts' columns, -1 for none
-    Eigen::MatrixXcd c_t;                 // the selected equations x forms: c_i^T
-    Eigen::MatrixXcd left_C;              // as the forms'
+    Eigen::MatrixXcd c_t;                         // the selected equations x forms: c_i^T
+    Eigen::MatrixXcd left_C;                      // as the forms'
   };
   FormsAt forms_at(const JacobianAt& J, const BilinearForms& forms) const;
   // The forms' derivatives along tangents (dJ by second-order AD, ad::directional_tangents): one
@@ -131,9 +131,8 @@ class Linearizer {
   Eigen::FullPivLU<Eigen::MatrixXd> factor_mass(const Eigen::MatrixXd& Macc) const;
   // A, B, C, D from the Jacobian at X (and their tangents from the Jacobian's, when given).
   StateSpace assemble(const Eigen::VectorXd& X, const std::vector<int>& columns, const Eigen::MatrixXd& dE,
-                      const Eigen::MatrixXd& dY,
-                      const std::vector<Eigen::MatrixXd>* dE_t, const std::vector<Eigen::MatrixXd>* dY_t,
-                      std::vector<StateSpaceTangent>* tangents) const;
+                      const Eigen::MatrixXd& dY, const std::vector<Eigen::MatrixXd>* dE_t,
+                      const std::vector<Eigen::MatrixXd>* dY_t, std::vector<StateSpaceTangent>* tangents) const;
   // The nonrotating form of `input` with the multiblade transform at X_rotating's azimuth and
   // rotor speed (input = X_rotating: from_rotating; a tangent: its derivative).
   Eigen::VectorXd nonrotating_map(const Eigen::VectorXd& X_rotating, const Eigen::VectorXd& input) const;
@@ -151,17 +150,15 @@ namespace rotorad {
 template <>
 struct EnumNames<linear::Frame> {
   static constexpr const char* option = "frame";
-  static constexpr std::array<EnumName<linear::Frame>, 2> names{{
-      {linear::Frame::kNonrotating, "nonrotating"},
-      {linear::Frame::kRotating, "rotating"}}};
+  static constexpr std::array<EnumName<linear::Frame>, 2> names{
+      {{linear::Frame::kNonrotating, "nonrotating"}, {linear::Frame::kRotating, "rotating"}}};
 };
 
 template <>
 struct EnumNames<linear::Derivatives> {
   static constexpr const char* option = "derivatives";
-  static constexpr std::array<EnumName<linear::Derivatives>, 2> names{{
-      {linear::Derivatives::kAD, "ad"},
-      {linear::Derivatives::kCentralDifference, "fd"}}};
+  static constexpr std::array<EnumName<linear::Derivatives>, 2> names{
+      {{linear::Derivatives::kAD, "ad"}, {linear::Derivatives::kCentralDifference, "fd"}}};
 };
 
 }  // namespace rotorad

@@ -39,20 +39,24 @@ Eigen::MatrixXcd solve_complex(const Eigen::FullPivLU<Eigen::MatrixXd>& lu, cons
 // Which states (eq. 239) and outputs give body8's nine body-axis states, in the order
 // (u, w, q, theta, v, p, phi, r, psi).
 struct Body8Transform {
-  Eigen::MatrixXd T;             // body-axis states = T quasi-static states
-  std::vector<int> output_row;   // the output each row of T is, or -1 for a state
+  Eigen::MatrixXd T;            // body-axis states = T quasi-static states
+  std::vector<int> output_row;  // the output each row of T is, or -1 for a state
 };
 Body8Transform body8_transform(const StateSpace& m) {
-  const char* needed[] = {"theta_x", "theta_y", "theta_z", "theta_x_dot", "theta_y_dot", "theta_z_dot",
-                          "R_mx_dot", "R_my_dot", "R_mz_dot"};
+  const char* needed[] = {"theta_x",     "theta_y",  "theta_z",  "theta_x_dot", "theta_y_dot",
+                          "theta_z_dot", "R_mx_dot", "R_my_dot", "R_mz_dot"};
   if (m.states.size() != 9)
-    throw InvalidInput("body8: the quasi-static model must have the nine fuselage states "
-                                "(Euler angles, their rates, R_m rates); it has " +
-                                std::to_string(m.states.size()));
+    throw InvalidInput(
+        "body8: the quasi-static model must have the nine fuselage states "
+        "(Euler angles, their rates, R_m rates); it has " +
+        std::to_string(m.states.size()));
   for (const char* n : needed)
     if (index_of(m.states, n) < 0) throw InvalidInput(std::string("body8: state ") + n + " missing");
-  struct Row { const char* output; const char* state; };
-  const Row rows[] = {{"u_cg", nullptr}, {"w_cg", nullptr}, {"q", nullptr}, {nullptr, "theta_y"}, {"v_cg", nullptr},
+  struct Row {
+    const char* output;
+    const char* state;
+  };
+  const Row rows[] = {{"u_cg", nullptr}, {"w_cg", nullptr},    {"q", nullptr}, {nullptr, "theta_y"}, {"v_cg", nullptr},
                       {"p", nullptr},    {nullptr, "theta_x"}, {"r", nullptr}, {nullptr, "theta_z"}};
   Body8Transform b{Eigen::MatrixXd::Zero(9, 9), std::vector<int>(9, -1)};
   for (int k = 0; k < 9; ++k) {
@@ -109,10 +113,10 @@ StateSpace quasi_static(const StateSpace& m, std::vector<StateSpaceTangent>* tan
     return lu.solve(rhs);
   };
   const Eigen::MatrixXd X_f = solve(Arf), X_u = solve(Br);  // A_rr^-1 A_rf, A_rr^-1 B_r
-  out.A = Aff - Afr * X_f;  // eq. 235
-  out.B = Bf - Afr * X_u;   // eq. 236
-  out.C = Cf - Cr * X_f;    // eq. 237
-  out.D = m.D - Cr * X_u;   // eq. 238
+  out.A = Aff - Afr * X_f;                                  // eq. 235
+  out.B = Bf - Afr * X_u;                                   // eq. 236
+  out.C = Cf - Cr * X_f;                                    // eq. 237
+  out.D = m.D - Cr * X_u;                                   // eq. 238
   if (tangents) {
     for (StateSpaceTangent& t : *tangents) {
       const Eigen::MatrixXd dAff = pick(t.A, f, f), dAfr = pick(t.A, f, r), dArf = pick(t.A, r, f),
@@ -223,7 +227,8 @@ BilinearForms body8_pullback(const StateSpace& m, const BilinearForms& body8_for
   for (Eigen::Index i = 0; i < nforms; ++i) {
     Eigen::RowVectorXcd l = Eigen::RowVectorXcd::Zero(9);
     Eigen::VectorXcd rho = Eigen::VectorXcd::Zero(9);
-    for (int j = 0; j < 8; ++j) l(j) = body8_forms.left_A(i, j) * kBody8Scale[j], rho(j) = body8_forms.right(j, i) / kBody8Scale[j];
+    for (int j = 0; j < 8; ++j)
+      l(j) = body8_forms.left_A(i, j) * kBody8Scale[j], rho(j) = body8_forms.right(j, i) / kBody8Scale[j];
     const Eigen::VectorXcd R1 = solve_complex(lu, rho);  // T^-1 rho
     const Eigen::RowVectorXcd lF9 = l * F9;
     out.left_A.row(2 * i) = l * T;
@@ -239,12 +244,15 @@ BilinearForms body8_pullback(const StateSpace& m, const BilinearForms& body8_for
   return out;
 }
 
-StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer, std::vector<StateSpaceTangent>* tangents) {
+StateSpace with_pilot_inputs(const StateSpace& m, const MixerParameters& mixer,
+                             std::vector<StateSpaceTangent>* tangents) {
   if (mixer.empty()) throw InvalidInput("the case has no mixer: pilot inputs are not defined");
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m.inputs.size(), mixer.inputs.size());  // d(controls)/d(inches)
   for (size_t k = 0; k < mixer.controls.size(); ++k) {
     const int i = index_of(m.inputs, mixer.controls[k]);
-    if (i < 0) throw InvalidInput("pilot inputs: the mixer drives " + mixer.controls[k] + ", which is not an input of the linear model");
+    if (i < 0)
+      throw InvalidInput("pilot inputs: the mixer drives " + mixer.controls[k] +
+                         ", which is not an input of the linear model");
     S.row(i) = mixer.gain.row(k);
   }
   StateSpace out = m;

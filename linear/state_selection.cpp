@@ -45,8 +45,9 @@ StateSelection state_selection(const Layout& L, const Selection& s, const std::s
         fail("the position " + fixed_dof_names()[i] +
              " is not a state of the flight dynamics (nothing depends on it); select its rate only");
   if (!rules.psi_with_its_rate && contains(s.fixed_dofs, int(kPsi)))
-    fail("the azimuth psi is not a state; select the rotor-speed DOF by its rate (fixed_rate_dofs psi, with "
-         "fixed_equations psi)");
+    fail(
+        "the azimuth psi is not a state; select the rotor-speed DOF by its rate (fixed_rate_dofs psi, with "
+        "fixed_equations psi)");
 
   StateSelection out;
   // displacement states
@@ -84,9 +85,8 @@ StateSelection state_selection(const Layout& L, const Selection& s, const std::s
   for (int i : s.fixed_equations) out.equations.push_back(L.f_eq() + i);
   for (int i : s.augmented) out.equations.push_back(L.x_eq() + i);
   if (out.equations.size() != out.v.size() + out.x.size())
-    fail(std::to_string(out.equations.size()) + " equations for " + std::to_string(out.v.size()) +
-         " rate states and " + std::to_string(out.x.size()) +
-         " augmented states; select one fixed equation per fixed rate DOF");
+    fail(std::to_string(out.equations.size()) + " equations for " + std::to_string(out.v.size()) + " rate states and " +
+         std::to_string(out.x.size()) + " augmented states; select one fixed equation per fixed rate DOF");
   for (int qi : out.q) {
     // the rate of displacement X(qi) sits nr (rotor) or nf (fixed) entries later
     const int rate_index = qi < L.f() ? qi + L.nr : qi + L.nf;
@@ -126,13 +126,12 @@ std::string join_names(const std::vector<std::string>& names) {
 
 void check_mass_matrix(const Eigen::MatrixXd& M, const std::vector<std::string>& names, const std::string& operation) {
   if (M.size() == 0) return;  // nothing selected: nothing to invert
-  if (!M.allFinite())
-    throw OperationFailed(operation + ": the mass matrix of the selected equations is not finite");
+  if (!M.allFinite()) throw OperationFailed(operation + ": the mass matrix of the selected equations is not finite");
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
   if (lu.rank() == M.cols()) return;
   throw SingularMassMatrix(operation + ": the mass matrix of the selected equations is singular (rank " +
-                           std::to_string(lu.rank()) + " of " + std::to_string(M.cols()) + "): " +
-                           join_names(dofs_without_inertia(M, lu, names)) +
+                           std::to_string(lu.rank()) + " of " + std::to_string(M.cols()) +
+                           "): " + join_names(dofs_without_inertia(M, lu, names)) +
                            " (e.g. torsion selected with zero torsional inertia, rotor.blade.inertia[0]); "
                            "give the DOF an inertia or leave it out of the selection");
 }

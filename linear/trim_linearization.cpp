@@ -24,14 +24,14 @@ Eigen::VectorXd trim_point(const Linearizer& lin, const trim::HarmonicBalance& h
   return lin.from_rotating(hb.state_at(V, psi));
 }
 
-StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                          double psi, Derivatives d, double step) {
+StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V, double psi,
+                          Derivatives d, double step) {
   return lin.linearize(trim_point(lin, hb, V, psi), d, step);
 }
 
-StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                        const Eigen::MatrixXd& dV, double psi, const Model& evaluated,
-                                        std::vector<StateSpaceTangent>& tangents) {
+StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb,
+                                        const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi,
+                                        const Model& evaluated, std::vector<StateSpaceTangent>& tangents) {
   const Eigen::VectorXd XR = hb.state_at(V, psi);
   const Eigen::MatrixXd dXR = hb.state_tangents_at(V, dV, psi);
   Eigen::MatrixXd dX(XR.size(), dV.cols());
@@ -50,7 +50,8 @@ std::vector<Azimuth> period_azimuths(const Linearizer& lin, int blade_count, int
   gauss_legendre(points, nodes, weights);
   const double period = fundamental_period(lin.frame(), blade_count);
   std::vector<Azimuth> out;
-  for (int k = 0; k < points; ++k) out.push_back({0.5 * period * (nodes[k] + 1.0), 0.5 * weights[k]});  // (weights sum to 2 on [-1, 1])
+  for (int k = 0; k < points; ++k)
+    out.push_back({0.5 * period * (nodes[k] + 1.0), 0.5 * weights[k]});  // (weights sum to 2 on [-1, 1])
   return out;
 }
 
@@ -88,9 +89,9 @@ StateSpace average_over_period(const Linearizer& lin, const trim::HarmonicBalanc
 
 }  // namespace
 
-StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
-                                        std::vector<StateSpaceTangent>& tangents) {
+StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb,
+                                        const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, int points,
+                                        const Model& evaluated, std::vector<StateSpaceTangent>& tangents) {
   return average_over_period(
       lin, hb, points,
       [&](double psi, std::vector<StateSpaceTangent>* t) {
@@ -99,11 +100,11 @@ StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::Harmo
       &tangents);
 }
 
-StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                          int points, Derivatives d, double step) {
+StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V, int points,
+                          Derivatives d, double step) {
   return average_over_period(
-      lin, hb, points, [&](double psi, std::vector<StateSpaceTangent>*) { return linearize_trim(lin, hb, V, psi, d, step); },
-      nullptr);
+      lin, hb, points,
+      [&](double psi, std::vector<StateSpaceTangent>*) { return linearize_trim(lin, hb, V, psi, d, step); }, nullptr);
 }
 
 TrimJacobians::TrimJacobians(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
@@ -138,7 +139,8 @@ Eigen::MatrixXcd TrimJacobians::tangents(const std::vector<TrimTangentPass>& pas
       const Eigen::MatrixXd dXR = hb_->state_tangents_at(V_, passes[p].dV, psi_[k]);
       at[p].evaluated = passes[p].evaluated;
       at[p].dX.resize(XR.size(), passes[p].dV.cols());
-      for (Eigen::Index t = 0; t < passes[p].dV.cols(); ++t) at[p].dX.col(t) = lin_->from_rotating_tangent(XR, dXR.col(t));
+      for (Eigen::Index t = 0; t < passes[p].dV.cols(); ++t)
+        at[p].dX.col(t) = lin_->from_rotating_tangent(XR, dXR.col(t));
     }
     const Eigen::MatrixXcd f = lin_->bilinear_tangents(forms_[k], at);
     if (k == 0) sum = Eigen::MatrixXcd::Zero(f.rows(), f.cols());

@@ -21,24 +21,24 @@ Eigen::VectorXd trim_point(const Linearizer& lin, const trim::HarmonicBalance& h
                            double psi);
 
 // The linear model at blade-1 azimuth psi.
-StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                          double psi, Derivatives d = Derivatives::kAD, double step = 1e-5);
+StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V, double psi,
+                          Derivatives d = Derivatives::kAD, double step = 1e-5);
 
 // The average of A, B, C, D over one fundamental period by Gauss-Legendre quadrature with
 // `points` azimuths (MPTLIN).
-StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                          int points, Derivatives d = Derivatives::kAD, double step = 1e-5);
+StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V, int points,
+                          Derivatives d = Derivatives::kAD, double step = 1e-5);
 
 // The same with exact derivatives along the trim's tangents (Linearizer::linearize_with_tangents):
 // tangent t moves the trim unknowns by dV.col(t) and, where `evaluated` is a seeded copy of the
 // model, its coefficient t by 1. tangents receives one per column of dV (at most
 // kTangentDirections).
-StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                        const Eigen::MatrixXd& dV, double psi, const Model& evaluated,
-                                        std::vector<StateSpaceTangent>& tangents);
-StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                        const Eigen::MatrixXd& dV, int points, const Model& evaluated,
-                                        std::vector<StateSpaceTangent>& tangents);
+StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb,
+                                        const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi,
+                                        const Model& evaluated, std::vector<StateSpaceTangent>& tangents);
+StateSpace averaged_model_with_tangents(const Linearizer& lin, const trim::HarmonicBalance& hb,
+                                        const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, int points,
+                                        const Model& evaluated, std::vector<StateSpaceTangent>& tangents);
 
 // Tangents of the trim unknowns (dV, at most kTangentDirections columns) and the model that carries
 // their coefficients (a seeded copy, ad/parameter_seeding.h, or the model itself).

@@ -66,7 +66,8 @@ std::vector<double> lobatto_nodes(int s) {
 // A(psi) with the values at the step ends kept for the neighbouring steps.
 class Sampler {
  public:
-  Sampler(const std::function<Eigen::MatrixXd(double)>& A_at, int& evaluations) : A_at_(A_at), evaluations_(evaluations) {}
+  Sampler(const std::function<Eigen::MatrixXd(double)>& A_at, int& evaluations)
+      : A_at_(A_at), evaluations_(evaluations) {}
   const Eigen::MatrixXd& at(double psi, bool keep) {
     if (keep) {
       auto it = kept_.find(psi);
@@ -155,11 +156,13 @@ Monodromy monodromy(const std::function<Eigen::MatrixXd(double)>& A_at, double o
                     const MonodromyOptions& o) {
   if (!(omega > 0.0) || !std::isfinite(omega))
     throw std::invalid_argument("Floquet analysis: the rotor speed must be positive");
-  if (!(period > 0.0) || !std::isfinite(period)) throw std::invalid_argument("Floquet analysis: the period must be positive");
+  if (!(period > 0.0) || !std::isfinite(period))
+    throw std::invalid_argument("Floquet analysis: the period must be positive");
   if (o.steps != 0 && (o.steps < 2 || o.steps % 2 != 0))
     throw std::invalid_argument("Floquet analysis: the step count must be even and at least 2 (or 0: adaptive)");
   if (o.steps == 0 && (o.initial_steps < 1 || o.max_depth < 0 || !(o.tolerance > 0.0)))
-    throw std::invalid_argument("Floquet analysis: adaptive steps need initial steps >= 1, a depth >= 0 and a tolerance > 0");
+    throw std::invalid_argument(
+        "Floquet analysis: adaptive steps need initial steps >= 1, a depth >= 0 and a tolerance > 0");
   const Tableau t = collocation_tableau(lobatto_nodes(o.points));
   Monodromy r;
   Sampler A(A_at, r.evaluations);
@@ -186,8 +189,8 @@ Monodromy monodromy(const std::function<Eigen::MatrixXd(double)>& A_at, double o
   r.smallest_step = period / o.initial_steps;
   std::vector<Node> stack;  // the top is the leftmost interval
   for (int m = o.initial_steps - 1; m >= 0; --m)
-    stack.push_back({o.psi0 + period * m / o.initial_steps, o.psi0 + period * (m + 1) / o.initial_steps,
-                     Eigen::MatrixXd(), 0});
+    stack.push_back(
+        {o.psi0 + period * m / o.initial_steps, o.psi0 + period * (m + 1) / o.initial_steps, Eigen::MatrixXd(), 0});
   while (!stack.empty()) {
     Node node = std::move(stack.back());
     stack.pop_back();

@@ -47,13 +47,13 @@
 namespace rotorad::periodic {
 
 struct MonodromyOptions {
-  int steps = 0;             // uniform steps over one period (even, >= 2); 0: adaptive bisection
-  int initial_steps = 16;    // adaptive: initial uniform steps
-  int max_depth = 40;        // adaptive: bisections of an initial step at most
+  int steps = 0;                 // uniform steps over one period (even, >= 2); 0: adaptive bisection
+  int initial_steps = 16;        // adaptive: initial uniform steps
+  int max_depth = 40;            // adaptive: bisections of an initial step at most
   int max_evaluations = 200000;  // adaptive: no further bisection once A has been evaluated this often
-  double tolerance = 1e-10;  // adaptive: error estimate to reach
-  int points = 4;            // Lobatto points s per step (order 2 s - 2), 2..5
-  double psi0 = 0.0;         // blade-1 azimuth where the period starts
+  double tolerance = 1e-10;      // adaptive: error estimate to reach
+  int points = 4;                // Lobatto points s per step (order 2 s - 2), 2..5
+  double psi0 = 0.0;             // blade-1 azimuth where the period starts
 };
 
 struct Monodromy {
@@ -87,10 +87,10 @@ struct FloquetExponent {
 struct FloquetAnalysis {
   std::string frame;
   std::vector<linear::Signal> states;
-  double period_azimuth = 0.0;        // rad
-  double period = 0.0;                // T, model time unit
-  double fundamental_frequency = 0.0; // w_f = 2 pi / T
-  double omega = 0.0;                 // rotor speed
+  double period_azimuth = 0.0;         // rad
+  double period = 0.0;                 // T, model time unit
+  double fundamental_frequency = 0.0;  // w_f = 2 pi / T
+  double omega = 0.0;                  // rotor speed
   Monodromy monodromy;
   std::vector<FloquetExponent> exponents;    // sorted like linear::modes (frequency, then Im descending)
   std::vector<linear::Mode> constant_modes;  // modes of A_0

@@ -42,10 +42,10 @@ struct SystemMatrices {
 };
 
 struct HarmonicModel {
-  std::string frame;                         // rotating or nonrotating rotor coordinates
+  std::string frame;  // rotating or nonrotating rotor coordinates
   std::vector<linear::Signal> states, inputs, outputs;
-  double period = 0.0;                       // fundamental period in blade-1 azimuth, rad
-  int points = 0;                            // quadrature azimuths M
+  double period = 0.0;  // fundamental period in blade-1 azimuth, rad
+  int points = 0;       // quadrature azimuths M
   HarmonicMethod method = HarmonicMethod::kGalerkin;
   SystemMatrices mean;                       // S_0
   std::vector<SystemMatrices> cosine, sine;  // S_nc, S_ns for n = 1..N (index n - 1)
@@ -82,9 +82,8 @@ namespace rotorad {
 template <>
 struct EnumNames<periodic::HarmonicMethod> {
   static constexpr const char* option = "harmonic_method";
-  static constexpr std::array<EnumName<periodic::HarmonicMethod>, 2> names{{
-      {periodic::HarmonicMethod::kGalerkin, "galerkin"},
-      {periodic::HarmonicMethod::kQuadrature, "quadrature"}}};
+  static constexpr std::array<EnumName<periodic::HarmonicMethod>, 2> names{
+      {{periodic::HarmonicMethod::kGalerkin, "galerkin"}, {periodic::HarmonicMethod::kQuadrature, "quadrature"}}};
 };
 
 }  // namespace rotorad

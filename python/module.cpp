@@ -208,8 +208,7 @@ initial (a Trim or the unknowns), rotor_speed_dof (bool).)";
 }  // namespace
 
 const PyCase& the_case(const py::object& o) {
-  if (!py::isinstance<PyCase>(o))
-    throw py::type_error("expected a rotorad.Case (rotorad.load_case(name_or_path))");
+  if (!py::isinstance<PyCase>(o)) throw py::type_error("expected a rotorad.Case (rotorad.load_case(name_or_path))");
   return o.cast<const PyCase&>();
 }
 
@@ -226,12 +225,14 @@ void define_module(py::module_& m) {
 
   py::class_<PyCase>(m, "Case", "a loaded case (rotorad.load_case) and its model")
       .def_property_readonly("name", [](const PyCase& c) { return c.c->helicopter.name; })
-      .def_property_readonly("source", [](const PyCase& c) { return c.c->source; },
-                             "the file path, or builtin:<name>")
+      .def_property_readonly(
+          "source", [](const PyCase& c) { return c.c->source; }, "the file path, or builtin:<name>")
       .def_property_readonly("units", [](const PyCase& c) { return std::string(to_string(c.c->helicopter.units)); })
-      .def_property_readonly("blocks", [](const PyCase& c) { return c.c->blocks.size(); },
-                             "number of [[blocks]] (the control system of closed_loop=True)")
-      .def("__repr__", [](const PyCase& c) { return "<rotorad.Case " + c.c->helicopter.name + " from " + c.c->source + ">"; });
+      .def_property_readonly(
+          "blocks", [](const PyCase& c) { return c.c->blocks.size(); },
+          "number of [[blocks]] (the control system of closed_loop=True)")
+      .def("__repr__",
+           [](const PyCase& c) { return "<rotorad.Case " + c.c->helicopter.name + " from " + c.c->source + ">"; });
   bind_results(m);
 
   m.def("builtin_cases", &builtin_case_names, "the names of the built-in cases");
@@ -239,16 +240,21 @@ void define_module(py::module_& m) {
         "Load a case by built-in name (uh60a, bousman, flt-rotor) or TOML path. overrides: {\"rotor.omega\": 25.0} "
         "or [\"rotor.omega=25.0\"] (the CLI's --set); blocks: a TOML file of [[blocks]] replacing the case's. "
         "Raises rotorad.CaseError.");
-  m.def("trim", &trim_case, py::arg("case"),
-        (std::string("Trim (harmonic balance). Returns a Trim, converged or not (see .status); CaseError when the solver cannot "
-                    "start (the selection, the starting point).\n") + kTrimOptions).c_str());
-  m.def("sweep", &sweep, py::arg("case"), py::arg("speeds"), py::arg("continuation") = true,
-        (std::string("One trim per speed in `speeds` (kt; ground_speeds=True for speeds over the ground), each "
-                     "started from the converged one nearest in speed (continuation=False: each from the default guess). "
-                     "Returns a list of Trim, one per speed; a point whose flight condition is impossible is a Trim with "
-                     "status \"no point\" and the reason as its message. Options as trim's:\n") +
-         kTrimOptions)
-            .c_str());
+  m.def(
+      "trim", &trim_case, py::arg("case"),
+      (std::string(
+           "Trim (harmonic balance). Returns a Trim, converged or not (see .status); CaseError when the solver cannot "
+           "start (the selection, the starting point).\n") +
+       kTrimOptions)
+          .c_str());
+  m.def(
+      "sweep", &sweep, py::arg("case"), py::arg("speeds"), py::arg("continuation") = true,
+      (std::string("One trim per speed in `speeds` (kt; ground_speeds=True for speeds over the ground), each "
+                   "started from the converged one nearest in speed (continuation=False: each from the default guess). "
+                   "Returns a list of Trim, one per speed; a point whose flight condition is impossible is a Trim with "
+                   "status \"no point\" and the reason as its message. Options as trim's:\n") +
+       kTrimOptions)
+          .c_str());
   bind_sensitivity(m);
   m.def("linearize", &linearize, py::arg("case"),
         (std::string("The exact linear model about the trim: frame (\"nonrotating\", \"rotating\"), azimuth (deg; "

@@ -158,10 +158,8 @@ analysis::TrimOptions take_trim_options(Kwargs& kw) {
   if (auto v = kw.number("turn_rate")) f.turn_rate_deg_per_s = *v;
   if (auto o = kw.object("hold")) f.holds = named_values("hold", *o);
 
-  if (auto s = kw.text("solver"))
-    r.solver = choice<trim::TrimSolver>("solver", *s);
-  if (auto s = kw.text("objective"))
-    r.objective = choice<trim::TrimObjective>("objective", *s);
+  if (auto s = kw.text("solver")) r.solver = choice<trim::TrimSolver>("solver", *s);
+  if (auto s = kw.text("objective")) r.objective = choice<trim::TrimObjective>("objective", *s);
   if (auto o = kw.object("reference")) r.references = named_values("reference", *o);
   if (auto o = kw.object("bound")) {
     if (!py::isinstance<py::dict>(*o)) throw OptionError("bound", "expected a dict {name: (lower, upper)}");
@@ -215,11 +213,9 @@ analysis::LinearizeOptions take_linearize_options(Kwargs& kw) {
   r.trim = take_trim_options(kw);
   r.frame = take_frame(kw);
   r.azimuth_deg = kw.number("azimuth");
-  if (auto s = kw.text("reduce"))
-    r.reduce = choice<analysis::Reduction>("reduce", *s);
+  if (auto s = kw.text("reduce")) r.reduce = choice<analysis::Reduction>("reduce", *s);
   r.derivatives = take_derivatives(kw);
-  if (auto s = kw.text("inputs"))
-    r.inputs = choice<analysis::LinearInputs>("inputs", *s);
+  if (auto s = kw.text("inputs")) r.inputs = choice<analysis::LinearInputs>("inputs", *s);
   if (auto v = kw.flag("closed_loop")) r.closed_loop = *v;
   // bode=[("pitch_1s", "q"), ...] or ["pitch_1s:q", ...]
   if (auto o = kw.object("bode")) {
@@ -257,8 +253,7 @@ analysis::PeriodicOptions take_periodic_options(Kwargs& kw) {
   r.frame = take_frame(kw);
   if (auto v = kw.integer("harmonics")) r.harmonics = *v;
   if (auto v = kw.integer("points")) r.points = *v;
-  if (auto s = kw.text("harmonic_method"))
-    r.method = choice<periodic::HarmonicMethod>("harmonic_method", *s);
+  if (auto s = kw.text("harmonic_method")) r.method = choice<periodic::HarmonicMethod>("harmonic_method", *s);
   r.derivatives = take_derivatives(kw);
   if (auto v = kw.flag("floquet")) r.floquet = *v;
   if (auto v = kw.integer("floquet_steps")) r.floquet_steps = *v;

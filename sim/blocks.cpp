@@ -44,16 +44,16 @@ std::shared_ptr<const Block> linear_block(std::string name, Eigen::MatrixXd A, E
   if (A.cols() != n) throw InvalidInput(fmt::format("block {}: A is {}x{}, not square", name, A.rows(), A.cols()));
   if (B.rows() != n)
     throw InvalidInput(fmt::format("block {}: B has {} rows, A has {} (one per state)", name, B.rows(), n));
-  if (C.cols() != n)
-    throw InvalidInput(fmt::format("block {}: C has {} columns, A has {} states", name, C.cols(), n));
+  if (C.cols() != n) throw InvalidInput(fmt::format("block {}: C has {} columns, A has {} states", name, C.cols(), n));
   if (D.rows() != p || D.cols() != m)
-    throw InvalidInput(
-        fmt::format("block {}: D is {}x{}, expected {}x{} (outputs of C by inputs of B)", name, D.rows(), D.cols(), p, m));
+    throw InvalidInput(fmt::format("block {}: D is {}x{}, expected {}x{} (outputs of C by inputs of B)", name, D.rows(),
+                                   D.cols(), p, m));
   if (!A.allFinite() || !B.allFinite() || !C.allFinite() || !D.allFinite())
     throw InvalidInput(fmt::format("block {}: the matrices must be finite", name));
   const bool feedthrough = (D.array() != 0.0).any();
-  return std::make_shared<BlockAdapter<LinearDynamics>>(LinearDynamics{std::move(A), std::move(B), std::move(C), std::move(D)},
-                                                        std::move(name), int(n), int(m), int(p), feedthrough);
+  return std::make_shared<BlockAdapter<LinearDynamics>>(
+      LinearDynamics{std::move(A), std::move(B), std::move(C), std::move(D)}, std::move(name), int(n), int(m), int(p),
+      feedthrough);
 }
 
 std::shared_ptr<const Block> identity_block(std::string name, int size) {
@@ -73,8 +73,8 @@ void evaluate_block(const Block& b, const Eigen::VectorXd& x, const Eigen::Vecto
                                             x.size(), u.size(), b.states(), b.inputs()));
   b.evaluate(x, u, x_dot, y);
   if (x_dot.size() != b.states() || y.size() != b.outputs())
-    throw std::runtime_error(fmt::format("block {}: returned {} state rates and {} outputs, expected {} and {}", b.name(),
-                                         x_dot.size(), y.size(), b.states(), b.outputs()));
+    throw std::runtime_error(fmt::format("block {}: returned {} state rates and {} outputs, expected {} and {}",
+                                         b.name(), x_dot.size(), y.size(), b.states(), b.outputs()));
 }
 
 BlockLinearization linearize_block(const Block& b, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
@@ -87,8 +87,8 @@ BlockLinearization linearize_block(const Block& b, const Eigen::VectorXd& x, con
   for (int j = 0; j < nu; ++j) ua(j) = AutoDiffDynamic(u(j), n, nx + j);
   b.evaluate(xa, ua, dxa, ya);
   if (dxa.size() != nx || ya.size() != ny)
-    throw std::runtime_error(fmt::format("block {}: returned {} state rates and {} outputs, expected {} and {}", b.name(),
-                                         dxa.size(), ya.size(), nx, ny));
+    throw std::runtime_error(fmt::format("block {}: returned {} state rates and {} outputs, expected {} and {}",
+                                         b.name(), dxa.size(), ya.size(), nx, ny));
   BlockLinearization L;
   L.A.resize(nx, nx), L.B.resize(nx, nu), L.C.resize(ny, nx), L.D.resize(ny, nu);
   L.x_dot.resize(nx), L.y.resize(ny);

@@ -37,9 +37,8 @@ class Block {
   virtual int outputs() const = 0;
   // false when y does not depend on u (required of a sensor block).
   virtual bool has_feedthrough() const = 0;
-#define ROTORAD_DECLARE_BLOCK_EVALUATE(T)                                                 \
-  virtual void evaluate(const VectorX<T>& x, const VectorX<T>& u, VectorX<T>& x_dot, \
-                        VectorX<T>& y) const = 0;
+#define ROTORAD_DECLARE_BLOCK_EVALUATE(T) \
+  virtual void evaluate(const VectorX<T>& x, const VectorX<T>& u, VectorX<T>& x_dot, VectorX<T>& y) const = 0;
   ROTORAD_FOR_EACH_BLOCK_SCALAR(ROTORAD_DECLARE_BLOCK_EVALUATE)
 #undef ROTORAD_DECLARE_BLOCK_EVALUATE
 };
@@ -56,16 +55,20 @@ template <class Impl>
 class BlockAdapter final : public Block {
  public:
   BlockAdapter(Impl impl, std::string name, int states, int inputs, int outputs, bool feedthrough)
-      : impl_(std::move(impl)), name_(std::move(name)), nx_(states), nu_(inputs), ny_(outputs), feedthrough_(feedthrough) {}
+      : impl_(std::move(impl)),
+        name_(std::move(name)),
+        nx_(states),
+        nu_(inputs),
+        ny_(outputs),
+        feedthrough_(feedthrough) {}
   std::string name() const override { return name_; }
   int states() const override { return nx_; }
   int inputs() const override { return nu_; }
   int outputs() const override { return ny_; }
   bool has_feedthrough() const override { return feedthrough_; }
-#define ROTORAD_DEFINE_BLOCK_EVALUATE(T)                                                          \
-  void evaluate(const VectorX<T>& x, const VectorX<T>& u, VectorX<T>& x_dot, VectorX<T>& y) const \
-      override {                                                                                  \
-    impl_(x, u, x_dot, y);                                                                        \
+#define ROTORAD_DEFINE_BLOCK_EVALUATE(T)                                                                     \
+  void evaluate(const VectorX<T>& x, const VectorX<T>& u, VectorX<T>& x_dot, VectorX<T>& y) const override { \
+    impl_(x, u, x_dot, y);                                                                                   \
   }
   ROTORAD_FOR_EACH_BLOCK_SCALAR(ROTORAD_DEFINE_BLOCK_EVALUATE)
 #undef ROTORAD_DEFINE_BLOCK_EVALUATE
@@ -78,8 +81,8 @@ class BlockAdapter final : public Block {
 
 // x' = A x + B u, y = C x + D u. Throws InvalidInput when the sizes do not agree or an
 // entry is not finite.
-std::shared_ptr<const Block> linear_block(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B,
-                                          Eigen::MatrixXd C, Eigen::MatrixXd D);
+std::shared_ptr<const Block> linear_block(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C,
+                                          Eigen::MatrixXd D);
 // y = u (the default P and A: identity feed-through, no states).
 std::shared_ptr<const Block> identity_block(std::string name, int size);
 // y = 0 (the default S and C: open loop).
@@ -103,11 +106,10 @@ namespace rotorad {
 template <>
 struct EnumNames<sim::BlockRole> {
   static constexpr const char* option = "blocks.role";
-  static constexpr std::array<EnumName<sim::BlockRole>, 4> names{{
-      {sim::BlockRole::kPrecompensator, "P"},
-      {sim::BlockRole::kActuator, "A"},
-      {sim::BlockRole::kSensor, "S"},
-      {sim::BlockRole::kFeedback, "C"}}};
+  static constexpr std::array<EnumName<sim::BlockRole>, 4> names{{{sim::BlockRole::kPrecompensator, "P"},
+                                                                  {sim::BlockRole::kActuator, "A"},
+                                                                  {sim::BlockRole::kSensor, "S"},
+                                                                  {sim::BlockRole::kFeedback, "C"}}};
 };
 
 }  // namespace rotorad

@@ -37,8 +37,8 @@ std::vector<int> resolve(const std::vector<std::string>& wanted, const std::vect
   std::vector<int> out;
   if (wanted.empty()) {
     if (count != static_cast<int>(known.size()))
-      throw InvalidInput(fmt::format("{} has {} {}, and there are {} ({}): name them", who, count, what,
-                                              known.size(), join(known)));
+      throw InvalidInput(
+          fmt::format("{} has {} {}, and there are {} ({}): name them", who, count, what, known.size(), join(known)));
     for (int i = 0; i < count; ++i) out.push_back(i);
     return out;
   }
@@ -118,10 +118,13 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
   std::vector<std::string> a_inputs;
   {
     const BlockSlot& s = d.A;
-    const int n_out = s.block ? s.block->outputs() : static_cast<int>(s.outputs.empty() ? plant.controls.size() : s.outputs.size());
+    const int n_out =
+        s.block ? s.block->outputs() : static_cast<int>(s.outputs.empty() ? plant.controls.size() : s.outputs.size());
     a_to_g_ = resolve(s.outputs, plant.controls, n_out, who(BlockRole::kActuator), "outputs (the controls it drives)");
-    if (!s.block) blocks_[1] = identity_block("A (identity)", n_out);
-    else blocks_[1] = s.block;
+    if (!s.block)
+      blocks_[1] = identity_block("A (identity)", n_out);
+    else
+      blocks_[1] = s.block;
     std::vector<std::string> driven;
     for (int i : a_to_g_) driven.push_back(plant.controls[i]);
     a_inputs = input_names(s, blocks_[1]->inputs(), driven, who(BlockRole::kActuator), "input", "");
@@ -129,30 +132,35 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
   // P: outputs feed A's inputs by name; inputs are the commands (by default A's input names).
   {
     const BlockSlot& s = d.P;
-    const int n_out = s.block ? s.block->outputs() : static_cast<int>(s.outputs.empty() ? a_inputs.size() : s.outputs.size());
+    const int n_out =
+        s.block ? s.block->outputs() : static_cast<int>(s.outputs.empty() ? a_inputs.size() : s.outputs.size());
     p_to_a_ = resolve(s.outputs, a_inputs, n_out, who(BlockRole::kPrecompensator), "outputs (A's inputs it feeds)");
-    if (!s.block) blocks_[0] = identity_block("P (identity)", n_out);
-    else blocks_[0] = s.block;
+    if (!s.block)
+      blocks_[0] = identity_block("P (identity)", n_out);
+    else
+      blocks_[0] = s.block;
     std::vector<std::string> fed;
     for (int i : p_to_a_) fed.push_back(a_inputs[i]);
-    command_names_ = input_names(s, blocks_[0]->inputs(), fed, who(BlockRole::kPrecompensator), "command", " (the commands)");
+    command_names_ =
+        input_names(s, blocks_[0]->inputs(), fed, who(BlockRole::kPrecompensator), "command", " (the commands)");
   }
   // S: inputs are G outputs or states; outputs named (S_1, ... by default).
   {
     const BlockSlot& s = d.S;
     if (!s.block) {
-      if (!s.inputs.empty() || !s.outputs.empty())
-        throw InvalidInput("the sensor S has signal names but no matrices");
+      if (!s.inputs.empty() || !s.outputs.empty()) throw InvalidInput("the sensor S has signal names but no matrices");
       blocks_[2] = zero_block("S (zero)", 0, 0);
     } else {
       blocks_[2] = s.block;
       if (s.block->has_feedthrough())
-        throw InvalidInput(fmt::format("{}: a sensor's output may not depend on its input (D must be zero, "
-                                                "seed figure 22)", who(BlockRole::kSensor)));
+        throw InvalidInput(
+            fmt::format("{}: a sensor's output may not depend on its input (D must be zero, "
+                        "seed figure 22)",
+                        who(BlockRole::kSensor)));
       if (static_cast<int>(s.inputs.size()) != s.block->inputs())
         throw InvalidInput(fmt::format("{} has {} inputs; name the {} signals of G it reads (outputs {} or states {})",
-                                                who(BlockRole::kSensor), s.block->inputs(), s.block->inputs(),
-                                                join(plant.outputs), join(plant.states)));
+                                       who(BlockRole::kSensor), s.block->inputs(), s.block->inputs(),
+                                       join(plant.outputs), join(plant.states)));
       for (const auto& n : s.inputs) {
         PlantSignal g;
         g.name = n;
@@ -160,7 +168,7 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
         if (g.index < 0) g.state = true, g.index = find_name(plant.states, n);
         if (g.index < 0)
           throw InvalidInput(fmt::format("{}: unknown signal \"{}\" of G; expected an output ({}) or a state ({})",
-                                                  who(BlockRole::kSensor), n, join(plant.outputs), join(plant.states)));
+                                         who(BlockRole::kSensor), n, join(plant.outputs), join(plant.states)));
         g_to_s_.push_back(g);
       }
     }
@@ -169,8 +177,8 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
       for (int i = 0; i < n_out; ++i) sensor_output_names_.push_back(fmt::format("S_{}", i + 1));
     } else {
       if (static_cast<int>(s.outputs.size()) != n_out)
-        throw InvalidInput(fmt::format("{} names {} outputs, its matrices have {}", who(BlockRole::kSensor),
-                                                s.outputs.size(), n_out));
+        throw InvalidInput(
+            fmt::format("{} names {} outputs, its matrices have {}", who(BlockRole::kSensor), s.outputs.size(), n_out));
       sensor_output_names_ = s.outputs;
     }
   }
@@ -185,7 +193,8 @@ BlockWiring::BlockWiring(const BlockDiagram& d, const PlantSignals& plant) {
       blocks_[3] = s.block;
       s_to_c_ = resolve(s.inputs, sensor_output_names_, s.block->inputs(), who(BlockRole::kFeedback),
                         "inputs (sensor outputs)");
-      c_to_a_ = resolve(s.outputs, a_inputs, s.block->outputs(), who(BlockRole::kFeedback), "outputs (A's inputs it feeds)");
+      c_to_a_ =
+          resolve(s.outputs, a_inputs, s.block->outputs(), who(BlockRole::kFeedback), "outputs (A's inputs it feeds)");
     }
   }
   int off = 0;
@@ -263,8 +272,10 @@ struct InitialConditionEquations {
     // with dynamic derivatives can drop the derivatives when empty and full ones are mixed
     VectorX<T> u_S(u_S0.size());
     for (int i = 0; i < u_S.size(); ++i) {
-      if constexpr (std::is_same_v<T, double>) u_S(i) = u_S0(i);
-      else u_S(i) = T(u_S0(i), Eigen::VectorXd::Zero(v.size()));
+      if constexpr (std::is_same_v<T, double>)
+        u_S(i) = u_S0(i);
+      else
+        u_S(i) = T(u_S0(i), Eigen::VectorXd::Zero(v.size()));
     }
     VectorX<T> x_dot, u_G;
     w->evaluate<T>(x, u_P, u_S, x_dot, u_G);
@@ -313,15 +324,18 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
     if (u_S0.size()) s = std::max(s, 1.0 + u_S0.cwiseAbs().maxCoeff());
     return s;
   };
-  auto norm = [](const Eigen::VectorXd& r) { return r.size() ? (r.allFinite() ? r.cwiseAbs().maxCoeff() : INFINITY) : 0.0; };
+  auto norm = [](const Eigen::VectorXd& r) {
+    return r.size() ? (r.allFinite() ? r.cwiseAbs().maxCoeff() : INFINITY) : 0.0;
+  };
   // Newton's method with the exact Jacobian and step halving (one full step for linear blocks)
   Eigen::MatrixXd J;
   for (int it = 0; it < 50 && norm(F) > tolerance * scale_of(v); ++it) {
     f.jacobian(v, J);
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
     if (!lu.isInvertible())
-      throw OperationFailed("the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "
-                               "of the block equations is singular (e.g. an integrator whose input cannot be zero)");
+      throw OperationFailed(
+          "the initial conditions of the blocks (seed figure 23) are not unique: the Jacobian "
+          "of the block equations is singular (e.g. an integrator whose input cannot be zero)");
     const Eigen::VectorXd dv = lu.solve(-F);
     const double f0 = norm(F);
     double lambda = 1.0;
@@ -336,9 +350,10 @@ BlockInitialConditions block_initial_conditions(const BlockWiring& w, const Eige
   }
   ic.residual_norm = norm(F);
   if (!(ic.residual_norm <= tolerance * scale_of(v)))
-    throw OperationFailed(fmt::format("the initial conditions of the blocks (seed figure 23) did not converge: "
-                                         "max |residual| {:.3g} after {} iterations",
-                                         ic.residual_norm, ic.iterations));
+    throw OperationFailed(
+        fmt::format("the initial conditions of the blocks (seed figure 23) did not converge: "
+                    "max |residual| {:.3g} after {} iterations",
+                    ic.residual_norm, ic.iterations));
   ic.x_blocks = v.head(w.states());
   ic.u_P = v.tail(n_commands);
   ic.u_S = u_S0;
@@ -412,7 +427,8 @@ void ClosedLoopSimulator::sensor_rates(const Eigen::VectorXd& x, const Eigen::Ve
   const Block& S = wiring_.block(BlockRole::kSensor);
   if (S.states() == 0) return;
   Eigen::VectorXd dx_S, y_S;
-  evaluate_block(S, x.segment(wiring_.offset(BlockRole::kSensor), S.states()), sensed_signals(wiring_, z, Y), dx_S, y_S);
+  evaluate_block(S, x.segment(wiring_.offset(BlockRole::kSensor), S.states()), sensed_signals(wiring_, z, Y), dx_S,
+                 y_S);
   x_dot.segment(wiring_.offset(BlockRole::kSensor), S.states()) = dx_S;
 }
 
@@ -434,7 +450,8 @@ void ClosedLoopSimulator::derivative(double t, const Eigen::VectorXd& w, const E
 void ClosedLoopSimulator::residual(const ImplicitForm& implicit, double t, const Eigen::VectorXd& w,
                                    const Eigen::VectorXd& wp, const Eigen::VectorXd& dr, Eigen::VectorXd& F) const {
   const int nz = G_->size(), nb = wiring_.states();
-  if (w.size() != size() || wp.size() != size()) throw std::invalid_argument("closed loop: the state has the wrong size");
+  if (w.size() != size() || wp.size() != size())
+    throw std::invalid_argument("closed loop: the state has the wrong size");
   const Eigen::VectorXd z = w.head(nz), x = w.tail(nb);
   Eigen::VectorXd x_dot, du_G, F_G, Y;
   blocks_ahead_of_plant(x, dr, x_dot, du_G);

@@ -41,7 +41,7 @@ struct UserData {
   Eigen::VectorXd z, dz;  // work space: CVODE's vectors copied in and out
   Eigen::MatrixXd J;
   double t_finite = -std::numeric_limits<double>::infinity();  // latest t with a finite z'
-  std::string rhs_failure;  // why f failed unrecoverably (non-finite z' at a vanishing step)
+  std::string rhs_failure;       // why f failed unrecoverably (non-finite z' at a vanishing step)
   std::exception_ptr exception;  // thrown by f or jacobian; rethrown after CVode returns
   std::string message;           // CVODE's last error message
 };
@@ -63,8 +63,8 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     // towards the singular time until it runs out of steps. Before any finite z' (CVODE's first
     // call) it stays recoverable: CV_FIRST_RHSFUNC_ERR.
     if (t > d->t_finite && t - d->t_finite <= 1e-12 * std::max(1.0, std::abs(double(t)))) {
-      d->rhs_failure = "z' is not finite at t = " + format_time(t) + " but finite " + format_time(t - d->t_finite) +
-                       " earlier";
+      d->rhs_failure =
+          "z' is not finite at t = " + format_time(t) + " but finite " + format_time(t - d->t_finite) + " earlier";
       return -1;
     }
     return 1;
@@ -146,7 +146,8 @@ OdeSolution cvode_bdf(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, con
 
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A(SUNDenseMatrix(n, n, ctx.get()));
   if (!A) throw std::runtime_error("cvode_bdf: SUNDenseMatrix failed");
-  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> LS(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> LS(
+      SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
   if (!LS) throw std::runtime_error("cvode_bdf: SUNLinSol_Dense failed");
 
   std::unique_ptr<void, CvodeDeleter> mem(CVodeCreate(CV_BDF, ctx.get()));
@@ -194,8 +195,7 @@ OdeSolution cvode_bdf(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, con
       throw OperationFailed(what);
     }
     Eigen::Map<const Eigen::VectorXd> z(N_VGetArrayPointer(y.get()), data.n);
-    if (!z.allFinite())
-      throw OperationFailed("cvode_bdf: the solution is not finite at t = " + format_time(t));
+    if (!z.allFinite()) throw OperationFailed("cvode_bdf: the solution is not finite at t = " + format_time(t));
     sol.t.push_back(tout);
     sol.z.emplace_back(z);
   }

@@ -64,7 +64,8 @@ int jacobian_callback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_
     d->yp = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yp), d->n);
     d->J.setZero(d->n, d->n);
     (*d->jacobian)(t, cj, d->y, d->yp, d->J);
-    if (d->J.rows() != d->n || d->J.cols() != d->n) throw std::runtime_error("ida_bdf: the Jacobian has the wrong size");
+    if (d->J.rows() != d->n || d->J.cols() != d->n)
+      throw std::runtime_error("ida_bdf: the Jacobian has the wrong size");
     Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(Jac), d->n, d->n) = d->J;  // column-major, as Eigen
     return d->J.allFinite() ? 0 : 1;
   } catch (...) {
@@ -84,7 +85,8 @@ namespace sundials_plugin {
 
 OdeSolution ida_bdf(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0,
                     const std::vector<double>& output_times, const RkOptions& options, const DaeJacobian* jacobian) {
-  if (!(options.rtol > 0.0) || !(options.atol >= 0.0)) throw std::invalid_argument("ida_bdf: tolerances must be positive");
+  if (!(options.rtol > 0.0) || !(options.atol >= 0.0))
+    throw std::invalid_argument("ida_bdf: tolerances must be positive");
   for (std::size_t i = 0; i < output_times.size(); ++i)
     if (!(output_times[i] >= t0) || (i > 0 && output_times[i] < output_times[i - 1]))
       throw std::invalid_argument("ida_bdf: output times must increase from t0");
@@ -109,7 +111,8 @@ OdeSolution ida_bdf(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, 
   };
 
   SUNContext raw_ctx = nullptr;
-  if (SUNContext_Create(nullptr, &raw_ctx) != 0 || !raw_ctx) throw std::runtime_error("ida_bdf: SUNContext_Create failed");
+  if (SUNContext_Create(nullptr, &raw_ctx) != 0 || !raw_ctx)
+    throw std::runtime_error("ida_bdf: SUNContext_Create failed");
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx(raw_ctx);
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y(N_VNew_Serial(n, ctx.get()));
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> yp(N_VNew_Serial(n, ctx.get()));
@@ -118,7 +121,8 @@ OdeSolution ida_bdf(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, 
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(yp.get()), data.n) = yp0;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A(SUNDenseMatrix(n, n, ctx.get()));
   if (!A) throw std::runtime_error("ida_bdf: SUNDenseMatrix failed");
-  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> LS(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> LS(
+      SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
   if (!LS) throw std::runtime_error("ida_bdf: SUNLinSol_Dense failed");
   std::unique_ptr<void, IdaDeleter> mem(IDACreate(ctx.get()));
   if (!mem) throw std::runtime_error("ida_bdf: IDACreate failed");

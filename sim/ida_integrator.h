@@ -21,7 +21,8 @@
 
 namespace rotorad::sim {
 
-using DaeResidual = std::function<void(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& F)>;
+using DaeResidual =
+    std::function<void(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& F)>;
 // J = dF/dy + cj dF/dy' at (t, y, y'), n x n (resized and zeroed by the caller).
 using DaeJacobian =
     std::function<void(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::MatrixXd& J)>;

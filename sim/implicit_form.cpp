@@ -50,8 +50,8 @@ void ImplicitForm::jacobian(double t, double cj, const Eigen::VectorXd& z, const
   ad::jacobian(s_->model(), Simulator::representation(), X, columns_, dE, dY);
   J.setZero(n, n);
   for (int i = 0; i < nq; ++i) {
-    J(i, i) = cj;                        // d(q' - v)/dq'
-    J(i, nq + sel.q_in_v[i]) -= 1.0;     // d(q' - v)/dv
+    J(i, i) = cj;                     // d(q' - v)/dq'
+    J(i, nq + sel.q_in_v[i]) -= 1.0;  // d(q' - v)/dv
   }
   const int nacc = n - nq;  // accelerations a (of v) and inflow rates xd (of x): z' entries nq..n-1
   for (size_t r = 0; r < sel.equations.size(); ++r) {

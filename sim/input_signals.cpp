@@ -19,8 +19,10 @@ std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string cur;
   for (char c : s) {
-    if (c == sep) out.push_back(cur), cur.clear();
-    else cur += c;
+    if (c == sep)
+      out.push_back(cur), cur.clear();
+    else
+      cur += c;
   }
   out.push_back(cur);
   return out;
@@ -44,7 +46,6 @@ double seconds(std::string text, const std::string& spec, const std::string& wha
   return v;
 }
 
-
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -63,12 +64,13 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
     std::string known;
     for (const auto& n : mixer.inputs) known += (known.empty() ? "" : ", ") + n;
     for (const auto& n : control_names) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidInput("input \"" + spec + "\": \"" + s.name + "\" is neither a pilot input nor a control of the simulation (" + known + ")");
+    throw InvalidInput("input \"" + spec + "\": \"" + s.name +
+                       "\" is neither a pilot input nor a control of the simulation (" + known + ")");
   }
   const std::string kind = parts[1];
   if (kind != "csv" && kind != "step" && kind != "pulse" && kind != "doublet" && kind != "ramp" && kind != "sweep")
     throw InvalidInput("input \"" + spec + "\": unknown kind \"" + kind +
-                                "\"; expected step, pulse, doublet, ramp, sweep or csv");
+                       "\"; expected step, pulse, doublet, ramp, sweep or csv");
   // An input larger than the stick's whole travel, or a control angle beyond 90 deg, is not a
   // perturbation about trim the model can follow (the integration would crawl or diverge).
   const auto check_peak = [&](double peak) {
@@ -76,7 +78,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
       const double travel = mixer.travel(in_mixer - mixer.inputs.begin());
       if (peak > travel)
         throw InvalidInput("input \"" + spec + "\": " + std::to_string(peak) + " in exceeds the whole travel of " +
-                                    s.name + " (" + std::to_string(travel) + " in)");
+                           s.name + " (" + std::to_string(travel) + " in)");
     } else if (is_angle_input(s.name) && peak > 0.5 * kPi) {
       throw InvalidInput("input \"" + spec + "\": " + s.name + " more than 90 deg from trim");
     }
@@ -101,7 +103,8 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
         if (series->empty()) continue;  // a header line
         throw InvalidInput(path + ": line " + std::to_string(row) + ": not numbers");
       }
-      if (!std::isfinite(t) || !std::isfinite(v)) throw InvalidInput(path + ": line " + std::to_string(row) + ": not finite");
+      if (!std::isfinite(t) || !std::isfinite(v))
+        throw InvalidInput(path + ": line " + std::to_string(row) + ": not finite");
       if (!series->empty() && t <= series->back().first)
         throw InvalidInput(path + ": line " + std::to_string(row) + ": times must increase");
       series->emplace_back(t, v);
@@ -150,8 +153,7 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   const auto times = split(at[1], '+');
   const double t0 = seconds(times[0], spec, "start time");
   const bool needs_width = kind != "step";
-  if (needs_width && times.size() != 2)
-    throw InvalidInput("input \"" + spec + "\": " + kind + " needs AMP@T0+WIDTH");
+  if (needs_width && times.size() != 2) throw InvalidInput("input \"" + spec + "\": " + kind + " needs AMP@T0+WIDTH");
   if (!needs_width && times.size() != 1) throw InvalidInput("input \"" + spec + "\": a step is AMP@T0");
   const double w = needs_width ? seconds(times[1], spec, "width") : 0.0;
   if (needs_width && !(w > 0.0)) throw InvalidInput("input \"" + spec + "\": the width must be > 0");
@@ -185,7 +187,6 @@ InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
   return s;
 }
 
-
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals) {
   std::vector<double> b;
   for (const auto& s : signals) b.insert(b.end(), s.breaks.begin(), s.breaks.end());
@@ -218,7 +219,8 @@ Eigen::VectorXd control_deltas(const std::vector<InputSignal>& signals, const Mi
     for (size_t k = 0; k < mixer.controls.size(); ++k) {
       const auto it = std::find(control_names.begin(), control_names.end(), mixer.controls[k]);
       if (it == control_names.end())
-        throw std::invalid_argument("pilot inputs drive " + mixer.controls[k] + ", which the simulation does not select");
+        throw std::invalid_argument("pilot inputs drive " + mixer.controls[k] +
+                                    ", which the simulation does not select");
       du(it - control_names.begin()) += dc(k);
     }
   }

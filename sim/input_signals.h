@@ -29,11 +29,11 @@
 namespace rotorad::sim {
 
 struct InputSignal {
-  std::string name;          // as given
-  bool pilot = false;        // a mixer input (value in inches) or a model control (value in rad)
-  std::string description;   // normalised, for metadata
+  std::string name;                       // as given
+  bool pilot = false;                     // a mixer input (value in inches) or a model control (value in rad)
+  std::string description;                // normalised, for metadata
   std::function<double(double t)> value;  // inches or rad
-  double peak = 0.0;         // largest |value|: within the stick's travel, angles within 90 deg
+  double peak = 0.0;                      // largest |value|: within the stick's travel, angles within 90 deg
   // Times where the value jumps or its slope does (step, pulse and doublet edges, ramp and
   // sweep ends, the first and last sample of a series): the integration restarts there.
   std::vector<double> breaks;

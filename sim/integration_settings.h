@@ -20,9 +20,9 @@ struct IntegrationSettings {
   static constexpr int kMaxOutputPoints = 100000;
 
   Selection selection;
-  double final_time = 8.0;   // tfINT
-  double tolerance = 1e-3;   // TOLINT
-  int output_points = 401;   // NPTINT
+  double final_time = 8.0;  // tfINT
+  double tolerance = 1e-3;  // TOLINT
+  int output_points = 401;  // NPTINT
 };
 
 // One linear block of the integration structure (seed figure 22; sim/closed_loop.h):
@@ -31,7 +31,7 @@ struct IntegrationSettings {
 struct BlockParameters {
   std::string role;  // "P" (precompensation), "A" (actuator/mixer), "S" (sensor), "C" (feedback)
   std::string name;
-  std::string key;   // "blocks[k]", for messages
+  std::string key;  // "blocks[k]", for messages
   Eigen::MatrixXd A, B, C, D;
   std::vector<std::string> inputs, outputs;
 };

@@ -248,8 +248,8 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     b.M.setZero();
     const std::vector<int>& colour = compression_.colour;
     for (const SymmetricCompression::Entry& e : compression_.entries)
-      b.M(e.row, e.col) = e.transposed ? b.dE(sel_.equations[e.col], colour[e.row])
-                                       : b.dE(sel_.equations[e.row], colour[e.col]);
+      b.M(e.row, e.col) =
+          e.transposed ? b.dE(sel_.equations[e.col], colour[e.row]) : b.dE(sel_.equations[e.row], colour[e.col]);
   } else {
     for (int r = 0; r < neq; ++r) b.M.row(r) = b.dE.row(sel_.equations[r]);
   }
@@ -266,11 +266,15 @@ void Simulator::derivative(double t, const Eigen::VectorXd& z, const Eigen::Vect
     for (int i : columns_) acc_names.push_back(names.x[i]);
     const std::string where = "simulation at t = " + std::to_string(t);
     linear::check_mass_matrix(b.M, acc_names, where);  // throws SingularMassMatrix when rank-deficient
-    throw OperationFailed(where + ": the mass matrix of the selected equations is numerically singular "
-                             "(reciprocal condition number " + std::to_string(b.lu.rcond()) + ")");
+    throw OperationFailed(where +
+                          ": the mass matrix of the selected equations is numerically singular "
+                          "(reciprocal condition number " +
+                          std::to_string(b.lu.rcond()) + ")");
   }
-  if (neq > 0) b.acc = b.lu.solve(b.rhs);
-  else b.acc.resize(0);
+  if (neq > 0)
+    b.acc = b.lu.solve(b.rhs);
+  else
+    b.acc.resize(0);
   const Eigen::VectorXd& acc = b.acc;
   timings_.linear_solve += seconds_since(t0);
   const int nq = static_cast<int>(sel_.q.size());

@@ -129,15 +129,15 @@ class Simulator {
  private:
   const Model* model_;
   Eigen::VectorXd X0_;
-  linear::StateSelection sel_;               // the states, inputs and equations of the selection
-  std::vector<int> columns_;                 // the solved accelerations: sel_.a then sel_.xd
-  int psi_in_q_ = -1;                        // position of psi in q (rotor-speed DOF), or -1
+  linear::StateSelection sel_;  // the states, inputs and equations of the selection
+  std::vector<int> columns_;    // the solved accelerations: sel_.a then sel_.xd
+  int psi_in_q_ = -1;           // position of psi in q (rotor-speed DOF), or -1
   std::vector<std::string> state_names_, input_names_;
   mutable SimulatorTimings timings_;
   // the AD directions of derivative(): X indices seeded together (compressed or one per column)
   const std::vector<std::vector<int>>& directions() const { return compressed_ ? compressed_dirs_ : unit_dirs_; }
   void probe_mass_matrix_compression();
-  SymmetricCompression compression_;   // colours == 0: not available
+  SymmetricCompression compression_;  // colours == 0: not available
   std::vector<std::vector<int>> unit_dirs_, compressed_dirs_;
   mutable bool compressed_ = false;
   struct Buffers {

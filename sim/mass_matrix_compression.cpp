@@ -40,7 +40,8 @@ std::vector<std::vector<int>> SymmetricCompression::groups() const {
 SymmetricCompression symmetric_compression(const SquarePattern& P) {
   const int n = static_cast<int>(P.size());
   for (const auto& row : P)
-    if (static_cast<int>(row.size()) != n) throw std::invalid_argument("symmetric_compression: the pattern is not square");
+    if (static_cast<int>(row.size()) != n)
+      throw std::invalid_argument("symmetric_compression: the pattern is not square");
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       if (P[i][j] != P[j][i]) throw std::invalid_argument("symmetric_compression: the pattern is not symmetric");

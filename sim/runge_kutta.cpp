@@ -105,7 +105,8 @@ OdeSolution dormand_prince(const OdeRhs& f, double t0, const Eigen::VectorXd& z0
   double t = t0;
   rhs(t, y, k1);
   // initial step (Hairer's hinit)
-  double h = opt.initial_step > 0.0 ? std::min(opt.initial_step, max_step) : initial_step(rhs, t, y, k1, 5, opt, max_step);
+  double h =
+      opt.initial_step > 0.0 ? std::min(opt.initial_step, max_step) : initial_step(rhs, t, y, k1, 5, opt, max_step);
   // step-size control of dopri5.f (with Lund stabilization beta = 0.04)
   const double safe = 0.9, fac1 = 0.2, fac2 = 10.0, beta = 0.04, expo1 = 0.2 - beta * 0.75;
   double facold = 1e-4;
@@ -222,7 +223,8 @@ OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, cons
   if (next_out == output_times.size()) return sol;
   double t = t0;
   rhs(t, y, k1);
-  double h = opt.initial_step > 0.0 ? std::min(opt.initial_step, max_step) : initial_step(rhs, t, y, k1, 6, opt, max_step);
+  double h =
+      opt.initial_step > 0.0 ? std::min(opt.initial_step, max_step) : initial_step(rhs, t, y, k1, 6, opt, max_step);
   const double safe = 0.9, fac1 = 0.2, fac2 = 6.0, expo = 1.0 / 6.0;
   bool reject = false;
   while (true) {
@@ -309,7 +311,9 @@ OdeSolution integrate_piecewise(const OdeIntegrator& integrator, const Piecewise
     const double b = ends[k];
     const bool at_break = k + 1 < ends.size();
     const double t_input_max = at_break ? std::nextafter(b, -INFINITY) : INFINITY;
-    const OdeRhs fk = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) { f(t, std::min(t, t_input_max), x, dx); };
+    const OdeRhs fk = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
+      f(t, std::min(t, t_input_max), x, dx);
+    };
     // this segment's output times, then its end (to continue from)
     std::vector<double> outs;
     const size_t first = next;
@@ -317,7 +321,8 @@ OdeSolution integrate_piecewise(const OdeIntegrator& integrator, const Piecewise
     const bool end_is_output = !outs.empty() && outs.back() == b;
     if (!end_is_output) outs.push_back(b);
     OdeSolution s = integrator(fk, a, z, outs);
-    if (s.z.size() != outs.size()) throw std::runtime_error("integrate_piecewise: the integrator returned too few outputs");
+    if (s.z.size() != outs.size())
+      throw std::runtime_error("integrate_piecewise: the integrator returned too few outputs");
     for (size_t i = 0; i < next - first; ++i) sol.t.push_back(s.t[i]), sol.z.push_back(s.z[i]);
     sol.stats.steps += s.stats.steps;
     sol.stats.rejected += s.stats.rejected;

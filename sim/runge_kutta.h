@@ -34,8 +34,8 @@ struct RkOptions {
 };
 
 struct RkStats {
-  long steps = 0;           // accepted steps
-  long rejected = 0;        // rejected steps
+  long steps = 0;     // accepted steps
+  long rejected = 0;  // rejected steps
   long rhs_evaluations = 0;
 };
 
@@ -60,8 +60,7 @@ OdeSolution verner65(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, cons
 // An ODE whose inputs are evaluated at their own time t_input: within a segment that ends at an
 // input break b, t_input = min(t, b - ulp), so that no stage of the step ending on b sees the
 // input after its jump.
-using PiecewiseOdeRhs =
-    std::function<void(double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz)>;
+using PiecewiseOdeRhs = std::function<void(double t, double t_input, const Eigen::VectorXd& z, Eigen::VectorXd& dz)>;
 // One integrator run (integrate, cvode_bdf, ...) over a segment with its output times.
 using OdeIntegrator = std::function<OdeSolution(const OdeRhs& f, double t0, const Eigen::VectorXd& z0,
                                                 const std::vector<double>& output_times)>;
@@ -84,11 +83,9 @@ namespace rotorad {
 template <>
 struct EnumNames<sim::RkMethod> {
   static constexpr const char* option = "integrator";
-  static constexpr std::array<EnumName<sim::RkMethod>, 2> names{{
-      {sim::RkMethod::kDormandPrince54, "dopri54"},
-      {sim::RkMethod::kVerner65, "verner65"}}};
-  static constexpr std::array<EnumName<sim::RkMethod>, 1> aliases{{
-      {sim::RkMethod::kVerner65, "dverk"}}};
+  static constexpr std::array<EnumName<sim::RkMethod>, 2> names{
+      {{sim::RkMethod::kDormandPrince54, "dopri54"}, {sim::RkMethod::kVerner65, "verner65"}}};
+  static constexpr std::array<EnumName<sim::RkMethod>, 1> aliases{{{sim::RkMethod::kVerner65, "dverk"}}};
 };
 
 }  // namespace rotorad

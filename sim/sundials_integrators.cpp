@@ -12,8 +12,8 @@ namespace {
 // PluginUnavailable naming the plugin and every place tried when it cannot be opened.
 const SundialsIntegrators& integrators() {
   static const SundialsIntegrators* table = [] {
-    const Plugin p = open_plugin("librotorad_sundials.so", "the CVODE and IDA integrators, with SUNDIALS",
-                                 RTLD_NOW | RTLD_LOCAL);
+    const Plugin p =
+        open_plugin("librotorad_sundials.so", "the CVODE and IDA integrators, with SUNDIALS", RTLD_NOW | RTLD_LOCAL);
     return reinterpret_cast<rotorad_sundials_integrators_fn>(plugin_symbol(p, "rotorad_sundials_integrators"))();
   }();
   return *table;

@@ -17,10 +17,12 @@
 namespace rotorad::sim {
 
 struct SundialsIntegrators {
-  OdeSolution (*cvode_bdf)(const OdeRhs& f, double t0, const Eigen::VectorXd& z0, const std::vector<double>& output_times,
-                           const RkOptions& options, const OdeJacobian* jacobian);
+  OdeSolution (*cvode_bdf)(const OdeRhs& f, double t0, const Eigen::VectorXd& z0,
+                           const std::vector<double>& output_times, const RkOptions& options,
+                           const OdeJacobian* jacobian);
   OdeSolution (*ida_bdf)(const DaeResidual& F, double t0, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0,
-                         const std::vector<double>& output_times, const RkOptions& options, const DaeJacobian* jacobian);
+                         const std::vector<double>& output_times, const RkOptions& options,
+                         const DaeJacobian* jacobian);
 };
 
 // The plugin's implementations (sim/cvode_integrator.cpp, sim/ida_integrator.cpp), compiled into

@@ -152,7 +152,8 @@ TEST_CASE("operations that start from a trim refuse one that did not converge", 
 
 TEST_CASE("one exit status for options that do not fit, in every command that trims", "[cli][errors][defect]") {
   for (const std::string cmd : {"trim", "linearize", "periodic", "simulate"}) {
-    const auto r = test::run_cli(cmd + " uh60a --speed 60 --bound pitch_0=0:20" + (cmd == "simulate" ? " --tf 0.1" : ""));
+    const auto r =
+        test::run_cli(cmd + " uh60a --speed 60 --bound pitch_0=0:20" + (cmd == "simulate" ? " --tf 0.1" : ""));
     INFO(cmd << ": " << r.output);
     CHECK(r.exit_code == 2);
     CHECK(r.output.find("--objective/bound") != std::string::npos);
@@ -171,8 +172,9 @@ TEST_CASE("a tail rotor that does not converge stops every operation", "[analysi
   lo.trim = level(60.0);
   CHECK_THROWS_AS(analysis::linearize(c, model, lo), analysis::TrimNotConverged);
   for (const std::string cmd : {"linearize", "periodic", "simulate"}) {
-    const auto r = test::run_cli(cmd + " uh60a --speed 60 --set tail.rotor.max_iterations=1 --set tail.rotor.tolerance=1e-14" +
-                                 (cmd == "simulate" ? " --tf 0.1" : ""));
+    const auto r =
+        test::run_cli(cmd + " uh60a --speed 60 --set tail.rotor.max_iterations=1 --set tail.rotor.tolerance=1e-14" +
+                      (cmd == "simulate" ? " --tf 0.1" : ""));
     INFO(cmd << ": " << r.output);
     CHECK(r.exit_code == 1);
     CHECK(r.output.find("tail") != std::string::npos);

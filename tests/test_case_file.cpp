@@ -38,8 +38,8 @@ CaseError parse_error(const std::string& text, const std::vector<std::string>& o
 }
 
 // Asserts that parsing fails at `key` with a reason containing `reason_part`.
-void require_error(const std::string& text, const std::vector<std::string>& overrides,
-                   const std::string& key, const std::string& reason_part) {
+void require_error(const std::string& text, const std::vector<std::string>& overrides, const std::string& key,
+                   const std::string& reason_part) {
   const CaseError e = parse_error(text, overrides);
   INFO("what(): " << e.what());
   CHECK(e.file() == "test.toml");
@@ -143,8 +143,7 @@ TEST_CASE("uh60a loads with the values of its file", "[case_file]") {
   CHECK(c.trim.azimuth_points == 30);
   CHECK(c.trim.selection.rotor_dofs == std::vector<int>{kFlap, kLag});
   CHECK(c.trim.selection.fixed_dofs == std::vector<int>{kThetaX, kThetaY});
-  CHECK(c.trim.selection.fixed_equations ==
-        std::vector<int>{kThetaX, kThetaY, kThetaZ, kRmx, kRmy, kRmz});
+  CHECK(c.trim.selection.fixed_equations == std::vector<int>{kThetaX, kThetaY, kThetaZ, kRmx, kRmy, kRmz});
   CHECK(c.trim.selection.augmented == std::vector<int>{0, 1, 2});
   CHECK(c.trim.selection.blade_control_types == std::vector<int>{kPitch});
   CHECK(c.trim.selection.blade_control_components == std::vector<std::string>{"0", "1s", "1c"});
@@ -177,8 +176,7 @@ TEST_CASE("bousman loads with orthogonal springs", "[case_file]") {
   CHECK(c.trim.selection.fixed_dofs == std::vector<int>{kThetaX, kThetaY});
   CHECK(c.trim.selection.blade_control_components.empty());
   CHECK(c.linearization.perturbation == 1e-6);
-  CHECK(c.linearization.selection.blade_control_components ==
-        std::vector<std::string>{"0", "1s", "1c"});
+  CHECK(c.linearization.selection.blade_control_components == std::vector<std::string>{"0", "1s", "1c"});
   // No [integration] table: the defaults.
   CHECK(c.integration.final_time == 8.0);
   CHECK(c.integration.output_points == 401);
@@ -295,26 +293,22 @@ fixed_equations = ["psi"]
 // Validation rules, one test each.
 
 TEST_CASE("missing required key", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "lift_slope = 5.73\n", ""), {}, "rotor.aero.lift_slope",
-                "missing required key");
+  require_error(edit(uh60a_text(), "lift_slope = 5.73\n", ""), {}, "rotor.aero.lift_slope", "missing required key");
 }
 
 TEST_CASE("missing required table", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "[environment]\ngravity = 32.1\nair_density = 0.002030\n", ""),
-                {}, "environment", "missing required table");
+  require_error(edit(uh60a_text(), "[environment]\ngravity = 32.1\nair_density = 0.002030\n", ""), {}, "environment",
+                "missing required table");
 }
 
 TEST_CASE("wrong type", "[case_file][validation]") {
   require_error(edit(uh60a_text(), "radius = 26.83", "radius = \"big\""), {}, "rotor.radius",
                 "expected a float, got string");
   // A float is not accepted for an int...
-  require_error(uh60a_text(), {"rotor.blades=4.0"}, "rotor.blades",
-                "expected an integer, got float");
+  require_error(uh60a_text(), {"rotor.blades=4.0"}, "rotor.blades", "expected an integer, got float");
   // ...and an array entry is named by its index.
-  require_error(uh60a_text(), {"rotor.blade.cg=[10.8, \"x\", 0]"}, "rotor.blade.cg[1]",
-                "expected a float, got string");
-  require_error(uh60a_text(), {"rotor.blade.cg=[10.8, 0]"}, "rotor.blade.cg",
-                "expected 3 floats, got 2 entries");
+  require_error(uh60a_text(), {"rotor.blade.cg=[10.8, \"x\", 0]"}, "rotor.blade.cg[1]", "expected a float, got string");
+  require_error(uh60a_text(), {"rotor.blade.cg=[10.8, 0]"}, "rotor.blade.cg", "expected 3 floats, got 2 entries");
 }
 
 TEST_CASE("integer accepted for a float", "[case_file][validation]") {
@@ -323,8 +317,7 @@ TEST_CASE("integer accepted for a float", "[case_file][validation]") {
 }
 
 TEST_CASE("negative blade mass", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "mass = 8.003", "mass = -1.0"), {}, "rotor.blade.mass",
-                "must be > 0 (got -1)");
+  require_error(edit(uh60a_text(), "mass = 8.003", "mass = -1.0"), {}, "rotor.blade.mass", "must be > 0 (got -1)");
 }
 
 TEST_CASE("out-of-range integer", "[case_file][validation]") {
@@ -332,19 +325,16 @@ TEST_CASE("out-of-range integer", "[case_file][validation]") {
 }
 
 TEST_CASE("inertia not positive semidefinite", "[case_file][validation]") {
-  require_error(
-      edit(uh60a_text(), "inertia = [0.0, 573.42, 573.42]", "inertia = [-1.0, 573.42, 573.42]"), {},
-      "rotor.blade.inertia", "positive semidefinite");
-  require_error(uh60a_text(), {"fuselage.inertia.ixz=50000.0"}, "fuselage.inertia",
-                "positive semidefinite");
-  require_error(uh60a_text(), {"rotor.hub_inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]]"},
-                "rotor.hub_inertia", "must be symmetric");
+  require_error(edit(uh60a_text(), "inertia = [0.0, 573.42, 573.42]", "inertia = [-1.0, 573.42, 573.42]"), {},
+                "rotor.blade.inertia", "positive semidefinite");
+  require_error(uh60a_text(), {"fuselage.inertia.ixz=50000.0"}, "fuselage.inertia", "positive semidefinite");
+  require_error(uh60a_text(), {"rotor.hub_inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]]"}, "rotor.hub_inertia",
+                "must be symmetric");
 }
 
 TEST_CASE("blade inertia failing the triangle inequality", "[case_file][validation]") {
-  require_error(
-      edit(uh60a_text(), "inertia = [0.0, 573.42, 573.42]", "inertia = [0.0, 100.0, 573.42]"), {},
-      "rotor.blade.inertia", "triangle inequality");
+  require_error(edit(uh60a_text(), "inertia = [0.0, 573.42, 573.42]", "inertia = [0.0, 100.0, 573.42]"), {},
+                "rotor.blade.inertia", "triangle inequality");
 }
 
 TEST_CASE("x2 beyond the tip", "[case_file][validation]") {
@@ -353,23 +343,21 @@ TEST_CASE("x2 beyond the tip", "[case_file][validation]") {
 }
 
 TEST_CASE("x1 not below x2", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "x1 = 4.12", "x1 = 24.78"), {}, "rotor.aero.x1",
-                "must be < x2 = 24.78 (got 24.78)");
+  require_error(edit(uh60a_text(), "x1 = 4.12", "x1 = 24.78"), {}, "rotor.aero.x1", "must be < x2 = 24.78 (got 24.78)");
 }
 
 TEST_CASE("hinge offsets beyond the radius", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "second_offset = 0.0", "second_offset = 25.6"), {},
-                "rotor.first_offset", "e + f must be < R");
+  require_error(edit(uh60a_text(), "second_offset = 0.0", "second_offset = 25.6"), {}, "rotor.first_offset",
+                "e + f must be < R");
 }
 
 TEST_CASE("orthogonal springs with a second offset", "[case_file][validation]") {
-  require_error(bousman_text(), {"rotor.second_offset=0.1", "rotor.aero.x2=0.6"},
-                "rotor.springs.type", "orthogonal springs need second_offset = 0 (got 0.1)");
+  require_error(bousman_text(), {"rotor.second_offset=0.1", "rotor.aero.x2=0.6"}, "rotor.springs.type",
+                "orthogonal springs need second_offset = 0 (got 0.1)");
 }
 
 TEST_CASE("orthogonal springs with cant", "[case_file][validation]") {
-  require_error(bousman_text(), {"rotor.cant=0.2"}, "rotor.springs.type",
-                "orthogonal springs need cant = 0 (got 0.2)");
+  require_error(bousman_text(), {"rotor.cant=0.2"}, "rotor.springs.type", "orthogonal springs need cant = 0 (got 0.2)");
 }
 
 TEST_CASE("orthogonal springs with hinge sequence fplt", "[case_file][validation]") {
@@ -382,38 +370,34 @@ TEST_CASE("unknown key at top level", "[case_file][validation]") {
 }
 
 TEST_CASE("unknown key in a nested table", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "mass = 8.003\n", "mass = 8.003\ncolour = \"black\"\n"), {},
-                "rotor.blade.colour", "unknown key");
+  require_error(edit(uh60a_text(), "mass = 8.003\n", "mass = 8.003\ncolour = \"black\"\n"), {}, "rotor.blade.colour",
+                "unknown key");
 }
 
 TEST_CASE("unknown key in an inline table", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "ixz = 1882.0 }", "ixz = 1882.0, ixq = 1.0 }"), {},
-                "fuselage.inertia.ixq", "unknown key");
+  require_error(edit(uh60a_text(), "ixz = 1882.0 }", "ixz = 1882.0, ixq = 1.0 }"), {}, "fuselage.inertia.ixq",
+                "unknown key");
 }
 
 TEST_CASE("unknown key in an accelerometer entry", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "direction = [0.0, 1.0, 0.0] }",
-                     "direction = [0.0, 1.0, 0.0], gain = 2.0 }"),
-                {}, "fuselage.accelerometers[1].gain", "unknown key");
+  require_error(edit(uh60a_text(), "direction = [0.0, 1.0, 0.0] }", "direction = [0.0, 1.0, 0.0], gain = 2.0 }"), {},
+                "fuselage.accelerometers[1].gain", "unknown key");
 }
 
 TEST_CASE("zero accelerometer direction", "[case_file][validation]") {
-  require_error(
-      edit(uh60a_text(), "direction = [0.0, 1.0, 0.0] }", "direction = [0.0, 0.0, 0.0] }"), {},
-      "fuselage.accelerometers[1].direction", "non-zero");
+  require_error(edit(uh60a_text(), "direction = [0.0, 1.0, 0.0] }", "direction = [0.0, 0.0, 0.0] }"), {},
+                "fuselage.accelerometers[1].direction", "non-zero");
 }
 
 TEST_CASE("unknown enum string", "[case_file][validation]") {
   require_error(edit(uh60a_text(), "hinge_sequence = \"lfpt\"", "hinge_sequence = \"lpff\""), {},
                 "rotor.hinge_sequence", "unknown value \"lpff\"; expected one of flpt, fplt");
-  require_error(uh60a_text(), {"case.units=\"imperial\""}, "case.units",
-                "unknown value \"imperial\"");
+  require_error(uh60a_text(), {"case.units=\"imperial\""}, "case.units", "unknown value \"imperial\"");
 }
 
 TEST_CASE("bad selection name", "[case_file][validation]") {
-  require_error(
-      edit(uh60a_text(), "rotor_dofs = [\"flap\", \"lag\"]", "rotor_dofs = [\"flap\", \"lead\"]"),
-      {}, "trim.rotor_dofs[1]", "unknown name \"lead\"");
+  require_error(edit(uh60a_text(), "rotor_dofs = [\"flap\", \"lag\"]", "rotor_dofs = [\"flap\", \"lead\"]"), {},
+                "trim.rotor_dofs[1]", "unknown name \"lead\"");
   // Tail-surface inputs exist only for the surfaces the case has (three on the UH-60A).
   require_error(uh60a_text(), {"trim.fixed_controls=[\"i_TS4\"]"}, "trim.fixed_controls[0]",
                 "unknown name \"i_TS4\" (3 tail surfaces)");
@@ -436,12 +420,11 @@ TEST_CASE("multiblade component not valid for the blade count", "[case_file][val
 }
 
 TEST_CASE("augmented states without Pitt-Peters inflow", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "model = \"pitt-peters\"", "model = \"none\""), {},
-                "trim.augmented", "pitt-peters");
+  require_error(edit(uh60a_text(), "model = \"pitt-peters\"", "model = \"none\""), {}, "trim.augmented", "pitt-peters");
   // Allowed once the augmented selections are empty.
   const Case c = parse_case(uh60a_text(), "test.toml",
-                            {"rotor.inflow.model=\"uniform\"", "trim.augmented=[]",
-                             "linearization.augmented=[]", "integration.augmented=[]"});
+                            {"rotor.inflow.model=\"uniform\"", "trim.augmented=[]", "linearization.augmented=[]",
+                             "integration.augmented=[]"});
   CHECK(c.helicopter.rotor.inflow.model == InflowModel::kUniform);
 }
 
@@ -451,13 +434,13 @@ TEST_CASE("trim azimuth points below 2 harmonics + 1", "[case_file][validation]"
 }
 
 TEST_CASE("table breakpoints not increasing", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "\nalpha_deg = [-90.0, -80.0,", "\nalpha_deg = [-90.0, -95.0,"),
-                {}, "fuselage.aero.table.alpha_deg", "strictly increasing");
+  require_error(edit(uh60a_text(), "\nalpha_deg = [-90.0, -80.0,", "\nalpha_deg = [-90.0, -95.0,"), {},
+                "fuselage.aero.table.alpha_deg", "strictly increasing");
 }
 
 TEST_CASE("table length mismatch", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "yaw_beta = [440.0, ", "yaw_beta = ["), {},
-                "fuselage.aero.table.yaw_beta", "as many entries as beta_deg (25), got 24");
+  require_error(edit(uh60a_text(), "yaw_beta = [440.0, ", "yaw_beta = ["), {}, "fuselage.aero.table.yaw_beta",
+                "as many entries as beta_deg (25), got 24");
 }
 
 TEST_CASE("table model without a table", "[case_file][validation]") {
@@ -465,13 +448,12 @@ TEST_CASE("table model without a table", "[case_file][validation]") {
   const auto begin = text.find("[fuselage.aero.table]");
   const auto end = text.find("[trim]");
   REQUIRE(begin != std::string::npos);
-  require_error(text.substr(0, begin) + text.substr(end), {}, "fuselage.aero.table",
-                "missing required table");
+  require_error(text.substr(0, begin) + text.substr(end), {}, "fuselage.aero.table", "missing required table");
 }
 
 TEST_CASE("unknown user spring model", "[case_file][validation]") {
-  require_error(edit(uh60a_text(), "user_model = \"linear-lag-damper\"", "user_model = \"magic\""),
-                {}, "rotor.springs.user_model", "unknown user spring model \"magic\"");
+  require_error(edit(uh60a_text(), "user_model = \"linear-lag-damper\"", "user_model = \"magic\""), {},
+                "rotor.springs.user_model", "unknown user spring model \"magic\"");
 }
 
 TEST_CASE("linear lag damper without its table", "[case_file][validation]") {
@@ -479,8 +461,7 @@ TEST_CASE("linear lag damper without its table", "[case_file][validation]") {
   const auto begin = text.find("lag_damper = {");
   REQUIRE(begin != std::string::npos);
   const auto end = text.find('\n', begin);
-  require_error(text.substr(0, begin) + text.substr(end), {}, "rotor.springs.lag_damper",
-                "missing required table");
+  require_error(text.substr(0, begin) + text.substr(end), {}, "rotor.springs.lag_damper", "missing required table");
 }
 
 TEST_CASE("TOML syntax error reports the line", "[case_file][validation]") {
@@ -509,18 +490,16 @@ TEST_CASE("missing file", "[case_file][validation]") {
 TEST_CASE("override changes rotor.omega", "[case_file][override]") {
   const Case c = load_case("uh60a", {"rotor.omega=25.5"});
   CHECK(c.helicopter.rotor.omega == 25.5);
-  const Case c2 = load_case(
-      "uh60a", {"rotor.omega = 30", "rotor.hinge_sequence=\"flpt\"", "rotor.blade.cg=[10.8,0,0]"});
+  const Case c2 =
+      load_case("uh60a", {"rotor.omega = 30", "rotor.hinge_sequence=\"flpt\"", "rotor.blade.cg=[10.8,0,0]"});
   CHECK(c2.helicopter.rotor.omega == 30.0);
   CHECK(c2.helicopter.rotor.hinge_sequence == HingeSequence::kFlpt);
   CHECK(c2.helicopter.rotor.blade_cg.x() == 10.8);
   // Missing keys and tables are inserted; indices address existing array entries.
-  const Case c3 = load_case(
-      "bousman", {"rotor.precone=0.05", "fuselage.mount.forces=[1, 2, 3]"});
+  const Case c3 = load_case("bousman", {"rotor.precone=0.05", "fuselage.mount.forces=[1, 2, 3]"});
   CHECK(c3.helicopter.rotor.precone == 0.05);
   CHECK(c3.helicopter.fuselage.mount_forces == Vec3d(1, 2, 3));
-  const Case c4 = load_case(
-      "uh60a", {"fuselage.accelerometers[1].direction=[0, 0, -2]", "rotor.aero.drag[2]=1.5"});
+  const Case c4 = load_case("uh60a", {"fuselage.accelerometers[1].direction=[0, 0, -2]", "rotor.aero.drag[2]=1.5"});
   CHECK(c4.helicopter.fuselage.accelerometers[1].direction == Vec3d(0, 0, -1));
   CHECK(c4.helicopter.rotor.aero.drag[2] == 1.5);
 }
@@ -530,8 +509,7 @@ TEST_CASE("override with bad syntax", "[case_file][override]") {
   require_error(uh60a_text(), {"rotor.omega"}, "rotor.omega", "override: expected key.path=VALUE");
   require_error(uh60a_text(), {"rotor..omega=3"}, "rotor..omega", "override: invalid key path");
   require_error(uh60a_text(), {"rotor.omega="}, "rotor.omega", "override: missing value");
-  require_error(uh60a_text(), {"rotor.omega.x=3"}, "rotor.omega.x",
-                "override: rotor.omega is not a table");
+  require_error(uh60a_text(), {"rotor.omega.x=3"}, "rotor.omega.x", "override: rotor.omega is not a table");
 }
 
 TEST_CASE("override to an unknown key", "[case_file][override]") {

@@ -77,8 +77,9 @@ TEST_CASE("outputs that cannot be written: exit 2, nothing left behind", "[cli][
 }
 
 TEST_CASE("check-derivatives at a trim that did not converge says so", "[cli][check][reliability]") {
-  const auto r = test::run_cli("check-derivatives uh60a --at trim --speed 400 --set tail.rotor.max_iterations=1 "
-                               "--set tail.rotor.tolerance=1e-14");
+  const auto r = test::run_cli(
+      "check-derivatives uh60a --at trim --speed 400 --set tail.rotor.max_iterations=1 "
+      "--set tail.rotor.tolerance=1e-14");
   INFO(r.output);
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("did not converge") != std::string::npos);

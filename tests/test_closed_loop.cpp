@@ -95,8 +95,10 @@ TEST_CASE("user blocks: exact AD Jacobians, sizes and linear blocks", "[sim][blo
   }
   CHECK(L.A(0, 0) == Approx(-3 * 0.09 - 0.5 * 1.1));  // closed form of one entry
 
-  const auto lin = sim::linear_block("lin", m({{-2.0}}), m({{1.0, 3.0}}), m({{4.0}, {5.0}}), m({{0.0, 0.0}, {0.0, 1.0}}));
-  const sim::BlockLinearization Ll = sim::linearize_block(*lin, Eigen::VectorXd::Constant(1, 0.2), Eigen::Vector2d(1, 2));
+  const auto lin =
+      sim::linear_block("lin", m({{-2.0}}), m({{1.0, 3.0}}), m({{4.0}, {5.0}}), m({{0.0, 0.0}, {0.0, 1.0}}));
+  const sim::BlockLinearization Ll =
+      sim::linearize_block(*lin, Eigen::VectorXd::Constant(1, 0.2), Eigen::Vector2d(1, 2));
   CHECK(Ll.A(0, 0) == -2.0);
   CHECK(Ll.B(0, 1) == 3.0);
   CHECK(Ll.C(1, 0) == 5.0);
@@ -105,7 +107,8 @@ TEST_CASE("user blocks: exact AD Jacobians, sizes and linear blocks", "[sim][blo
   CHECK_FALSE(sim::zero_block("z", 2, 3)->has_feedthrough());
   CHECK_THROWS_WITH(sim::linear_block("bad", m({{1.0}}), m({{1.0}, {2.0}}), m({{1.0}}), m({{0.0}})),
                     Catch::Contains("bad") && Catch::Contains("B has 2 rows"));
-  CHECK_THROWS_WITH(sim::linear_block("bad", m({{NAN}}), m({{1.0}}), m({{1.0}}), m({{0.0}})), Catch::Contains("finite"));
+  CHECK_THROWS_WITH(sim::linear_block("bad", m({{NAN}}), m({{1.0}}), m({{1.0}}), m({{0.0}})),
+                    Catch::Contains("finite"));
 }
 
 TEST_CASE("block wiring: defaults, names and the checks of figure 22", "[sim][blocks]") {
@@ -119,7 +122,8 @@ TEST_CASE("block wiring: defaults, names and the checks of figure 22", "[sim][bl
   }
   sim::BlockDiagram d;
   d.S = {sim::linear_block("gyro", m({{-50.0}}), m({{50.0}}), m({{1.0}}), m({{0.0}})), {"q"}, {}};
-  d.C = {sim::linear_block("damper", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), m({{0.2}})), {},
+  d.C = {sim::linear_block("damper", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), m({{0.2}})),
+         {},
          {"pitch_1s"}};
   const sim::BlockWiring w(d, plant);
   CHECK(w.states() == 1);
@@ -150,7 +154,8 @@ TEST_CASE("block wiring: defaults, names and the checks of figure 22", "[sim][bl
   bad = d;
   bad.P = {sim::linear_block("P4", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 4), Eigen::MatrixXd(3, 0),
                              Eigen::MatrixXd::Ones(3, 4)),
-           {"a", "b", "c", "d"}, {}};
+           {"a", "b", "c", "d"},
+           {}};
   const sim::BlockWiring w4(bad, plant);
   CHECK_THROWS_WITH(sim::block_initial_conditions(w4, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1)),
                     Catch::Contains("as many commands"));
@@ -272,7 +277,8 @@ TEST_CASE("yaw-rate feedback on a free fuselage matches the exact closed-loop so
     for (int j = 0; j < ev.size(); ++j) best = std::min(best, std::abs(ev(j) - expected(i)));
     CHECK(best < 1e-9 * std::abs(expected(i)));
   }
-  CHECK(Css.B(linear::index_of(Css.states, "theta_z_dot"), 0) == Approx(alpha).epsilon(1e-12));  // the command drives theta_z'' through the plant
+  CHECK(Css.B(linear::index_of(Css.states, "theta_z_dot"), 0) ==
+        Approx(alpha).epsilon(1e-12));  // the command drives theta_z'' through the plant
 }
 
 TEST_CASE("UH-60A pitch damper: the closed-loop linear model is the closed loop's exact Jacobian", "[sim][blocks]") {
@@ -368,7 +374,9 @@ TEST_CASE("UH-60A at 100 kt: a pitch-rate damper changes the response as the lin
   o.rtol = o.atol = 1e-5;
   const auto times = sim::output_grid(0.0, tf, 41);
   Eigen::VectorXd dw, Y;
-  const sim::OdeRhs fc = [&](double t, const Eigen::VectorXd& w, Eigen::VectorXd& out) { cl.derivative(t, w, dr, out); };
+  const sim::OdeRhs fc = [&](double t, const Eigen::VectorXd& w, Eigen::VectorXd& out) {
+    cl.derivative(t, w, dr, out);
+  };
   const auto nl = sim::integrate(fc, 0.0, cl.initial_state(), times, o);
   std::vector<double> q_closed, q_open;
   for (size_t k = 0; k < nl.t.size(); ++k) {
@@ -419,9 +427,9 @@ TEST_CASE("UH-60A at 100 kt: a pitch-rate damper changes the response as the lin
   CHECK(phugoid_damping(ev_closed) > 1.5 * phugoid_damping(ev_open));
   // the same damper with the wrong sign destabilises the loop (the check can fail)
   sim::BlockDiagram wrong = d;
-  wrong.C.block = sim::linear_block("anti-damper", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
-                                    m({{0.2}}));
-  const linear::StateSpace Wss = sim::closed_loop_model(Gss, sim::BlockWiring(wrong, sim::plant_signals(Gss)),
-                                                        cl.initial_conditions());
+  wrong.C.block =
+      sim::linear_block("anti-damper", Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), m({{0.2}}));
+  const linear::StateSpace Wss =
+      sim::closed_loop_model(Gss, sim::BlockWiring(wrong, sim::plant_signals(Gss)), cl.initial_conditions());
   CHECK(max_real(Wss.A.eigenvalues()) > max_real(ev_open) + 0.05);
 }

@@ -85,8 +85,8 @@ TEST_CASE("[[blocks]] in a case file: parsed sizes and every error names the fil
   fails("[[blocks]]\nrole = \"C\"\nD = [[1.0, \"x\"]]\n", "blocks[0].D[0][1]", "expected a float");
   fails("[[blocks]]\nrole = \"C\"\noutputs = [\"pitch_1s\"]\n", "blocks[0]", "number of inputs");
   // wiring errors appear where the blocks meet the model's signals
-  const std::string bad = case_with("bad_signal.toml", std::string(kPitchDamper).replace(
-                                                           std::string(kPitchDamper).find("[\"q\"]"), 5, "[\"qq\"]"));
+  const std::string bad = case_with(
+      "bad_signal.toml", std::string(kPitchDamper).replace(std::string(kPitchDamper).find("[\"q\"]"), 5, "[\"qq\"]"));
   const auto r = test::run_cli("simulate " + bad + " --tf 0.1");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains(bad) && Catch::Contains("blocks") && Catch::Contains("unknown signal \"qq\""));
@@ -95,7 +95,8 @@ TEST_CASE("[[blocks]] in a case file: parsed sizes and every error names the fil
 TEST_CASE("closed-loop simulation and linearization through the command line", "[cli][blocks][physics]") {
   const std::string file = case_with("damper.toml", kPitchDamper);
   const std::string closed = test::write_temp_file("closed.csv", ""), open = test::write_temp_file("open.csv", "");
-  const std::string args = " --speed 100 --tf 4 --points 41 --tolint 1e-5 --linear --input longitudinal:step:0.2in@0.5 --out ";
+  const std::string args =
+      " --speed 100 --tf 4 --points 41 --tolint 1e-5 --linear --input longitudinal:step:0.2in@0.5 --out ";
   auto r = test::run_cli("simulate " + file + args + closed);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
@@ -139,8 +140,10 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(j["warnings"].empty());
   // a destabilising gain: the run completes, and says plainly that it left the model's range
   const std::string wild = test::write_temp_file("wild.csv", "");
-  r = test::run_cli("simulate uh60a --speed 100 --tf 2 --set 'blocks=[{role=\"S\", inputs=[\"q\"], A=[[-50.0]], "
-                    "B=[[50.0]], C=[[1.0]]}, {role=\"C\", outputs=[\"pitch_1s\"], D=[[50.0]]}]' --out " + wild);
+  r = test::run_cli(
+      "simulate uh60a --speed 100 --tf 2 --set 'blocks=[{role=\"S\", inputs=[\"q\"], A=[[-50.0]], "
+      "B=[[50.0]], C=[[1.0]]}, {role=\"C\", outputs=[\"pitch_1s\"], D=[[50.0]]}]' --out " +
+      wild);
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("warning: pitch_1s moved"));
   std::ifstream wm(wild.substr(0, wild.size() - 4) + ".json");
@@ -159,11 +162,13 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   CHECK(l["states"].back()["name"] == "S_x1");
   CHECK(l["outputs"].back()["name"] == "theta_0TR");
   CHECK(l["closed_loop"]["commands"].size() == 4);
-  CHECK(test::run_cli("linearize uh60a --closed-loop").exit_code == 2);                          // no blocks
+  CHECK(test::run_cli("linearize uh60a --closed-loop").exit_code == 2);  // no blocks
   // the same blocks from a separate file on the built-in case give the same closed-loop model
   const std::string blocks_file = test::write_temp_file("damper_blocks.toml", kPitchDamper);
   const std::string lin2 = test::write_temp_file("closed_lin2.json", "");
-  REQUIRE(test::run_cli("linearize uh60a --blocks " + blocks_file + " --speed 100 --closed-loop --out " + lin2).exit_code == 0);
+  REQUIRE(
+      test::run_cli("linearize uh60a --blocks " + blocks_file + " --speed 100 --closed-loop --out " + lin2).exit_code ==
+      0);
   std::ifstream lf2(lin2);
   nlohmann::json l2;
   lf2 >> l2;
@@ -177,8 +182,9 @@ TEST_CASE("closed-loop simulation and linearization through the command line", "
   nlohmann::json l3;
   lf3 >> l3;
   CHECK(l3["A"] == l["A"]);
-  const std::string bad_blocks = test::write_temp_file("bad_blocks.toml", "[[blocks]]\nrole = \"S\"\ninputs = [\"qq\"]\n"
-                                                                         "A = [[-1.0]]\nB = [[1.0]]\nC = [[1.0]]\n");
+  const std::string bad_blocks = test::write_temp_file("bad_blocks.toml",
+                                                       "[[blocks]]\nrole = \"S\"\ninputs = [\"qq\"]\n"
+                                                       "A = [[-1.0]]\nB = [[1.0]]\nC = [[1.0]]\n");
   r = test::run_cli("simulate uh60a --blocks " + bad_blocks + " --tf 0.1");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains(bad_blocks + ": blocks:") && Catch::Contains("unknown signal \"qq\""));
@@ -232,15 +238,19 @@ TEST_CASE("rotor-speed DOF: a torque step decelerates the rotor with its polar i
   CHECK(rb.back().at("psi_dot") < ra.back().at("psi_dot") - 0.01);
 
   // a proportional governor (S on psi', C driving the torque) holds the speed much closer
-  const std::string gov = test::write_temp_file("rpm_governor.csv", ""), free = test::write_temp_file("rpm_free.csv", "");
-  const std::string run = "simulate uh60a --speed 100 --rotor-speed-dof --tf 4 --points 5 --input torque:step:-2000@0.5 ";
-  const std::string blocks = "--set 'blocks=[{role=\"S\", inputs=[\"psi_dot\"], A=[[-20.0]], B=[[20.0]], C=[[1.0]]}, "
-                             "{role=\"C\", outputs=[\"torque\"], D=[[-20000.0]]}]' ";
+  const std::string gov = test::write_temp_file("rpm_governor.csv", ""),
+                    free = test::write_temp_file("rpm_free.csv", "");
+  const std::string run =
+      "simulate uh60a --speed 100 --rotor-speed-dof --tf 4 --points 5 --input torque:step:-2000@0.5 ";
+  const std::string blocks =
+      "--set 'blocks=[{role=\"S\", inputs=[\"psi_dot\"], A=[[-20.0]], B=[[20.0]], C=[[1.0]]}, "
+      "{role=\"C\", outputs=[\"torque\"], D=[[-20000.0]]}]' ";
   r = test::run_cli(run + blocks + "--out " + gov);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   REQUIRE(test::run_cli(run + "--out " + free).exit_code == 0);
-  const double droop_gov = 27.0 - test::read_csv(gov).back().at("psi_dot"), droop_free = 27.0 - test::read_csv(free).back().at("psi_dot");
+  const double droop_gov = 27.0 - test::read_csv(gov).back().at("psi_dot"),
+               droop_free = 27.0 - test::read_csv(free).back().at("psi_dot");
   INFO("droop with governor " << droop_gov << ", without " << droop_free);
   CHECK(droop_gov > 0.0);
   CHECK(droop_gov < droop_free / 3.0);

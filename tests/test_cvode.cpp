@@ -132,9 +132,8 @@ TEST_CASE("cvode_bdf: nonlinear scalar ODE y' = y cos t", "[cvode]") {
       d = std::max(d, std::abs(s.z[i](0) - sj.z[i](0)) / y);
     }
     WARN("y' = y cos t, rtol " << rtol << ": " << s.stats.steps << " steps, " << s.stats.rhs_evaluations
-                               << " f evaluations, max relative error " << e << "; analytic Jacobian "
-                               << sj.stats.steps << " steps, " << sj.stats.rhs_evaluations
-                               << " f evaluations, error " << ej);
+                               << " f evaluations, max relative error " << e << "; analytic Jacobian " << sj.stats.steps
+                               << " steps, " << sj.stats.rhs_evaluations << " f evaluations, error " << ej);
     // CVODE's global error is a modest multiple of the local tolerance.
     CHECK(e < 200 * rtol);
     CHECK(ej < 200 * rtol);
@@ -169,8 +168,8 @@ TEST_CASE("cvode_bdf: analytic Jacobian gives the same answer as difference quot
     dy(1) = -dy(0) - dy(2);
   };
   const sim::OdeJacobian rob_jac = [](double, const Eigen::VectorXd& y, Eigen::MatrixXd& J) {
-    J << -0.04, 1e4 * y(2), 1e4 * y(1),                                          //
-        0.04, -1e4 * y(2) - 6e7 * y(1), -1e4 * y(1),                            //
+    J << -0.04, 1e4 * y(2), 1e4 * y(1),               //
+        0.04, -1e4 * y(2) - 6e7 * y(1), -1e4 * y(1),  //
         0.0, 6e7 * y(1), 0.0;
   };
   sim::RkOptions opt;
@@ -267,8 +266,8 @@ TEST_CASE("cvode_bdf: failures throw with the CVODE flag name", "[cvode]") {
   CHECK_THROWS_AS(sim::cvode_bdf(always_nan, 0.0, z0, grid, bad), std::invalid_argument);
 
   // Still usable after all those failures (no state is left behind).
-  const auto s = sim::cvode_bdf([](double, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = -z; }, 0.0, z0, grid,
-                                tight());
+  const auto s =
+      sim::cvode_bdf([](double, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = -z; }, 0.0, z0, grid, tight());
   REQUIRE(s.t.size() == grid.size());
   CHECK(std::abs(s.z.back()(0) - std::exp(-2.0)) < 1e-7);
 }

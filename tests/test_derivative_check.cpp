@@ -65,7 +65,8 @@ TEST_CASE("check-derivatives on the command line", "[cli][check]") {
   CHECK(j["blocks"].size() == 10);
   CHECK(j["blocks"][0].contains("worst_entry"));
   CHECK(j["blocks"][0]["seconds_ad"].get<double>() > 0.0);
-  for (const std::string cmd : {"check-derivatives bousman --at trim", "check-derivatives uh60a --at trim --speed 168.8"}) {
+  for (const std::string cmd :
+       {"check-derivatives bousman --at trim", "check-derivatives uh60a --at trim --speed 168.8"}) {
     const auto t = test::run_cli(cmd + " --json");
     INFO(t.output);
     CHECK(t.exit_code == 0);

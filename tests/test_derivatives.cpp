@@ -46,15 +46,14 @@ void check_case(const std::string& name, const Representation& rep, unsigned see
       worst = std::max(worst, err / (row_scale + 1e-9));
       if (err > allowed) {
         if (bad < 5) {
-          WARN(name << ": d(" << i << ")/d(" << test::x_name(model, j) << ") AD " << J(i, j) << " FD "
-                    << F2(i, j) << " FD(2h) " << F(i, j));
+          WARN(name << ": d(" << i << ")/d(" << test::x_name(model, j) << ") AD " << J(i, j) << " FD " << F2(i, j)
+                    << " FD(2h) " << F(i, j));
         }
         ++bad;
       }
     }
   }
-  INFO(name << (rep.rotor_nonrotating ? " nonrotating" : " rotating") << ": worst relative "
-            << worst);
+  INFO(name << (rep.rotor_nonrotating ? " nonrotating" : " rotating") << ": worst relative " << worst);
   CHECK(bad == 0);
   CHECK(worst < 1e-6);
 }

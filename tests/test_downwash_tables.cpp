@@ -230,8 +230,8 @@ TEST_CASE("the wake changes the UH-60A tail loads at 100 kt, and AD agrees with 
   CHECK_FALSE(m_off.has_downwash());
   const Layout& L = m_on.layout();
   Eigen::VectorXd X = rest_state(m_on);
-  X(L.fd() + kRmx) = 168.8;     // 100 kt
-  X(L.x()) = 0.02;               // induced inflow: the wake goes down behind the disk
+  X(L.fd() + kRmx) = 168.8;        // 100 kt
+  X(L.x()) = 0.02;                 // induced inflow: the wake goes down behind the disk
   X(L.theta() + 2 * L.nb) = 0.25;  // pitch of every blade (rotating): positive thrust
   for (int k = 1; k < L.nb; ++k) X(L.theta() + 2 * L.nb + k) = 0.25;
   Eigen::VectorXd E_on, Y_on, E_off, Y_off;

@@ -32,7 +32,8 @@ TEST_CASE("a tail-rotor solve that does not converge is reported", "[tail][model
   ad::evaluate_double(model, Representation{}, X, E, Y, &s);
   CHECK_FALSE(s.tail_rotor_converged);
   CHECK(E.allFinite());
-  const auto r = test::run_cli("eval uh60a --at-rest --set tail.rotor.max_iterations=1 --set tail.rotor.tolerance=1e-14");
+  const auto r =
+      test::run_cli("eval uh60a --at-rest --set tail.rotor.max_iterations=1 --set tail.rotor.tolerance=1e-14");
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("did not converge") != std::string::npos);
 }

@@ -28,7 +28,7 @@ void check_table() {
   std::set<E> values;
   for (const auto& n : names) {
     INFO(EnumNames<E>::option << ": " << n.name);
-    CHECK(seen.insert(n.name).second);   // no name twice
+    CHECK(seen.insert(n.name).second);     // no name twice
     CHECK(values.insert(n.value).second);  // no enumerator twice: to_string is a function
     CHECK(std::string(to_string(n.value)) == n.name);
     const auto back = parse_name<E>(to_string(n.value));

@@ -119,8 +119,7 @@ TEST_CASE("flat wake: velocity is proportional to C_T and splits as rot + conv/m
     const FlatWakeParts q = flat_wake_parts_per_ct(p, opt);
     for (const double mu : {0.15, 0.4}) {
       opt.mu = mu;
-      CHECK((flat_wake_velocity_per_ct(p, opt) - (q.rotational + q.convected / mu)).norm() <
-            1e-12 * per_ct.norm());
+      CHECK((flat_wake_velocity_per_ct(p, opt) - (q.rotational + q.convected / mu)).norm() < 1e-12 * per_ct.norm());
     }
     opt.mu = 0.25;
     CHECK(q.convected.norm() > 0.0);
@@ -200,8 +199,7 @@ TEST_CASE("flat wake: matches a brute-force average of cycloidal blade wakes", "
   }
 }
 
-TEST_CASE("flat wake: uniform disk gives momentum theory at the hub and twice it downstream",
-          "[flat_wake]") {
+TEST_CASE("flat wake: uniform disk gives momentum theory at the hub and twice it downstream", "[flat_wake]") {
   FlatWakeOptions opt;
   opt.loading = FlatWakeLoading::kUniform;
   opt.gap = 0.005;
@@ -212,13 +210,12 @@ TEST_CASE("flat wake: uniform disk gives momentum theory at the hub and twice it
     const double vm = flat_wake_momentum_downwash_per_ct(mu);  // C_T / (2 mu) per C_T
     const double hub = flat_wake_velocity_per_ct(V3(0.0, 0.0, 0.01), opt).z();
     const double far = flat_wake_velocity_per_ct(V3(200.0, 0.0, 0.01), opt).z();
-    CHECK(hub == Approx(vm).epsilon(0.02));   // exact as z -> 0 (Coleman's skewed cylinder)
+    CHECK(hub == Approx(vm).epsilon(0.02));          // exact as z -> 0 (Coleman's skewed cylinder)
     CHECK(far == Approx(2.0 * hub).epsilon(0.005));  // fully developed wake
   }
 }
 
-TEST_CASE("flat wake: Baskin loading, factor 2 downstream and the induced-power mean",
-          "[flat_wake]") {
+TEST_CASE("flat wake: Baskin loading, factor 2 downstream and the induced-power mean", "[flat_wake]") {
   FlatWakeOptions opt;
   opt.mu = 0.2;
   // Fore-aft symmetric loading: the convected part at x = 0 is exactly half of its value far
@@ -284,8 +281,7 @@ TEST_CASE("flat wake: Baskin loading, factor 2 downstream and the induced-power 
   CHECK(m == Approx(kappa * flat_wake_momentum_downwash_per_ct(opt.mu)).epsilon(0.01));
 }
 
-TEST_CASE("flat wake: the vortex system is closed (curl-free velocity off the sheet)",
-          "[flat_wake]") {
+TEST_CASE("flat wake: the vortex system is closed (curl-free velocity off the sheet)", "[flat_wake]") {
   // A missing root or tip vortex, or trailers inconsistent with Gamma'(r), leaves the vorticity
   // non-solenoidal and the Biot-Savart velocity rotational outside the sheet.
   struct Case {

@@ -92,7 +92,8 @@ TEST_CASE("a headwind trim equals the airspeed trim; heading does not matter", "
     CHECK(control(eastbound, name) == Approx(control(ref, name)).margin(1e-9));
   }
   CHECK(eastbound["attitude"]["yaw_deg"].get<double>() == Approx(90.0));
-  CHECK(eastbound["attitude"]["pitch_deg"].get<double>() == Approx(ref["attitude"]["pitch_deg"].get<double>()).margin(1e-8));
+  CHECK(eastbound["attitude"]["pitch_deg"].get<double>() ==
+        Approx(ref["attitude"]["pitch_deg"].get<double>()).margin(1e-8));
 }
 
 TEST_CASE("a steady turn banks as a point mass does", "[trim][flight][physics]") {
@@ -108,7 +109,8 @@ TEST_CASE("a steady turn banks as a point mass does", "[trim][flight][physics]")
   const double expected = std::atan(level.speed * turn.turn_rate / g) * 180.0 / kPi;
   const double bank = turning["attitude"]["roll_deg"].get<double>() - straight["attitude"]["roll_deg"].get<double>();
   CHECK(bank == Approx(expected).margin(1.5));
-  const double load = turning["power"]["main_rotor_thrust"].get<double>() / straight["power"]["main_rotor_thrust"].get<double>();
+  const double load =
+      turning["power"]["main_rotor_thrust"].get<double>() / straight["power"]["main_rotor_thrust"].get<double>();
   CHECK(load == Approx(1.0 / std::cos(expected * kPi / 180.0)).epsilon(0.03));
   trim::FlightCondition left = turn;
   left.turn_rate = -turn.turn_rate;
@@ -127,10 +129,13 @@ TEST_CASE("a prescribed side slip is met exactly", "[trim][flight]") {
 }
 
 TEST_CASE("rotorad trim rejects bad flight conditions", "[cli][trim][flight]") {
-  struct Bad { const char* args; const char* words; };
-  for (const Bad b : {Bad{"--speed -5", "must be >= 0"}, Bad{"--speed 10 --climb 2000", "exceeds the airspeed"},
-                      Bad{"--sideslip 5", "side-slip"}, Bad{"--speed 10 --ground-speed 10", "excludes"},
-                      Bad{"--wind 10", "wind"}}) {
+  struct Bad {
+    const char* args;
+    const char* words;
+  };
+  for (const Bad b :
+       {Bad{"--speed -5", "must be >= 0"}, Bad{"--speed 10 --climb 2000", "exceeds the airspeed"},
+        Bad{"--sideslip 5", "side-slip"}, Bad{"--speed 10 --ground-speed 10", "excludes"}, Bad{"--wind 10", "wind"}}) {
     const auto r = test::run_cli(std::string("trim uh60a ") + b.args);
     INFO(b.args << "\n" << r.output);
     CHECK(r.exit_code == 2);

@@ -17,7 +17,7 @@ TEST_CASE("in free fall every force equation vanishes and accelerometers read ze
   const Model model(p);
   const Layout& L = model.layout();
   Eigen::VectorXd X = test::spinning_state(model);
-  X(L.f() + kThetaY) = 0.2;   // attitude does not matter
+  X(L.f() + kThetaY) = 0.2;  // attitude does not matter
   X(L.f() + kThetaX) = -0.1;
   X(L.fdd() + kRmz) = 0.981;  // accelerating down at g
   Eigen::VectorXd E, Y;
@@ -99,9 +99,9 @@ TEST_CASE("UH-60A table aerodynamics at zero angles and their signs", "[fuselage
   const TableFuselageAero m(c.helicopter.fuselage.table);
   const double rho = 0.002, V = 100.0, q = 0.5 * rho * V * V;
   const FuselageAeroLoads<double> l = m(Vec3d(-V, 0, 0), rho);  // forward flight, alpha = beta = 0
-  CHECK(l.force_F.x() == Approx(-q * 23.58));   // drag opposes the motion
-  CHECK(l.force_F.z() == Approx(-q * 1.0));     // lift up (z down)
-  CHECK(l.moment_F.y() == Approx(q * -90.0));   // nose-down pitching moment
+  CHECK(l.force_F.x() == Approx(-q * 23.58));                   // drag opposes the motion
+  CHECK(l.force_F.z() == Approx(-q * 1.0));                     // lift up (z down)
+  CHECK(l.moment_F.y() == Approx(q * -90.0));                   // nose-down pitching moment
   // wind from the right (body sliding right): side force pushes left, nose yaws right
   const FuselageAeroLoads<double> s = m(Vec3d(-V * std::cos(0.1), -V * std::sin(0.1), 0), rho);
   CHECK(s.force_F.y() < 0.0);
@@ -160,13 +160,14 @@ TEST_CASE("rotor wash on the fuselage (GenHel tables 2.5.1-2.5.2): the hover dow
   const auto& P = on.helicopter;
   const double v = 1.12 * P.rotor.omega * P.rotor.radius * lambda0;
   const double q = 0.5 * P.environment.air_density * v * v;
-  CHECK(s_on.loads.fuselage_aero.force_F.z() == Approx(q * 150.0).epsilon(1e-6));  // down
+  CHECK(s_on.loads.fuselage_aero.force_F.z() == Approx(q * 150.0).epsilon(1e-6));           // down
   CHECK(std::abs(s_on.loads.fuselage_aero.force_F.x()) == Approx(q * 24.0).epsilon(1e-6));  // the table's L(-90 deg)
   CHECK_THROWS_WITH(load_case("uh60a-ballin", {"fuselage.aero.rotor_wash.chi_deg=[0.0, 0.0]"}),
                     Catch::Contains("fuselage.aero.rotor_wash.chi_deg"));
 }
 
-TEST_CASE("fuselage downwash at the tail (GenHel table 3.5.4) turns the stabilator's flow by epsilon", "[fuselage][aero]") {
+TEST_CASE("fuselage downwash at the tail (GenHel table 3.5.4) turns the stabilator's flow by epsilon",
+          "[fuselage][aero]") {
   // Level flight at 100 kt, no rotation, the main-rotor wake off: alpha_wf = 0, where GenHel's
   // table gives epsilon = 0.45 deg. Turning the flow by epsilon keeps its speed, so the stabilator
   // half's force has the same magnitude as with the flow unturned and the incidence 0.45 deg lower,
@@ -178,8 +179,8 @@ TEST_CASE("fuselage downwash at the tail (GenHel table 3.5.4) turns the stabilat
     return build_model(load_case("uh60a-ballin", extra));
   };
   const Model off = with({});
-  const Model on = with({"fuselage.aero.downwash_at_tail.enabled=true",
-                         "fuselage.aero.downwash_at_tail.surfaces=[\"stabilator_left\"]"});
+  const Model on = with(
+      {"fuselage.aero.downwash_at_tail.enabled=true", "fuselage.aero.downwash_at_tail.surfaces=[\"stabilator_left\"]"});
   const Layout& L = on.layout();
   Eigen::VectorXd X = rest_state(on);
   X(L.fd() + kRmx) = 100.0 * 1.6878098571;  // forward, level, no wind

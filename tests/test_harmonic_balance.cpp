@@ -83,6 +83,7 @@ TEST_CASE("UH-60A trims in hover with thrust balancing the weight", "[trim][phys
   const auto& p = c.helicopter;
   const double OR = p.rotor.omega * p.rotor.radius;
   const double weight = (p.fuselage.mass + 4 * p.rotor.blade_mass) * p.environment.gravity;
-  const double ct_weight = weight / (p.environment.air_density * 3.14159265358979323846 * p.rotor.radius * p.rotor.radius * OR * OR);
+  const double ct_weight =
+      weight / (p.environment.air_density * 3.14159265358979323846 * p.rotor.radius * p.rotor.radius * OR * OR);
   CHECK(thrust == Approx(ct_weight).epsilon(0.05));
 }

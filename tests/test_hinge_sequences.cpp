@@ -67,14 +67,15 @@ TEST_CASE("flpt and lfpt agree when lag or flap is zero", "[blade][hinges]") {
   }
 }
 
-TEST_CASE("with flap and lag zero all six sequences give the same fixed, inflow and torsion equations", "[blade][hinges]") {
+TEST_CASE("with flap and lag zero all six sequences give the same fixed, inflow and torsion equations",
+          "[blade][hinges]") {
   Eigen::VectorXd X = state_with(kFlap, 5u);
   const Layout L(4, 3, 0, 0, 0);
   for (int k = 0; k < L.nb; ++k)
     for (int b : {L.r(), L.rd(), L.rdd()}) X(b + L.blade_index(kLag, k)) = 0.0;
   const Result ref = evaluate_with(HingeSequence::kFlpt, X, 2.0);
-  for (const HingeSequence seq : {HingeSequence::kFplt, HingeSequence::kPflt, HingeSequence::kLfpt,
-                                  HingeSequence::kLpft, HingeSequence::kPlft}) {
+  for (const HingeSequence seq :
+       {HingeSequence::kFplt, HingeSequence::kPflt, HingeSequence::kLfpt, HingeSequence::kLpft, HingeSequence::kPlft}) {
     const Result r = evaluate_with(seq, X, 2.0);
     for (int i = L.r_eq() + kTorsion * L.nb; i < L.size_e(); ++i) {
       INFO(to_string(seq) << " E(" << i << ")");
@@ -96,10 +97,9 @@ TEST_CASE("pitch outboard of the hinges couples flap and lag through the pitched
     X(L.theta() + L.blade_index(kPitch, 0)) = pitch;
     const Eigen::MatrixXd M = ad::mass_matrix(model, Representation{}, X);
     const double coupling = std::abs(M(L.blade_index(kFlap, 0), L.blade_index(kLag, 0)));
-    const double expected = seq == HingeSequence::kFlpt
-                                ? (p.rotor.blade_inertia(2, 2) - p.rotor.blade_inertia(1, 1)) *
-                                      std::sin(pitch) * std::cos(pitch)
-                                : 0.0;
+    const double expected = seq == HingeSequence::kFlpt ? (p.rotor.blade_inertia(2, 2) - p.rotor.blade_inertia(1, 1)) *
+                                                              std::sin(pitch) * std::cos(pitch)
+                                                        : 0.0;
     INFO(to_string(seq));
     CHECK(coupling == Approx(expected).epsilon(1e-10).margin(1e-15));
   }
@@ -128,6 +128,5 @@ TEST_CASE("flap-hinge cant gives delta-3 pitch-flap coupling of the seed's sign"
   // projection cos(zeta_p) and the pitch per flap sin(-zeta_p)
   const double rho = 2.0, a = 2.0 * 3.14159265358979323846, b = 0.03;
   const double per_pitch = rho * a * b * 0.25;
-  CHECK(aero_stiffness[1] - aero_stiffness[0] ==
-        Approx(per_pitch * std::sin(0.4) * std::cos(0.4)).epsilon(0.05));
+  CHECK(aero_stiffness[1] - aero_stiffness[0] == Approx(per_pitch * std::sin(0.4) * std::cos(0.4)).epsilon(0.05));
 }

@@ -29,8 +29,8 @@ TEST_CASE("hover flap damping is gamma/16 per rev", "[aero][physics]") {
     ad::jacobian(model, Representation{}, X, {L.rdd() + i}, dM, dY);
     const double M = -dM(i, 0), C = -dC(i, 0), K = -dK(i, 0);
     const double I_beta = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
-    const double gamma = p.environment.air_density * r.aero.lift_slope * 2.0 * r.aero.semichord *
-                         std::pow(r.radius, 4) / I_beta;
+    const double gamma =
+        p.environment.air_density * r.aero.lift_slope * 2.0 * r.aero.semichord * std::pow(r.radius, 4) / I_beta;
     INFO("Omega " << omega << ", Lock number " << gamma);
     CHECK(M == Approx(I_beta).epsilon(1e-12));
     // real part of the root of M s^2 + C s + K, per rev
@@ -52,7 +52,9 @@ TEST_CASE("flap damping follows the lift slope, density and chord linearly", "[a
     Eigen::MatrixXd dC, dY;
     ad::jacobian(model, Representation{}, test::spinning_state(model), {L.rd() + L.blade_index(kFlap, 1)}, dC, dY);
     const double C = -dC(L.blade_index(kFlap, 1), 0);
-    if (scale == 1.0) reference = C;
-    else CHECK(C == Approx(2.0 * reference).epsilon(1e-12));
+    if (scale == 1.0)
+      reference = C;
+    else
+      CHECK(C == Approx(2.0 * reference).epsilon(1e-12));
   }
 }

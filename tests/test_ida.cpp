@@ -23,9 +23,8 @@ TEST_CASE("IDA: an oscillator and an index-1 DAE against their exact solutions",
       r.resize(2);
       r << yp(0) - y(1), yp(1) + y(0);
     };
-    const sim::DaeJacobian J = [](double, double cj, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd& M) {
-      M << cj, -1.0, 1.0, cj;
-    };
+    const sim::DaeJacobian J = [](double, double cj, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                  Eigen::MatrixXd& M) { M << cj, -1.0, 1.0, cj; };
     for (const sim::DaeJacobian* j : {&J, static_cast<const sim::DaeJacobian*>(nullptr)}) {
       const auto s = sim::ida_bdf(F, 0.0, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, -1.0), times, o, j);
       REQUIRE(s.t.size() == times.size());
@@ -46,8 +45,10 @@ TEST_CASE("IDA: an oscillator and an index-1 DAE against their exact solutions",
     if (t > 0.5) throw std::runtime_error("model failed");
     r = yp + y;
   };
-  CHECK_THROWS_WITH(sim::ida_bdf(bad, 0.0, Eigen::VectorXd::Ones(1), -Eigen::VectorXd::Ones(1), times, o), "model failed");
-  CHECK_THROWS_AS(sim::ida_bdf(bad, 0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(2), times, o), std::invalid_argument);
+  CHECK_THROWS_WITH(sim::ida_bdf(bad, 0.0, Eigen::VectorXd::Ones(1), -Eigen::VectorXd::Ones(1), times, o),
+                    "model failed");
+  CHECK_THROWS_AS(sim::ida_bdf(bad, 0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(2), times, o),
+                  std::invalid_argument);
 }
 
 TEST_CASE("the helicopter's implicit form: zero residual at the explicit rates, exact iteration matrix", "[sim][ida]") {

@@ -42,8 +42,7 @@ TEST_CASE("the stabilator schedule interpolates and limits as GenHel figure 5.1.
   CHECK(schedule_deg(s, 147.0, 0.7) == Approx(1.0027));
   CHECK(schedule_deg(s, 80.0, 0.0) == Approx(-3.001));
   // bilinear between them
-  CHECK(schedule_deg(s, 113.5, 0.6) ==
-        Approx(0.5 * (0.5 * (5.214 + 8.5) + 0.5 * (-2.2833 + 1.0027))));
+  CHECK(schedule_deg(s, 113.5, 0.6) == Approx(0.5 * (0.5 * (5.214 + 8.5) + 0.5 * (-2.2833 + 1.0027))));
   CHECK(schedule_deg(s, 55.0, 0.5) == Approx(0.5 * (42.0 + 5.214)));
   // limited to -8..39 deg: 42 deg at low speed, -10.5 deg at 147 kt and collective down
   CHECK(schedule_deg(s, 10.0, 0.4) == Approx(39.0));
@@ -62,7 +61,8 @@ TEST_CASE("the stabilator schedule interpolates and limits as GenHel figure 5.1.
   const AD v = trim::scheduled_incidence<AD>(s, u, p);
   const double h = 1e-6;
   CHECK(v.derivatives()(1) == Approx((trim::scheduled_incidence<double>(s, 100.0 * kKnot, 0.6 + h) -
-                                      trim::scheduled_incidence<double>(s, 100.0 * kKnot, 0.6 - h)) / (2 * h)));
+                                      trim::scheduled_incidence<double>(s, 100.0 * kKnot, 0.6 - h)) /
+                                     (2 * h)));
 }
 
 TEST_CASE("a trim flies the schedule and --hold overrides it", "[schedule][trim]") {

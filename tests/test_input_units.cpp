@@ -28,7 +28,8 @@ TEST_CASE("angles, rates and other inputs", "[units]") {
   for (const char* angle : {"pitch_0", "pitch_1s", "pitch_3", "theta_x", "theta_y", "theta_z", "theta_0TR", "i_TS1",
                             "i_TS5", "flap_1", "flap_1c", "lag_d", "torsion_2", "psi"})
     CHECK(is_angle_input(angle));
-  for (const char* rate : {"theta_y_dot", "flap_1_dot", "psi_dot"}) CHECK(input_quantity(rate) == InputQuantity::kAngularRate);
+  for (const char* rate : {"theta_y_dot", "flap_1_dot", "psi_dot"})
+    CHECK(input_quantity(rate) == InputQuantity::kAngularRate);
   for (const char* other : {"torque", "gust_x", "R_mx", "R_mx_dot", "lambda_0", "flap_moment_1", "lag_moment_2",
                             "flap_1_ddot", "theta_y_ddot", "collective", "nonsense"})
     CHECK(input_quantity(other) == InputQuantity::kOther);

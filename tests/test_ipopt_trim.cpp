@@ -172,7 +172,10 @@ TEST_CASE("reusing the Jacobian at an iterate that is already a trim changes no 
 }
 
 TEST_CASE("Ipopt and the hybrid baseline reach the same trim", "[trim][ipopt]") {
-  struct Point { const char* name; double speed; };
+  struct Point {
+    const char* name;
+    double speed;
+  };
   for (const Point p : {Point{"uh60a", 1.0}, Point{"uh60a", 100.0}, Point{"flt-rotor", 0.2}}) {
     DYNAMIC_SECTION(p.name << " at " << p.speed) {
       const Case c = load_case(p.name);
@@ -297,7 +300,8 @@ TEST_CASE("rotorad trim --solver ipopt on the command line", "[cli][trim][ipopt]
   const auto sq = test::run_cli("trim uh60a --speed 100 --solver hybrid-ad --objective power");
   CHECK(sq.exit_code == 2);
   CHECK(sq.output.find("ipopt") != std::string::npos);
-  const auto over = test::run_cli("trim uh60a --speed 100 --solver ipopt --set 'trim.fixed_controls=[\"theta_0TR\",\"i_TS1\"]'");
+  const auto over =
+      test::run_cli("trim uh60a --speed 100 --solver ipopt --set 'trim.fixed_controls=[\"theta_0TR\",\"i_TS1\"]'");
   CHECK(over.exit_code == 2);
   CHECK(over.output.find("--objective") != std::string::npos);
   const auto pw = test::run_cli(

@@ -55,8 +55,8 @@ struct Energy {
     VectorX<Dual> s(q.size());
     for (int i = 0; i < q.size(); ++i) s(i) = Dual(q(i), Eigen::Matrix<double, 1, 1>(qd(i)));
     auto fdof = [&](int i) { return s(nr + i); };
-    const Mat3<Dual> C_IF = rotation_about(Axis::kZ, fdof(2)) * rotation_about(Axis::kY, fdof(1)) *
-                            rotation_about(Axis::kX, fdof(0));
+    const Mat3<Dual> C_IF =
+        rotation_about(Axis::kZ, fdof(2)) * rotation_about(Axis::kY, fdof(1)) * rotation_about(Axis::kX, fdof(0));
     const Vec3<Dual> R(fdof(3), fdof(4), fdof(5));
     const double g = p.environment.gravity;
     T = 0.0;

@@ -26,7 +26,8 @@ nlohmann::json run_json(const std::string& args) {
 
 TEST_CASE("rotorad linearize writes a named state-space model", "[cli][linear]") {
   const auto j = run_json("linearize uh60a --speed 100");
-  for (const char* key : {"frame", "states", "inputs", "outputs", "A", "B", "C", "D", "eigenvalues"}) CHECK(j.contains(key));
+  for (const char* key : {"frame", "states", "inputs", "outputs", "A", "B", "C", "D", "eigenvalues"})
+    CHECK(j.contains(key));
   CHECK(j["frame"] == "nonrotating");
   const size_t n = j["states"].size(), m = j["inputs"].size(), p = j["outputs"].size();
   CHECK(n == 28);  // flap and lag of 4 blades with rates, 3 angles, 6 rates, 3 inflow states

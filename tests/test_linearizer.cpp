@@ -177,7 +177,8 @@ TEST_CASE("axisymmetric hover: the nonrotating model is constant over azimuth", 
   CHECK(std::isnan(avg.azimuth));
   // while the rotating model of the same trim does depend on the azimuth (fuselage coupling)
   const linear::Linearizer rot(model, c.linearization.selection, linear::Frame::kRotating);
-  const auto ra = linear::linearize_trim(rot, hb, run.result.V, 0.0), rb = linear::linearize_trim(rot, hb, run.result.V, 0.37);
+  const auto ra = linear::linearize_trim(rot, hb, run.result.V, 0.0),
+             rb = linear::linearize_trim(rot, hb, run.result.V, 0.37);
   CHECK((ra.A - rb.A).cwiseAbs().maxCoeff() > 1e-6 * ra.A.cwiseAbs().maxCoeff());
 }
 

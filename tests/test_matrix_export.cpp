@@ -188,8 +188,7 @@ TEST_CASE("write_mat writes a MATLAB level-5 header", "[matrix_export]") {
 TEST_CASE("write_mat rejects invalid variable names", "[matrix_export]") {
   const fs::path dir = fresh_dir("mat-names");
   const std::string path = (dir / "lin.mat").string();
-  const std::vector<std::string> bad = {"",    "1A",  "_A", "A-B",   "A B", "Ä",
-                                        "end", "for", std::string(64, 'a')};
+  const std::vector<std::string> bad = {"", "1A", "_A", "A-B", "A B", "Ä", "end", "for", std::string(64, 'a')};
   for (const std::string& name : bad) {
     INFO("name '" << name << "'");
     ExportSet set;
@@ -275,7 +274,8 @@ TEST_CASE("the .mat file loads in Octave", "[matrix_export][octave]") {
   const std::string path = (fresh_dir("mat-octave") / "lin.mat").string();
   write_mat(path, sample_set());
   const std::string script =
-      "S = load('" + path + "'); "
+      "S = load('" + path +
+      "'); "
       "assert(isequal(size(S.A), [3 5])); assert(S.A(2,3) == 23 + 1/3); assert(isnan(S.A(3,1))); "
       "assert(isinf(S.A(1,4))); assert(S.A(3,3) == 0.1); "
       "assert(isequal(size(S.one), [1 1])); assert(S.one == -2.5e-300); "

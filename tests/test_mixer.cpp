@@ -25,7 +25,7 @@ double percent(const nlohmann::json& j, const std::string& name) {
 // fixed by the mixer at the given stick positions (inches).
 std::pair<double, double> cyclic_flapping(const Eigen::Vector4d& inches) {
   const Case c = load_case("uh60a", {"trim.rotor_dofs=[\"flap\"]", "trim.fixed_dofs=[]", "trim.fixed_equations=[]",
-                                      "trim.fixed_controls=[]"});
+                                     "trim.fixed_controls=[]"});
   const Model model = build_model(c);
   trim::FlightCondition f;
   f.speed = 60.0 * 1.6878098571;
@@ -84,9 +84,9 @@ TEST_CASE("UH-60A stick signs: forward stick with speed, disk tilt with stick", 
   const auto [c0, s0] = cyclic_flapping(centre);
   const auto [cf, sf] = cyclic_flapping(centre + Eigen::Vector4d(1.0, 0.0, 0.0, 0.0));
   const auto [cr, sr] = cyclic_flapping(centre + Eigen::Vector4d(0.0, 1.0, 0.0, 0.0));
-  CHECK(cf - c0 > 0.005);         // forward stick: disk forward
+  CHECK(cf - c0 > 0.005);  // forward stick: disk forward
   CHECK(std::abs(sf - s0) < std::abs(cf - c0));
-  CHECK(sr - s0 < -0.005);        // right stick: disk right
+  CHECK(sr - s0 < -0.005);  // right stick: disk right
   CHECK(std::abs(cr - c0) < std::abs(sr - s0));
 }
 
@@ -99,11 +99,17 @@ TEST_CASE("mixer errors name the key", "[mixer][case]") {
     t.replace(p, from.size(), to);
     return t;
   };
-  struct Bad { std::string text; const char* key; const char* words; };
+  struct Bad {
+    std::string text;
+    const char* key;
+    const char* words;
+  };
   const std::vector<Bad> bad = {
       {with("outputs = [\"-pitch_1s\"", "outputs = [\"-pitch_9s\""), "mixer.outputs[0]", "unknown control"},
-      {with("travel_in = [10.0, 10.0, 10.0, 5.38]", "travel_in = [10.0, 10.0, 0.0, 5.38]"), "mixer.travel_in[2]", "> 0"},
-      {with("swash = [[11.3413, -5.6706, -5.6706], [0.0, -5.6706, 5.6706]", "swash = [[0.0, 0.0, 0.0], [0.0, -5.6706, 5.6706]"),
+      {with("travel_in = [10.0, 10.0, 10.0, 5.38]", "travel_in = [10.0, 10.0, 0.0, 5.38]"), "mixer.travel_in[2]",
+       "> 0"},
+      {with("swash = [[11.3413, -5.6706, -5.6706], [0.0, -5.6706, 5.6706]",
+            "swash = [[0.0, 0.0, 0.0], [0.0, -5.6706, 5.6706]"),
        "mixer.genhel", "singular"},
       {with("travel_in = [10.0, 10.0, 10.0, 5.38]", "travel_in = [10.0, 10.0, 10.0, 5.38]\ngain_deg_per_in = [[1.0]]"),
        "mixer", "exactly one"},

@@ -45,7 +45,8 @@ Averages averages(const trim::HarmonicBalance& hb, const Eigen::VectorXd& V) {
 
 double scale_of(const trim::MomentBudget& b) {
   double s = 0.0;
-  for (const auto& e : b.components) s = std::max({s, e.force_F.cwiseAbs().maxCoeff(), e.moment_F.cwiseAbs().maxCoeff()});
+  for (const auto& e : b.components)
+    s = std::max({s, e.force_F.cwiseAbs().maxCoeff(), e.moment_F.cwiseAbs().maxCoeff()});
   return s;
 }
 

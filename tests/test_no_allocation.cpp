@@ -76,9 +76,9 @@ TEST_CASE("evaluate does not allocate", "[performance][model]") {
     for (const Representation& rep : {Representation{}, nonrot}) {
       INFO(name);
       CHECK(allocations_during_evaluate<double>(model, rep, X) == 0);
-      CHECK(allocations_during_evaluate<AutoDiffN<8>>(model, rep, X) == 0);
+      CHECK(allocations_during_evaluate<AutoDiffN<8> >(model, rep, X) == 0);
 #ifndef ROTORAD_FEW_SCALARS
-      CHECK(allocations_during_evaluate<AutoDiffN<16>>(model, rep, X) == 0);
+      CHECK(allocations_during_evaluate<AutoDiffN<16> >(model, rep, X) == 0);
       CHECK(allocations_during_evaluate<SecondOrderScalar>(model, rep, X) == 0);
 #endif
     }

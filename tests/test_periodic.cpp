@@ -166,8 +166,8 @@ TEST_CASE("harmonics: the reconstruction of A(psi) converges to the direct linea
   // the seed's literal quadrature: its average is linear::averaged_model's A_0, and it tends to the
   // Galerkin coefficients
   const auto avg = linear::averaged_model(lin, *t.hb, t.V, M);
-  const periodic::HarmonicModel hq =
-      periodic::harmonic_model(lin, *t.hb, t.V, N, M, linear::Derivatives::kAD, 1e-5, periodic::HarmonicMethod::kQuadrature);
+  const periodic::HarmonicModel hq = periodic::harmonic_model(lin, *t.hb, t.V, N, M, linear::Derivatives::kAD, 1e-5,
+                                                              periodic::HarmonicMethod::kQuadrature);
   CHECK(max_abs(avg.A - hq.mean.A) <= 1e-12 * max_abs(avg.A));
   CHECK(max_abs(avg.B - hq.mean.B) <= 1e-12 * max_abs(avg.B));
   CHECK(max_abs(h.mean.A - hq.mean.A) <= 1e-4 * max_abs(avg.A));
@@ -260,7 +260,7 @@ TEST_CASE("axisymmetric hover: no harmonics, Floquet exponents equal the A_0 eig
     CHECK(std::abs(e.multiplier - std::exp(e.constant_coefficient * f.period)) < 1e-8);
   }
   WARN("Bousman hover: max relative |eta - lambda(A_0)| " << worst << ", " << f.monodromy.steps << " steps, "
-                                                           << f.monodromy.evaluations << " evaluations");
+                                                          << f.monodromy.evaluations << " evaluations");
   // every A_0 eigenvalue is matched exactly once
   std::vector<int> used;
   for (const auto& e : f.exponents) used.push_back(e.constant_index);
@@ -295,9 +295,10 @@ TEST_CASE("flap-only rotor at mu = 0.3: Floquet exponents against the periodic f
     for (int i = 0; i < 2; ++i) expected.push_back(classical[i]), expected_rf.push_back(with_reverse_flow[i]);
   const double d_classical = worst_pairing(exponents_of(f), expected, 1.0);
   const double d_reverse = worst_pairing(exponents_of(f), expected_rf, 1.0);
-  WARN("flap-only rotor, gamma = 8, mu = 0.3: model exponent " << f.exponents[0].exponent << "; classical equation "
-       << classical[0] << " / " << classical[1] << " (max distance modulo i " << d_classical
-       << "); with reverse flow " << with_reverse_flow[0] << " / " << with_reverse_flow[1] << " (" << d_reverse << ")");
+  WARN("flap-only rotor, gamma = 8, mu = 0.3: model exponent "
+       << f.exponents[0].exponent << "; classical equation " << classical[0] << " / " << classical[1]
+       << " (max distance modulo i " << d_classical << "); with reverse flow " << with_reverse_flow[0] << " / "
+       << with_reverse_flow[1] << " (" << d_reverse << ")");
   // the classical equation neglects reverse flow (u_T instead of |u_T|), a few-percent effect at
   // mu = 0.3 on the damping; with the reverse-flow integrals the equation is the model's linear
   // flap equation apart from O(beta^2) kinematics of the trim flapping and the O(b/R) pitch-rate
@@ -307,11 +308,14 @@ TEST_CASE("flap-only rotor at mu = 0.3: Floquet exponents against the periodic f
   CHECK(d_reverse < 2e-3 * size);
   CHECK(d_reverse < d_classical);
   // and the model differs from the constant-coefficient (averaged) roots: the check has teeth
-  const double d_constant = worst_pairing(exponents_of(f), [&] {
-    std::vector<cd> v;
-    for (const auto& m : linear::modes(A0)) v.push_back(m.eigenvalue);
-    return v;
-  }(), 1.0);
+  const double d_constant = worst_pairing(
+      exponents_of(f),
+      [&] {
+        std::vector<cd> v;
+        for (const auto& m : linear::modes(A0)) v.push_back(m.eigenvalue);
+        return v;
+      }(),
+      1.0);
   WARN("flap-only rotor: constant-coefficient roots differ from the Floquet exponents by " << d_constant);
   CHECK(d_constant > 5.0 * d_reverse);
 }
@@ -353,8 +357,8 @@ TEST_CASE("rotating and nonrotating coordinates give the same Floquet exponents 
     CHECK(fn.monodromy.converged);
     CHECK(fn.fundamental_frequency == Approx(2.0 * omega));  // nb = 4: nb Omega / 2
     const double d = worst_pairing(exponents_of(fr), exponents_of(fn), omega);
-    WARN("UH-60A 100 kt: rotating vs nonrotating exponents, max distance modulo i Omega " << d << " 1/s ("
-         << fr.monodromy.evaluations << " + " << fn.monodromy.evaluations << " evaluations of A)");
+    WARN("UH-60A 100 kt: rotating vs nonrotating exponents, max distance modulo i Omega "
+         << d << " 1/s (" << fr.monodromy.evaluations << " + " << fn.monodromy.evaluations << " evaluations of A)");
     CHECK(d < 1e-5);
     // the nonrotating resolution puts every exponent next to its constant-coefficient root
     for (const auto& e : fn.exponents) {
@@ -415,11 +419,12 @@ TEST_CASE("monodromy integration: a closed form and the error estimates", "[peri
   // a model that is not finite is an error, not an endless bisection
   auto nan = [](double) { return Eigen::MatrixXd::Constant(1, 1, std::nan("")); };
   CHECK_THROWS_AS(periodic::monodromy(nan, omega, period), std::runtime_error);
-  CHECK_THROWS_AS(periodic::monodromy(jump, omega, period, [] {
-                    periodic::MonodromyOptions o;
-                    o.steps = 3;
-                    return o;
-                  }()),
+  CHECK_THROWS_AS(periodic::monodromy(jump, omega, period,
+                                      [] {
+                                        periodic::MonodromyOptions o;
+                                        o.steps = 3;
+                                        return o;
+                                      }()),
                   std::invalid_argument);
 }
 
@@ -515,11 +520,10 @@ TEST_CASE("rotorad periodic: JSON, trims that do not converge, bad options", "[p
     CHECK(r.output.find("A0") == std::string::npos);
   }
   SECTION("bad options: exit 2") {
-    for (const std::string args : {"periodic uh60a --frame sideways", "periodic uh60a --harmonics 4 --points 5",
-                                   "periodic uh60a --harmonics -1", "periodic uh60a --derivatives exact",
-                                   "periodic uh60a --floquet --floquet-steps 3", "periodic no-such-case",
-                                   "periodic uh60a --out result.txt",
-                                   "periodic uh60a --points abc"}) {
+    for (const std::string args :
+         {"periodic uh60a --frame sideways", "periodic uh60a --harmonics 4 --points 5", "periodic uh60a --harmonics -1",
+          "periodic uh60a --derivatives exact", "periodic uh60a --floquet --floquet-steps 3", "periodic no-such-case",
+          "periodic uh60a --out result.txt", "periodic uh60a --points abc"}) {
       const auto r = test::run_cli(args);
       INFO(args << "\n" << r.output);
       CHECK(r.exit_code == 2);

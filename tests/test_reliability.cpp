@@ -51,9 +51,9 @@ trim::FlightCondition airspeed_kt(double kt) {
   return f;
 }
 
-const std::vector<std::string> kEmptyTrim{"trim.rotor_dofs=[]", "trim.augmented=[]", "trim.fixed_dofs=[]",
-                                          "trim.fixed_equations=[]", "trim.fixed_controls=[]",
-                                          "trim.blade_control_types=[]"};
+const std::vector<std::string> kEmptyTrim{"trim.rotor_dofs=[]",     "trim.augmented=[]",
+                                          "trim.fixed_dofs=[]",     "trim.fixed_equations=[]",
+                                          "trim.fixed_controls=[]", "trim.blade_control_types=[]"};
 
 }  // namespace
 
@@ -197,7 +197,8 @@ TEST_CASE("a singular mass matrix names every DOF without inertia, whatever the 
   // a singular coupling without a zero column: both DOF of the null direction are named
   Eigen::MatrixXd C(2, 2);
   C << 1, 1, 1, 1;
-  CHECK_THROWS_WITH(linear::check_mass_matrix(C, {"x_ddot", "y_ddot"}, "test"), Contains("x_ddot, y_ddot have no inertia"));
+  CHECK_THROWS_WITH(linear::check_mass_matrix(C, {"x_ddot", "y_ddot"}, "test"),
+                    Contains("x_ddot, y_ddot have no inertia"));
 }
 
 TEST_CASE("a linear model without inputs has an empty B (no solve on an empty block)", "[reliability][linear]") {
@@ -215,7 +216,8 @@ TEST_CASE("a linear model without inputs has an empty B (no solve on an empty bl
   CHECK(ss.A.rows() > 0);
 }
 
-TEST_CASE("the body-axis model of a linearization without inputs has an empty B (it crashed)", "[reliability][linear]") {
+TEST_CASE("the body-axis model of a linearization without inputs has an empty B (it crashed)",
+          "[reliability][linear]") {
   // linearize uh60a --speed 100 --reduce body8 --inputs controls without blade or fixed controls:
   // body8 took the maximum of an empty row of D through a null pointer (SIGSEGV, exit 139)
   Case c = load_case("uh60a");
@@ -290,7 +292,10 @@ TEST_CASE("the downwash cache is a policy of the caller; a failed write is a war
   setenv("TMPDIR", "/proc", 1);  // exists, but no directory can be made in it
   std::vector<std::string> w2;
   const Model m = build_model(unwritable, ModelBuildOptions{DownwashCache::kReadWrite}, &w2);
-  if (old_tmp) setenv("TMPDIR", saved.c_str(), 1); else unsetenv("TMPDIR");
+  if (old_tmp)
+    setenv("TMPDIR", saved.c_str(), 1);
+  else
+    unsetenv("TMPDIR");
   REQUIRE(w2.size() == 1);
   CHECK_THAT(w2[0], Contains("could not be cached") && Contains("/proc/rotorad-no/x.downwash.json"));
   CHECK(m.has_downwash());
@@ -306,7 +311,8 @@ TEST_CASE("the simulator refuses an infinite horizon and an unresolvable toleran
   CHECK_THROWS_AS(s.simulate(0.1, std::numeric_limits<double>::quiet_NaN(), 3), std::invalid_argument);
 }
 
-TEST_CASE("faults are typed where they are found: user data, failed results and broken preconditions", "[reliability]") {
+TEST_CASE("faults are typed where they are found: user data, failed results and broken preconditions",
+          "[reliability]") {
   // core/case_error.h: InvalidInput for data a layer cannot use (analysis/ names its file and key),
   // OperationFailed for a result that cannot be had, std::invalid_argument alone for a caller's
   // broken precondition, which must not be reported as a bad case file

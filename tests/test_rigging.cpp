@@ -92,8 +92,8 @@ TEST_CASE("the rigging reproduces GenHel's gains in degrees per inch", "[rigging
   CHECK(a1s_b1s(kCol)(0) == Approx(-0.16 * 1.60));
   CHECK(a1s_b1s(kCol)(1) == Approx(0.29 * 1.60));
   CHECK(a1s_b1s(kPed)(1) == Approx(-0.2936 * -5.539));
-  CHECK(a1s_b1s(kLon)(1) == Approx(2.83));   // forward stick (inches from the aft end) raises B1S
-  CHECK(a1s_b1s(kLat)(0) == Approx(1.60));   // right stick raises A1S
+  CHECK(a1s_b1s(kLon)(1) == Approx(2.83));  // forward stick (inches from the aft end) raises B1S
+  CHECK(a1s_b1s(kLat)(0) == Approx(1.60));  // right stick raises A1S
 }
 
 TEST_CASE("the travels are centred on the head travel limits, by either reference", "[rigging][mixer]") {
@@ -138,8 +138,9 @@ TEST_CASE("the travels are centred on the head travel limits, by either referenc
   CHECK((centred.bias - m.bias).cwiseAbs().maxCoeff() > 0.0);
 }
 
-TEST_CASE("a travel reference per mixed input: uh60a-ballin's lateral stops at the head limits with the collective down",
-          "[rigging][mixer]") {
+TEST_CASE(
+    "a travel reference per mixed input: uh60a-ballin's lateral stops at the head limits with the collective down",
+    "[rigging][mixer]") {
   const double c_ = std::cos(-9.7 * kDeg), s_ = std::sin(-9.7 * kDeg);
   enum { kLon, kLat, kCol, kPed };
   const MixerParameters& built = load_case("uh60a-ballin").helicopter.mixer;
@@ -197,11 +198,13 @@ TEST_CASE("rigging errors name the key", "[rigging][case_file]") {
                     Catch::Contains("mixer.rigging.swashplate_phase_deg"));
   CHECK_THROWS_WITH(load_case("uh60a-ballin", {"mixer.rigging.gains.KXCTH0=0.0"}),
                     Catch::Contains("mixer.rigging.gains.KXCTH0"));
-  CHECK_THROWS_WITH(load_case("uh60a-ballin", {"mixer.inputs=[\"lateral\", \"longitudinal\", \"collective\", \"pedal\"]"}),
-                    Catch::Contains("mixer.inputs"));
+  CHECK_THROWS_WITH(
+      load_case("uh60a-ballin", {"mixer.inputs=[\"lateral\", \"longitudinal\", \"collective\", \"pedal\"]"}),
+      Catch::Contains("mixer.inputs"));
 }
 
-TEST_CASE("the swashplate phase's sign: a forward-stick step tilts the disk forward, not sideways", "[rigging][physics]") {
+TEST_CASE("the swashplate phase's sign: a forward-stick step tilts the disk forward, not sideways",
+          "[rigging][physics]") {
   Eigen::VectorXd base(4), step(4);
   base << 5.0, 5.0, 6.0, 2.69;
   step = base;

@@ -77,7 +77,8 @@ TEST_CASE("the Jacobian's tangents by second-order AD equal Richardson differenc
   Eigen::MatrixXd dXs(L.size_x(), 2);
   dXs.col(0) = dX;
   dXs.col(1) = dX;
-  const Model seeded = ad::seeded_copy(model, {ad::ModelCoefficient::kSectionDrag0, ad::ModelCoefficient::kSectionLiftSlope});
+  const Model seeded =
+      ad::seeded_copy(model, {ad::ModelCoefficient::kSectionDrag0, ad::ModelCoefficient::kSectionLiftSlope});
   std::vector<int> columns;
   for (int i = 0; i < L.size_x(); ++i) columns.push_back(i);
   const Representation rep = lin.representation();
@@ -188,7 +189,8 @@ TEST_CASE("the second-order jet's rules equal Eigen's nested AutoDiffScalar", "[
   CHECK(z.jt.allFinite());
 }
 
-TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two chord steps", "[second-order][tail-rotor]") {
+TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two chord steps",
+          "[second-order][tail-rotor]") {
   // the UH-60A's tail rotor in forward flight; inputs x = (air velocity in T, collective), a
   // tangent d of them: d/ds of the Jacobian of (thrust, torque, F_x, M_y) against Richardson of
   // exact first-order Jacobians at x +- h d. One chord step (the first-order count) would leave the
@@ -210,8 +212,8 @@ TEST_CASE("the tail rotor's inflow solve gives exact second derivatives with two
     return J;
   };
   const double h = 1e-3;
-  const Eigen::Matrix4d reference = (4.0 * (jacobian_at(h / 2) - jacobian_at(-h / 2)) / h -
-                                     (jacobian_at(h) - jacobian_at(-h)) / (2.0 * h)) / 3.0;
+  const Eigen::Matrix4d reference =
+      (4.0 * (jacobian_at(h / 2) - jacobian_at(-h / 2)) / h - (jacobian_at(h) - jacobian_at(-h)) / (2.0 * h)) / 3.0;
   // (header-only: the scalar type exists in every build, so this runs in ROTORAD_FEW_SCALARS builds too)
   using S = SecondOrderScalar;
   const auto input = [&](int i) {
@@ -267,7 +269,8 @@ TEST_CASE("quasi-static, body8 and pilot-input models carry their tangents exact
   const auto smooth = [](int rows, int cols, double phase) {
     Eigen::MatrixXd x(rows, cols);
     for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j) x(i, j) = std::sin(phase + 1.3 * i * i + 0.7 * j + 0.37 * i * j) + (i == j ? 3.0 : 0.0);
+      for (int j = 0; j < cols; ++j)
+        x(i, j) = std::sin(phase + 1.3 * i * i + 0.7 * j + 0.37 * i * j) + (i == j ? 3.0 : 0.0);
     return x;
   };
   m.A = smooth(13, 13, 0.1) - 6.0 * Eigen::MatrixXd::Identity(13, 13);
@@ -318,7 +321,8 @@ TEST_CASE("quasi-static, body8 and pilot-input models carry their tangents exact
   CHECK(max_abs(no_c[0].A - dA) > 1e-3 * max_abs(dA));
 }
 
-TEST_CASE("vacuum lag frequency by second-order AD: d(nu^2)/dK = 1/(I Omega^2) to round-off", "[second-order][physics]") {
+TEST_CASE("vacuum lag frequency by second-order AD: d(nu^2)/dK = 1/(I Omega^2) to round-off",
+          "[second-order][physics]") {
   const bool exact = ad::has_second_order();  // (else the difference path, to its truncation)
   Case c;
   c.source = "test";
@@ -436,9 +440,11 @@ TEST_CASE("UH-60A 100 kt body8: exact dA/dp by second-order AD equals the differ
   const auto at = analysis::sensitivity(t.c, *t.model, {exact[1]}, o);
   const auto at_d = analysis::sensitivity(t.c, *t.model, {differenced[1]}, o);
   CHECK(at.parameters[0].linear == "ad");
-  CHECK(max_abs(at.linear_sensitivity->A[0] - at_d.linear_sensitivity->A[0]) <= 1e-7 * max_abs(at.linear_sensitivity->A[0]));
+  CHECK(max_abs(at.linear_sensitivity->A[0] - at_d.linear_sensitivity->A[0]) <=
+        1e-7 * max_abs(at.linear_sensitivity->A[0]));
   // (D's derivative is small beside the rest: the differences' rounding shows at 5e-7 of it)
-  CHECK(max_abs(at.linear_sensitivity->D[0] - at_d.linear_sensitivity->D[0]) <= 1e-6 * max_abs(at.linear_sensitivity->D[0]));
+  CHECK(max_abs(at.linear_sensitivity->D[0] - at_d.linear_sensitivity->D[0]) <=
+        1e-6 * max_abs(at.linear_sensitivity->D[0]));
 }
 
 TEST_CASE("UH-60A eigenvalue derivatives as bilinear forms w dA v equal those of the exact dA/dp",
@@ -449,8 +455,9 @@ TEST_CASE("UH-60A eigenvalue derivatives as bilinear forms w dA v equal those of
   // states' azimuth rate, the shaft tilt the downwash tables' geometry): two passes of the
   // second-order scalar, the second with two coefficients and two tangents of the state only
   std::vector<analysis::CaseParameter> params;
-  for (const char* k : {"rotor.aero.lift_slope", "environment.air_density", "fuselage.cg.station", "tail.surfaces[0].area",
-                        "rotor.blade.mass", "rotor.springs.lag_damper.damping", "rotor.omega", "fuselage.shaft_tilt.pitch"})
+  for (const char* k :
+       {"rotor.aero.lift_slope", "environment.air_density", "fuselage.cg.station", "tail.surfaces[0].area",
+        "rotor.blade.mass", "rotor.springs.lag_damper.damping", "rotor.omega", "fuselage.shaft_tilt.pitch"})
     params.push_back(case_parameter(name, {}, k, t.model));
   const size_t n_seeded = 6;
   analysis::SensitivityOptions o;
@@ -462,10 +469,11 @@ TEST_CASE("UH-60A eigenvalue derivatives as bilinear forms w dA v equal those of
     linear::Frame frame;
     std::optional<double> azimuth_deg;
   };
-  const Setting settings[] = {{"body8, averaged", analysis::Reduction::kBody8, linear::Frame::kNonrotating, std::nullopt},
-                              {"quasi-static, averaged", analysis::Reduction::kQuasiStatic, linear::Frame::kNonrotating, std::nullopt},
-                              {"unreduced, averaged", analysis::Reduction::kNone, linear::Frame::kNonrotating, std::nullopt},
-                              {"unreduced, rotating at 30 deg", analysis::Reduction::kNone, linear::Frame::kRotating, 30.0}};
+  const Setting settings[] = {
+      {"body8, averaged", analysis::Reduction::kBody8, linear::Frame::kNonrotating, std::nullopt},
+      {"quasi-static, averaged", analysis::Reduction::kQuasiStatic, linear::Frame::kNonrotating, std::nullopt},
+      {"unreduced, averaged", analysis::Reduction::kNone, linear::Frame::kNonrotating, std::nullopt},
+      {"unreduced, rotating at 30 deg", analysis::Reduction::kNone, linear::Frame::kRotating, 30.0}};
   for (const Setting& st : settings) {
     INFO(st.what);
     o.linearize.reduce = st.reduce;
@@ -500,7 +508,8 @@ TEST_CASE("UH-60A eigenvalue derivatives as bilinear forms w dA v equal those of
           CHECK(std::isnan(bilinear(i).real()));
           continue;
         }
-        INFO("eigenvalue " << es.decomposition.eigenvalues(i) << ": w dA v " << from_dA(i) << ", bilinear " << bilinear(i));
+        INFO("eigenvalue " << es.decomposition.eigenvalues(i) << ": w dA v " << from_dA(i) << ", bilinear "
+                           << bilinear(i));
         CHECK(std::abs(bilinear(i) - from_dA(i)) <= tolerance * scale);
         ++compared;
       }

@@ -94,6 +94,6 @@ TEST_CASE("lift from upward air is upward in forward and reverse flow; drag foll
     CHECK(l.force_z > 0.0);
   }
   const SectionLoads<double> d = s(flow(30.0, 0.0));
-  CHECK(d.force_y == Approx(-1.2 * 0.1 * 30.0 * 30.0 * 0.02));  // drag toward the trailing edge
+  CHECK(d.force_y == Approx(-1.2 * 0.1 * 30.0 * 30.0 * 0.02));    // drag toward the trailing edge
   CHECK(s(flow(0.0, 0.0)).force_z == Approx(0.0).margin(1e-12));  // finite at zero speed
 }

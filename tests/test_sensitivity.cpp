@@ -113,7 +113,7 @@ TEST_CASE("repeated and defective eigenvalues are refused, not differentiated", 
   const auto er = linear::eigen_decomposition(repeated);
   CHECK_FALSE(er.simple[0]);  // 1, 1
   CHECK_FALSE(er.simple[1]);
-  REQUIRE(er.simple[2]);      // 2 is simple: its derivative is w^H dA v = 1
+  REQUIRE(er.simple[2]);  // 2 is simple: its derivative is w^H dA v = 1
   CHECK(linear::eigenvalue_derivatives(er, dA)(2).real() == Approx(1.0).epsilon(1e-14));
   CHECK(er.reason[0].find("repeated") != std::string::npos);
 }
@@ -129,9 +129,8 @@ TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)"
   c.helicopter.environment.air_density = 3.0;
   const Model model(c.helicopter);
   const double rho = c.helicopter.environment.air_density;
-  const auto p = parameter(c, "environment.air_density", rho, [](HelicopterParameters& h, double v) {
-    h.environment.air_density = v;
-  });
+  const auto p = parameter(c, "environment.air_density", rho,
+                           [](HelicopterParameters& h, double v) { h.environment.air_density = v; });
   analysis::SensitivityOptions o;
   const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
   REQUIRE(s.eigenvalue_sensitivity);
@@ -158,7 +157,8 @@ TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)"
   const auto& ea = *a.eigenvalue_sensitivity;
   for (Eigen::Index i = 0; i < 6; ++i) {
     INFO("eigenvalue " << ea.decomposition.eigenvalues(i));
-    CHECK(ea.d_dp(i, 0).real() / r.omega == Approx(-gamma / (16.0 * rho)).epsilon(ad::has_second_order() ? 1e-11 : 1e-8));
+    CHECK(ea.d_dp(i, 0).real() / r.omega ==
+          Approx(-gamma / (16.0 * rho)).epsilon(ad::has_second_order() ? 1e-11 : 1e-8));
   }
 }
 
@@ -347,8 +347,9 @@ TEST_CASE("case keys as parameters: numeric keys by name, clear errors for the r
 }
 
 TEST_CASE("rotorad sensitivity: ranked table, JSON, files and exit codes", "[sensitivity][cli]") {
-  const auto ok = test::run_cli("sensitivity uh60a --speed 100 --reduce body8 --param environment.air_density "
-                                "--param fuselage.cg.station --json");
+  const auto ok = test::run_cli(
+      "sensitivity uh60a --speed 100 --reduce body8 --param environment.air_density "
+      "--param fuselage.cg.station --json");
   REQUIRE(ok.exit_code == 0);
   const auto j = nlohmann::json::parse(ok.output);
   CHECK(j["of"] == "eigenvalues");
@@ -356,8 +357,9 @@ TEST_CASE("rotorad sensitivity: ranked table, JSON, files and exit codes", "[sen
   CHECK(j["eigenvalues"].size() == 8);
   CHECK(j["linear"]["A"].size() == 8);
   CHECK(!j["linear"].contains("derivatives"));  // (dA/dp: --of linear)
-  const auto with_derivatives = test::run_cli("sensitivity uh60a --speed 100 --reduce body8 --of linear "
-                                              "--param fuselage.cg.station --json");
+  const auto with_derivatives = test::run_cli(
+      "sensitivity uh60a --speed 100 --reduce body8 --of linear "
+      "--param fuselage.cg.station --json");
   REQUIRE(with_derivatives.exit_code == 0);
   CHECK(nlohmann::json::parse(with_derivatives.output)["linear"]["derivatives"].size() == 1);
   const auto table = test::run_cli("sensitivity uh60a --speed 100 --reduce body8 --param fuselage.cg.station");
@@ -401,9 +403,8 @@ TEST_CASE("model partials dE/dp: the flap damping moment is linear in the air de
   const Layout& L = model.layout();
   Eigen::VectorXd X = test::spinning_state(model);
   X(L.rd() + L.blade_index(kFlap, 0)) = 0.3;
-  const auto p = parameter(c, "environment.air_density", 2.0, [](HelicopterParameters& h, double v) {
-    h.environment.air_density = v;
-  });
+  const auto p = parameter(c, "environment.air_density", 2.0,
+                           [](HelicopterParameters& h, double v) { h.environment.air_density = v; });
   const auto m = analysis::model_sensitivity(model, {p}, X, Representation{});
   Eigen::VectorXd E(L.size_e()), Y(L.size_y()), E0(L.size_e()), Y0(L.size_y());
   evaluate<double>(model, Representation{}, X, E, Y);
@@ -416,7 +417,8 @@ TEST_CASE("model partials dE/dp: the flap damping moment is linear in the air de
   CHECK_THROWS_AS(analysis::model_sensitivity(model, {p}, X, Representation{}, 0.5), OptionError);
 }
 
-TEST_CASE("--of model: the UH-60A's blade loads at its 100 kt trim state are linear in the air density", "[sensitivity][model]") {
+TEST_CASE("--of model: the UH-60A's blade loads at its 100 kt trim state are linear in the air density",
+          "[sensitivity][model]") {
   // With the state held (the inflow states too), the blades' aerodynamic loads are proportional to
   // rho and nothing else in their equations depends on it (C_T, and so the inflow equations, is
   // rho-free at fixed loads per rho), so the rotor and inflow rows are affine in rho:
@@ -475,7 +477,8 @@ TEST_CASE("--of model: the UH-60A's blade loads at its 100 kt trim state are lin
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("section coefficients are AD inputs: exact partials of the model at a held state", "[sensitivity][model][ad]") {
+TEST_CASE("section coefficients are AD inputs: exact partials of the model at a held state",
+          "[sensitivity][model][ad]") {
   // At a held state the blades' section loads are affine in a, d0, d1, d2, m0 and m1 (eq. 99-104),
   // so the rotor and inflow rows are too: E(p + dp) - E(p) = dp dE/dp to round-off. The fixed-DOF
   // rows are not (the main rotor's wake at the tail follows its thrust): there the seeded
@@ -508,7 +511,8 @@ TEST_CASE("section coefficients are AD inputs: exact partials of the model at a 
     CHECK(rd.parameters[k].partials == "difference");
     const double dp = params[k].value != 0.0 ? 0.5 * params[k].value : 1e-2;
     Eigen::VectorXd E(L.size_e()), Y(L.size_y());
-    evaluate<double>(*params[k].rebuild(params[k].value + dp).model, trim::HarmonicBalance::representation(), mp.X, E, Y);
+    evaluate<double>(*params[k].rebuild(params[k].value + dp).model, trim::HarmonicBalance::representation(), mp.X, E,
+                     Y);
     const Eigen::VectorXd difference = (E - mp.E) / dp;
     const Eigen::VectorXd dE = mp.dE_dp.col(static_cast<Eigen::Index>(k));
     const double scale = dE.cwiseAbs().maxCoeff();
@@ -529,7 +533,8 @@ TEST_CASE("section coefficients are AD inputs: exact partials of the model at a 
   for (const auto& p : m.parameters) CHECK(p.partials == "ad");
 }
 
-TEST_CASE("trim sensitivities with the exact section partials equal those of the differenced ones", "[sensitivity][ad]") {
+TEST_CASE("trim sensitivities with the exact section partials equal those of the differenced ones",
+          "[sensitivity][ad]") {
   const std::string name = "uh60a";
   const Case c = load_case(name);
   const auto model = std::make_shared<const Model>(build_model(c));
@@ -564,7 +569,8 @@ TEST_CASE("trim sensitivities with the exact section partials equal those of the
         1e-6 * d.trim_sensitivity.d_dp.cwiseAbs().maxCoeff());
 }
 
-TEST_CASE("springs, dampers and the lag damper are AD inputs: exact partials at a held state", "[sensitivity][model][ad]") {
+TEST_CASE("springs, dampers and the lag damper are AD inputs: exact partials at a held state",
+          "[sensitivity][model][ad]") {
   // The hinge moments are affine in every spring and damper coefficient and in the lag damper's
   // stiffness, damping and zero angle (eq. 84-91, Howlett's damper), and nothing else depends on
   // them: every row of E follows E(p + dp) - E(p) = dp dE/dp to round-off. The damper's arm enters
@@ -630,8 +636,8 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
   const auto model = std::make_shared<const Model>(build_model(c));
   const Layout& L = model->layout();
   const Eigen::VectorXd X = test::random_state(*model, 11, 0.05);
-  const std::vector<std::string> keys{"fuselage.mass",         "fuselage.inertia.ixx",  "fuselage.inertia.iyy",
-                                      "fuselage.inertia.izz",  "fuselage.inertia.ixz",  "tail.surfaces[0].area",
+  const std::vector<std::string> keys{"fuselage.mass",        "fuselage.inertia.ixx", "fuselage.inertia.iyy",
+                                      "fuselage.inertia.izz", "fuselage.inertia.ixz", "tail.surfaces[0].area",
                                       "tail.surfaces[2].area"};
   const auto [params, differenced] = seeded_and_differenced(name, model, keys);
   // a surface the model does not have is not a coefficient it carries
@@ -643,7 +649,8 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
   for (size_t k = 0; k < keys.size(); ++k) {
     INFO(keys[k]);
     CHECK(m.parameters[k].partials == "ad");
-    const Eigen::VectorXd dE = m.dE_dp.col(static_cast<Eigen::Index>(k)), dY = m.dY_dp.col(static_cast<Eigen::Index>(k));
+    const Eigen::VectorXd dE = m.dE_dp.col(static_cast<Eigen::Index>(k)),
+                          dY = m.dY_dp.col(static_cast<Eigen::Index>(k));
     const double scale = dE.cwiseAbs().maxCoeff();
     REQUIRE(scale > 0.0);
     CHECK((dE - d.dE_dp.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff() <= 1e-7 * scale);
@@ -658,7 +665,8 @@ TEST_CASE("the fuselage's mass and inertia and the tail surfaces' areas are AD i
     CHECK(((Y - Y0) / dp - dY).cwiseAbs().maxCoeff() <= 1e-9 * y_scale);
     // the coefficient's copy is the rebuilt model
     Eigen::VectorXd Ec(L.size_e()), Yc(L.size_y());
-    evaluate<double>(ad::coefficient_copy(*model, *params[k].coefficient, params[k].value + dp), Representation{}, X, Ec, Yc);
+    evaluate<double>(ad::coefficient_copy(*model, *params[k].coefficient, params[k].value + dp), Representation{}, X,
+                     Ec, Yc);
     CHECK((Ec - E).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + E.cwiseAbs().maxCoeff()));
   }
   // a seed on the wrong parameter fails: the mass's derivative is not the inertia's
@@ -676,9 +684,9 @@ TEST_CASE("the air density, the blade's mass, c.g., offset and twist, the semich
   const auto model = std::make_shared<const Model>(build_model(c));
   const Layout& L = model->layout();
   const Eigen::VectorXd X = test::random_state(*model, 12, 0.05);
-  const std::vector<std::string> keys{"environment.air_density", "rotor.blade.mass",    "rotor.blade.cg[0]",
+  const std::vector<std::string> keys{"environment.air_density", "rotor.blade.mass",      "rotor.blade.cg[0]",
                                       "rotor.first_offset",      "rotor.aero.twist_root", "rotor.aero.twist_slope",
-                                      "rotor.aero.semichord",    "fuselage.cg.station", "fuselage.cg.buttline",
+                                      "rotor.aero.semichord",    "fuselage.cg.station",   "fuselage.cg.buttline",
                                       "fuselage.cg.waterline"};
   const auto [params, differenced] = seeded_and_differenced(name, model, keys);
   const auto m = analysis::model_sensitivity(*model, params, X, Representation{});
@@ -719,8 +727,9 @@ TEST_CASE("the air density, the blade's mass, c.g., offset and twist, the semich
   // a case whose aerodynamic span ends at the tip (x2 defaults to R - e - f, which moves with the
   // offset when the case is rebuilt) cannot carry the first offset: it is differenced
   const auto at_tip = std::make_shared<const Model>(build_model(load_case(name, {"rotor.aero.x2=25.58"})));
-  REQUIRE(at_tip->parameters().rotor.aero.x2 ==
-          at_tip->parameters().rotor.radius - at_tip->parameters().rotor.first_offset - at_tip->parameters().rotor.second_offset);
+  REQUIRE(at_tip->parameters().rotor.aero.x2 == at_tip->parameters().rotor.radius -
+                                                    at_tip->parameters().rotor.first_offset -
+                                                    at_tip->parameters().rotor.second_offset);
   CHECK_FALSE(ad::can_seed(*at_tip, ad::ModelCoefficient::kFirstOffset));
   CHECK(ad::can_seed(*at_tip, ad::ModelCoefficient::kBladeMass));
 }

@@ -39,8 +39,8 @@ TEST_CASE("input signals over time", "[sim][inputs]") {
   auto value = [&](const std::string& spec, double t) { return sim::parse_input(spec, mixer, kControls).value(t); };
   CHECK(value("collective:step:1in@0.5s", 0.49) == 0.0);
   CHECK(value("collective:step:1in@0.5s", 0.5) == 1.0);
-  CHECK(value("collective:step:10%@0", 1.0) == Approx(1.0));     // 10 % of 10 in
-  CHECK(value("pedal:step:10%@0", 1.0) == Approx(0.538));       // 10 % of 5.38 in
+  CHECK(value("collective:step:10%@0", 1.0) == Approx(1.0));  // 10 % of 10 in
+  CHECK(value("pedal:step:10%@0", 1.0) == Approx(0.538));     // 10 % of 5.38 in
   CHECK(value("pitch_0:step:1deg@0", 1.0) == Approx(kRad));
   CHECK(value("pitch_0:step:0.01rad@0", 1.0) == Approx(0.01));
   CHECK(value("torque:step:1000@0", 1.0) == Approx(1000.0));  // not an angle: the case's units
@@ -61,11 +61,12 @@ TEST_CASE("input signals over time", "[sim][inputs]") {
   CHECK(value("collective:csv:" + csv, 9.0) == Approx(2.0));
   CHECK(value("collective:csv:" + csv, -1.0) == 0.0);
   // pilot inputs go through the mixer
-  const auto du = sim::control_deltas({sim::parse_input("collective:step:1in@0", mixer, kControls)}, mixer, kControls, 1.0);
+  const auto du =
+      sim::control_deltas({sim::parse_input("collective:step:1in@0", mixer, kControls)}, mixer, kControls, 1.0);
   CHECK(du(0) == Approx(mixer.gain(2, 2)));  // pitch_0 per inch of collective
   for (const char* bad : {"nothing:step:1@0", "collective:wobble:1@0", "collective:step:1deg@0", "pitch_0:step:1in@0",
-                          "collective:pulse:1@0", "collective:pulse:1@0+0", "collective:step:x@0", "collective:step:1@-1",
-                          "collective:csv:/no/such/file", "torque:step:1deg@0"})
+                          "collective:pulse:1@0", "collective:pulse:1@0+0", "collective:step:x@0",
+                          "collective:step:1@-1", "collective:csv:/no/such/file", "torque:step:1deg@0"})
     CHECK_THROWS_AS(sim::parse_input(bad, mixer, kControls), std::invalid_argument);
 }
 
@@ -73,9 +74,8 @@ TEST_CASE("small steps: nonlinear and linearized responses agree; 1-inch steps s
   std::map<double, double> q_diff;
   for (const double inches : {0.2, 1.0}) {
     const std::string out = test::write_temp_file("step.csv", "");
-    const auto r = test::run_cli(
-        "simulate uh60a --speed 100 --tf 2 --points 201 --linear --out " + out +
-        " --input longitudinal:step:" + std::to_string(inches) + "in@0.2");
+    const auto r = test::run_cli("simulate uh60a --speed 100 --tf 2 --points 201 --linear --out " + out +
+                                 " --input longitudinal:step:" + std::to_string(inches) + "in@0.2");
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     const auto rows = test::read_csv(out);
@@ -108,7 +108,8 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   CHECK(test::run_cli("simulate uh60a --input collective:wobble:1@0 --tf 0.1").exit_code == 2);
   // the stiff integrators (CVODE, and IDA on the implicit form) agree with Dormand-Prince on a step response
   const std::string a = test::write_temp_file("dopri.csv", ""), b = test::write_temp_file("cvode.csv", "");
-  const std::string step = "simulate uh60a --speed 100 --tf 1 --points 11 --tolint 1e-6 --input collective:step:0.5in@0.2 --out ";
+  const std::string step =
+      "simulate uh60a --speed 100 --tf 1 --points 11 --tolint 1e-6 --input collective:step:0.5in@0.2 --out ";
   REQUIRE(test::run_cli(step + a).exit_code == 0);
   REQUIRE(test::run_cli(step + b + " --integrator cvode").exit_code == 0);
   const std::string c_ida = test::write_temp_file("ida.csv", "");
@@ -123,11 +124,16 @@ TEST_CASE("rotorad simulate files and exit codes", "[cli][sim]") {
   CHECK(test::run_cli("simulate uh60a --tf 0.1 --out /tmp/x.txt").exit_code == 2);
   // a selected DOF without inertia (the built-in UH-60A has no torsional inertia) is an input
   // error naming the DOF, for the simulation and for the linear model
-  auto r_torsion = test::run_cli("simulate uh60a --tf 0.1 --set 'integration.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
+  auto r_torsion =
+      test::run_cli("simulate uh60a --tf 0.1 --set 'integration.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
   CHECK(r_torsion.exit_code == 2);
-  CHECK_THAT(r_torsion.output, Catch::Contains("builtin:uh60a: integration") && Catch::Contains("torsion_1_ddot, torsion_2_ddot, torsion_3_ddot, torsion_4_ddot have no inertia"));
+  CHECK_THAT(r_torsion.output,
+             Catch::Contains("builtin:uh60a: integration") &&
+                 Catch::Contains("torsion_1_ddot, torsion_2_ddot, torsion_3_ddot, torsion_4_ddot have no inertia"));
   r_torsion = test::run_cli("linearize uh60a --set 'linearization.rotor_dofs=[\"flap\",\"lag\",\"torsion\"]'");
   CHECK(r_torsion.exit_code == 2);
-  CHECK_THAT(r_torsion.output, Catch::Contains("linearization") && Catch::Contains("torsion_0_ddot, torsion_d_ddot, torsion_1s_ddot, torsion_1c_ddot have no inertia"));
+  CHECK_THAT(r_torsion.output,
+             Catch::Contains("linearization") &&
+                 Catch::Contains("torsion_0_ddot, torsion_d_ddot, torsion_1s_ddot, torsion_1c_ddot have no inertia"));
   CHECK(test::run_cli("simulate uh60a --tf -1").exit_code == 2);
 }

@@ -113,7 +113,9 @@ TEST_CASE("piecewise integration restarts at input breaks", "[sim]") {
   for (const auto method : {sim::RkMethod::kDormandPrince54, sim::RkMethod::kVerner65}) {
     o.method = method;
     const sim::OdeIntegrator integrator = [&](const sim::OdeRhs& f, double a, const Eigen::VectorXd& za,
-                                              const std::vector<double>& outs) { return sim::integrate(f, a, za, outs, o); };
+                                              const std::vector<double>& outs) {
+      return sim::integrate(f, a, za, outs, o);
+    };
     const sim::PiecewiseOdeRhs f = [&](double, double t_input, const Eigen::VectorXd&, Eigen::VectorXd& dz) {
       dz = Eigen::VectorXd::Constant(1, u(t_input));
     };
@@ -206,22 +208,23 @@ TEST_CASE("flap-lag rotor in vacuum: the Jacobi integral is conserved over 20 re
   };
   const double revolutions = 20.0, final_time = revolutions * 2.0 * kPi / omega;
   for (const auto method : {sim::RkMethod::kVerner65, sim::RkMethod::kDormandPrince54})
-  for (const double tol : {1e-6, 1e-9}) {
-    const auto r = s.simulate(final_time, tol, 201, {}, method);
-    double scale = 0.0;
-    const double h0 = jacobi(0.0, r.z.front(), &scale);
-    double drift = 0.0;
-    for (size_t i = 0; i < r.t.size(); ++i) drift = std::max(drift, std::abs(jacobi(r.t[i], r.z[i], nullptr) - h0));
-    // the motion is not trivial: the blades flap and lag through large angles
-    double flap_range = 0.0;
-    for (const auto& z : r.z) flap_range = std::max(flap_range, std::abs(z(0) - r.z.front()(0)));
-    const double rel = drift / scale;
-    WARN(rotorad::to_string(method) << ": Jacobi integral, tolerance " << tol << ": h0 = " << h0 << ", max |h - h0| / (T2 + T0) = " << rel
-                                       << " over " << revolutions << " revolutions, " << r.stats.steps << " steps, "
-                                       << r.stats.rhs_evaluations << " evaluations, flap excursion " << flap_range);
-    CHECK(flap_range > 0.05);
-    CHECK(rel < 20.0 * tol);
-  }
+    for (const double tol : {1e-6, 1e-9}) {
+      const auto r = s.simulate(final_time, tol, 201, {}, method);
+      double scale = 0.0;
+      const double h0 = jacobi(0.0, r.z.front(), &scale);
+      double drift = 0.0;
+      for (size_t i = 0; i < r.t.size(); ++i) drift = std::max(drift, std::abs(jacobi(r.t[i], r.z[i], nullptr) - h0));
+      // the motion is not trivial: the blades flap and lag through large angles
+      double flap_range = 0.0;
+      for (const auto& z : r.z) flap_range = std::max(flap_range, std::abs(z(0) - r.z.front()(0)));
+      const double rel = drift / scale;
+      WARN(rotorad::to_string(method) << ": Jacobi integral, tolerance " << tol << ": h0 = " << h0
+                                      << ", max |h - h0| / (T2 + T0) = " << rel << " over " << revolutions
+                                      << " revolutions, " << r.stats.steps << " steps, " << r.stats.rhs_evaluations
+                                      << " evaluations, flap excursion " << flap_range);
+      CHECK(flap_range > 0.05);
+      CHECK(rel < 20.0 * tol);
+    }
 }
 
 TEST_CASE("free rotor (rotor-speed DOF, no torque) in vacuum conserves kinetic energy", "[sim][physics]") {
@@ -311,7 +314,7 @@ TEST_CASE("UH-60A trimmed in hover and at 100 kt stays at trim without input", "
   const Layout& L = model.layout();
   enum { kBlade, kBladeRate, kAngle, kBodyRate, kVelocity, kInflow, kGroups };
   const char* group_names[kGroups] = {"blade angles (rad)", "blade rates (rad/s)", "Euler angles (rad)",
-                                      "body rates (rad/s)", "velocities (ft/s)", "inflow"};
+                                      "body rates (rad/s)", "velocities (ft/s)",   "inflow"};
   for (const double knots : {0.0, 100.0}) {
     const test::Trimmed tr = test::trim_at_knots(model, c, knots);
     const sim::Simulator s(model, c.integration.selection, tr.hb->state_at(tr.V, 0.0));
@@ -389,7 +392,7 @@ TEST_CASE("the mass matrix plan covers every column at the least measured cost",
   if (ad::widest_chunk() >= 16) {
     CHECK(sim::mass_matrix_plan(17).width == 16);  // one pass of 16 and one double, not two of 8
     CHECK(sim::mass_matrix_plan(17).passes == 1);
-    CHECK(sim::mass_matrix_plan(8).width == 8);    // one pass of 8 is cheaper than one of 16
+    CHECK(sim::mass_matrix_plan(8).width == 8);  // one pass of 8 is cheaper than one of 16
   }
 }
 
@@ -414,7 +417,8 @@ TEST_CASE("symmetric compression recovers an arrow-structured matrix exactly", "
   for (int j = 0; j < n; ++j) S(j, c.colour[j]) = 1.0;
   const Eigen::MatrixXd B = M * S;
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n);
-  for (const auto& e : c.entries) R(e.row, e.col) = e.transposed ? B(e.col, c.colour[e.row]) : B(e.row, c.colour[e.col]);
+  for (const auto& e : c.entries)
+    R(e.row, e.col) = e.transposed ? B(e.col, c.colour[e.row]) : B(e.row, c.colour[e.col]);
   CHECK((R - M).cwiseAbs().maxCoeff() == 0.0);
   int transposed = 0;
   for (const auto& e : c.entries) transposed += e.transposed ? 1 : 0;
@@ -424,7 +428,8 @@ TEST_CASE("symmetric compression recovers an arrow-structured matrix exactly", "
   CHECK_THROWS_AS(sim::symmetric_compression(P), std::invalid_argument);
 }
 
-TEST_CASE("the compressed mass matrix gives the dense simulator's derivatives (UH-60A, 100 kt)", "[simulation][performance]") {
+TEST_CASE("the compressed mass matrix gives the dense simulator's derivatives (UH-60A, 100 kt)",
+          "[simulation][performance]") {
   const Case c = load_case("uh60a");
   const Model model = build_model(c);
   const test::Trimmed tr = test::trim_at_knots(model, c, 100.0);

@@ -1,9 +1,9 @@
 // Start-up: `rotorad --help` and `rotorad info` load neither MPI nor Ipopt (with MUMPS) nor ColPack
 // nor libmatio nor HDF5 (they live in plugins opened on first use, core/plugin_loader.h), `info`
 // reads no downwash cache, and the plugins still do their work when asked: an Ipopt trim runs
-// through librotorad_ipopt.so (its Jacobian coloured through librotorad_colpack.so), a .mat file is written through librotorad_matio.so, a sweep under mpirun
-// runs through librotorad_mpi.so, and a plugin that cannot be found is an error that names it (and
-// the output file). What is loaded is read from the dynamic loader's own report
+// through librotorad_ipopt.so (its Jacobian coloured through librotorad_colpack.so), a .mat file is written through
+// librotorad_matio.so, a sweep under mpirun runs through librotorad_mpi.so, and a plugin that cannot be found is an
+// error that names it (and the output file). What is loaded is read from the dynamic loader's own report
 // (LD_DEBUG=files), which lists every object it maps, dlopen'ed ones included.
 #include "io/matrix_export.h"
 #include "core/plugin_loader.h"
@@ -78,8 +78,8 @@ TEST_CASE("rotorad --help loads no MPI, Ipopt, ColPack, libmatio or HDF5", "[sta
   REQUIRE(r.output.find("Subcommands") != std::string::npos);
   // (not libgomp: ColPack's OpenMP runtime went with it, but UMFPACK links it too, and a build
   // without --as-needed, the sanitizers', keeps UMFPACK)
-  for (const char* lib : {"libmpi", "libopen-pal", "libipopt", "libdmumps", "libmatio", "libhdf5",
-                          "libcurl", "libgnutls", "libldap", "libColPack", "libsundials", "librotorad_"})
+  for (const char* lib : {"libmpi", "libopen-pal", "libipopt", "libdmumps", "libmatio", "libhdf5", "libcurl",
+                          "libgnutls", "libldap", "libColPack", "libsundials", "librotorad_"})
     CHECK_FALSE(loaded(r.output, lib));
 }
 
@@ -144,15 +144,14 @@ TEST_CASE("the BDF integrators run through the SUNDIALS plugin, loaded only then
   CHECK_FALSE(r.output.find("internal error") != std::string::npos);
 }
 
-TEST_CASE("an Ipopt trim without its plugin is an error naming the plugin and where it was looked for",
-          "[startup]") {
+TEST_CASE("an Ipopt trim without its plugin is an error naming the plugin and where it was looked for", "[startup]") {
   const std::string empty = fresh_dir("startup-no-ipopt");
   const auto r = run_shell("env ROTORAD_PLUGIN_DIR=" + empty + " " + std::string(ROTORAD_CLI) +
                            " trim uh60a --speed 100 --solver ipopt");
   INFO(r.output);
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.output, Contains("rotorad: error:") && Contains("librotorad_ipopt.so") && Contains("Ipopt") &&
-                           Contains(empty));
+  CHECK_THAT(r.output,
+             Contains("rotorad: error:") && Contains("librotorad_ipopt.so") && Contains("Ipopt") && Contains(empty));
   CHECK_FALSE(r.output.find("internal error") != std::string::npos);
 }
 
@@ -167,8 +166,8 @@ TEST_CASE("an Ipopt trim without the colouring plugin is an error naming that pl
                            " trim uh60a --speed 100 --solver ipopt");
   INFO(r.output);
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.output, Contains("rotorad: error:") && Contains("librotorad_colpack.so") && Contains("ColPack") &&
-                           Contains(dir));
+  CHECK_THAT(r.output,
+             Contains("rotorad: error:") && Contains("librotorad_colpack.so") && Contains("ColPack") && Contains(dir));
   CHECK_FALSE(r.output.find("internal error") != std::string::npos);
 }
 
@@ -180,8 +179,8 @@ TEST_CASE("an Ipopt trim reads no ipopt.opt from the working directory", "[start
     std::ofstream f(dir + "/ipopt.opt");
     f << "max_iter 0\nprint_level 5\n";
   }
-  const auto r = run_shell("cd " + dir + " && " + std::string(ROTORAD_CLI) +
-                           " trim uh60a --speed 100 --solver ipopt --json");
+  const auto r =
+      run_shell("cd " + dir + " && " + std::string(ROTORAD_CLI) + " trim uh60a --speed 100 --solver ipopt --json");
   INFO(r.output.substr(0, 4000));
   CHECK(r.exit_code == 0);
   CHECK(r.output.rfind("{", 0) == 0);  // nothing before the JSON

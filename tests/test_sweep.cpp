@@ -64,9 +64,12 @@ std::vector<std::string> fields_of(const std::string& line) {
   for (size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') f.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else f.back() += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        f.back() += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        f.back() += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -228,7 +231,8 @@ TEST_CASE("a sweep writes one converged row per speed", "[cli][sweep]") {
                           "roll_deg", "pitch_deg", "yaw_deg", "lambda_0", "main_rotor_power", "tail_rotor_power",
                           "total_power", "main_rotor_thrust", "message"})
     CHECK(std::find(csv.header.begin(), csv.header.end(), col) != csv.header.end());
-  CHECK(std::count_if(csv.header.begin(), csv.header.end(), [](const std::string& h) { return h.rfind("u:", 0) == 0; }) > 0);
+  CHECK(std::count_if(csv.header.begin(), csv.header.end(),
+                      [](const std::string& h) { return h.rfind("u:", 0) == 0; }) > 0);
   CHECK(std::count_if(csv.header.begin(), csv.header.end(),
                       [](const std::string& h) { return h.size() > 8 && h.substr(h.size() - 8) == "_percent"; }) > 0);
   const double speeds[] = {60.0, 80.0, 100.0};
@@ -256,10 +260,12 @@ TEST_CASE("a sweep writes one converged row per speed", "[cli][sweep]") {
     const auto& p = j["points"][i];
     CHECK(p["speed_kt"].get<double>() == speeds[i]);
     CHECK(p["converged"] == true);
-    for (const char* key : {"controls", "attitude", "inflow", "power", "unknowns", "residual_norms"}) CHECK(p.contains(key));
-    CHECK(p["power"]["main_rotor"].get<double>() == Approx(std::stod(csv.rows[i].at("main_rotor_power"))).epsilon(1e-12));
+    for (const char* key : {"controls", "attitude", "inflow", "power", "unknowns", "residual_norms"})
+      CHECK(p.contains(key));
+    CHECK(p["power"]["main_rotor"].get<double>() ==
+          Approx(std::stod(csv.rows[i].at("main_rotor_power"))).epsilon(1e-12));
   }
-  CHECK(j["points"][0]["start_speed_kt"].is_null());        // the first point from the initial guess
+  CHECK(j["points"][0]["start_speed_kt"].is_null());              // the first point from the initial guess
   CHECK(j["points"][1]["start_speed_kt"].get<double>() == 60.0);  // then continuation
   CHECK(j["points"][2]["start_speed_kt"].get<double>() == 80.0);
 }
@@ -352,8 +358,8 @@ TEST_CASE("a sweep resumes after an interrupted run", "[cli][sweep]") {
     REQUIRE(pid >= 0);
     if (pid == 0) {
       std::freopen("/dev/null", "w", stderr);
-      execl(ROTORAD_CLI, ROTORAD_CLI, "sweep", kCase.c_str(), "--speed", "0:10:70", "--jobs", "2", "--out",
-            out.c_str(), static_cast<char*>(nullptr));
+      execl(ROTORAD_CLI, ROTORAD_CLI, "sweep", kCase.c_str(), "--speed", "0:10:70", "--jobs", "2", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
       _exit(127);
     }
     // wait for some finished rows, then kill the sweep (its workers follow it)
@@ -450,8 +456,10 @@ TEST_CASE("a sweep under mpirun writes the same file as one process", "[cli][swe
   }
   const std::string one = temp_path("sweep-mpi-reference.csv"), mpi = temp_path("sweep-mpi.csv");
   REQUIRE(test::run_cli(sweep_args(one)).exit_code == 0);
-  const auto r = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
-                           "mpirun --oversubscribe -np 2 " + std::string(ROTORAD_CLI) + " " + sweep_args(mpi));
+  const auto r = run_shell(
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
+      "mpirun --oversubscribe -np 2 " +
+      std::string(ROTORAD_CLI) + " " + sweep_args(mpi));
   INFO(r.output);
   if (r.output.find("built without MPI") != std::string::npos) {
     WARN("rotorad was built without MPI: the MPI sweep is not tested");

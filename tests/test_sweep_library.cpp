@@ -22,8 +22,8 @@ TEST_CASE("the speed grid of a sweep and its errors", "[sweep][library]") {
   CHECK(g[1] == 0.1);
   CHECK(analysis::speed_grid({0.0, 5.0, 150.0}).size() == 31);
   CHECK(analysis::speed_grid({10.0, 20.0, 15.0}) == std::vector<double>{10.0});
-  for (const char* bad : {"abc", "10:0:20", "20:5:10", "-5:5:10", "1:2", "0:1e-6:100", "0:x:10", "0:nan:10",
-                          "0:0.001:100"}) {
+  for (const char* bad :
+       {"abc", "10:0:20", "20:5:10", "-5:5:10", "1:2", "0:1e-6:100", "0:x:10", "0:nan:10", "0:0.001:100"}) {
     INFO(bad);
     try {
       analysis::speed_grid(analysis::parse_speed_range(bad));
@@ -105,10 +105,13 @@ TEST_CASE("the settings hash is the one earlier versions wrote", "[sweep][librar
   // (the override is only hashed here; the loader now refuses that rotor speed with gravity on)
   const Case bousman = load_case("bousman");
   o.base.flight.holds = {{"pitch_0", 9.0}};
-  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) == "c37c9f1f6e0fb26c");
+  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) ==
+        "c37c9f1f6e0fb26c");
   // and it depends on the flight condition and the overrides, not on the solver options
   o.base.tolerance = 1e-6;
-  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) == "c37c9f1f6e0fb26c");
+  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) ==
+        "c37c9f1f6e0fb26c");
   o.base.flight.climb_ft_per_min = 100.0;
-  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) != "c37c9f1f6e0fb26c");
+  CHECK(sweep_settings_hash(bousman.helicopter.name, sweep_settings_json(o, {"rotor.omega=1.0"})) !=
+        "c37c9f1f6e0fb26c");
 }

@@ -84,7 +84,7 @@ TEST_CASE("hover with identical blades is axisymmetric", "[symmetry]") {
       CHECK((s.hub_force_F - s0.hub_force_F).norm() <= 1e-11 * s0.hub_force_F.norm());
       CHECK((s.hub_moment_F - s0.hub_moment_F).norm() <= 1e-11 * (1 + s0.hub_moment_F.norm()));
       CHECK(s.hub_force_F.head<2>().norm() <= 1e-11 * s.hub_force_F.norm());  // axial only
-      CHECK(E(L.x_eq() + 1) == Approx(0.0).margin(1e-14));  // no cyclic loading
+      CHECK(E(L.x_eq() + 1) == Approx(0.0).margin(1e-14));                    // no cyclic loading
       CHECK(E(L.x_eq() + 2) == Approx(0.0).margin(1e-14));
     }
   }

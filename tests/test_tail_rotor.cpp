@@ -25,8 +25,7 @@ TailRotorParameters tight(TailRotorParameters p) {
   return p;
 }
 
-TailRotorResult<double> solve(const TailRotorParameters& p, const Eigen::Vector3d& v, double theta,
-                              double rho = kRho) {
+TailRotorResult<double> solve(const TailRotorParameters& p, const Eigen::Vector3d& v, double theta, double rho = kRho) {
   return tail_rotor_loads<double>(p, v, theta, rho);
 }
 
@@ -65,9 +64,7 @@ HoverSolution hover_closed_form(const TailRotorParameters& p, double theta0) {
   const double m3 = D(4) / 4 - e * D(3) / 3;  // Int (x - eps) x^2 dx
   const double m4 = D(5) / 5 - e * D(4) / 4;  // Int (x - eps) x^3 dx
   const double G = d.gamma / (2.0 * d.nu2);
-  const auto a0_of = [&](double lam) {
-    return G * (theta0 * m3 + d.th1 * m4 - lam * m2) / (1.0 + G * d.K1 * m3);
-  };
+  const auto a0_of = [&](double lam) { return G * (theta0 * m3 + d.th1 * m4 - lam * m2) / (1.0 + G * d.K1 * m3); };
   const auto ct_of = [&](double lam) {
     const double th = theta0 - d.K1 * a0_of(lam);
     return 0.5 * d.sigma * d.a * (th * D(3) / 3 + d.th1 * D(4) / 4 - lam * D(2) / 2);
@@ -75,7 +72,10 @@ HoverSolution hover_closed_form(const TailRotorParameters& p, double theta0) {
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (mid * mid - ct_of(mid) / 2 > 0) hi = mid; else lo = mid;
+    if (mid * mid - ct_of(mid) / 2 > 0)
+      hi = mid;
+    else
+      lo = mid;
   }
   const double lam = 0.5 * (lo + hi);
   return {lam, a0_of(lam), ct_of(lam)};
@@ -83,23 +83,28 @@ HoverSolution hover_closed_form(const TailRotorParameters& p, double theta0) {
 
 // Wind-axis closed forms (mu_y = 0), as derived in the header comment: C_T / (sigma a / 2) and
 // the residuals of the mean, cos and sin flap equations.
-std::array<double, 4> wind_closed_forms(const Derived& d, double mu, double lam, double t0,
-                                        double a0, double a1, double b1) {
+std::array<double, 4> wind_closed_forms(const Derived& d, double mu, double lam, double t0, double a0, double a1,
+                                        double b1) {
   const double e = d.eps, B = d.B, k1 = d.K1, G = d.gamma, n2 = d.nu2, t1 = d.th1;
   const double D1 = B - e, D2 = B * B - e * e, D3 = B * B * B - e * e * e, D4 = std::pow(B, 4) - std::pow(e, 4);
   const double b2 = (B - e) * (B - e), te = t0 - k1 * a0, mu2 = mu * mu;
   const double ct = te * (D3 / 3 + mu2 * D1 / 2) + t1 * (D4 / 4 + mu2 * D2 / 4) - lam * D2 / 2 +
                     mu * (e * (B - e) * a1 + k1 * D2 * b1) / 2;
-  const double E0 = n2 * a0 - G * (te * b2 * (3 * B * B + 2 * B * e + e * e + 3 * mu2) / 24 +
-                                   t1 * b2 * (12 * B * B * B + 9 * B * B * e + 6 * B * e * e + 3 * e * e * e + mu2 * (10 * B + 5 * e)) / 120 -
-                                   lam * b2 * (2 * B + e) / 12 + mu * b2 * (3 * e * a1 + 2 * k1 * (2 * B + e) * b1) / 24);
-  const double Ec = (n2 - 1) * a1 -
-                    (G * b2 * (mu * (2 * B + e) * a0 / 3 - (6 * B * B - 4 * B * e - 2 * e * e + 3 * mu2) * b1 / 12) / 4 -
-                     G * k1 * a1 * (6 * std::pow(B, 4) - 8 * B * B * B * e + 2 * std::pow(e, 4) + 3 * mu2 * b2) / 48);
-  const double Es = (n2 - 1) * b1 -
-                    (G * b2 * ((6 * B * B - 4 * B * e - 2 * e * e - 3 * mu2) * a1 / 12 - 2 * mu * (2 * B + e) * te / 3 -
-                               mu * (3 * B * B + 2 * B * e + e * e) * t1 / 3 + mu * lam) / 4 -
-                     G * k1 * b1 * (6 * std::pow(B, 4) - 8 * B * B * B * e + 2 * std::pow(e, 4) + 9 * mu2 * b2) / 48);
+  const double E0 =
+      n2 * a0 -
+      G * (te * b2 * (3 * B * B + 2 * B * e + e * e + 3 * mu2) / 24 +
+           t1 * b2 * (12 * B * B * B + 9 * B * B * e + 6 * B * e * e + 3 * e * e * e + mu2 * (10 * B + 5 * e)) / 120 -
+           lam * b2 * (2 * B + e) / 12 + mu * b2 * (3 * e * a1 + 2 * k1 * (2 * B + e) * b1) / 24);
+  const double Ec =
+      (n2 - 1) * a1 -
+      (G * b2 * (mu * (2 * B + e) * a0 / 3 - (6 * B * B - 4 * B * e - 2 * e * e + 3 * mu2) * b1 / 12) / 4 -
+       G * k1 * a1 * (6 * std::pow(B, 4) - 8 * B * B * B * e + 2 * std::pow(e, 4) + 3 * mu2 * b2) / 48);
+  const double Es =
+      (n2 - 1) * b1 - (G * b2 *
+                           ((6 * B * B - 4 * B * e - 2 * e * e - 3 * mu2) * a1 / 12 - 2 * mu * (2 * B + e) * te / 3 -
+                            mu * (3 * B * B + 2 * B * e + e * e) * t1 / 3 + mu * lam) /
+                           4 -
+                       G * k1 * b1 * (6 * std::pow(B, 4) - 8 * B * B * B * e + 2 * std::pow(e, 4) + 9 * mu2 * b2) / 48);
   return {ct, E0, Ec, Es};
 }
 
@@ -110,12 +115,13 @@ struct BruteLoads {
   Eigen::Vector3d force, moment;  // wind axes
 };
 
-BruteLoads brute_force(const TailRotorParameters& p, double rho, double V, double lam, double theta0,
-                       double a0, double a1, double b1) {
+BruteLoads brute_force(const TailRotorParameters& p, double rho, double V, double lam, double theta0, double a0,
+                       double a1, double b1) {
   const double W = p.omega, R = p.radius, e = p.hinge_offset, c = 2 * p.semichord, a = p.lift_slope;
   const double Sb = p.blade_mass * p.blade_cg;
   const std::array<double, 5> xg{0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640, 0.9061798459386640};
-  const std::array<double, 5> wg{0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891, 0.2369268850561891};
+  const std::array<double, 5> wg{0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                                 0.2369268850561891};
   const int N = 64;
   BruteLoads out{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   const Eigen::Vector3d up(0, 0, -1), hub_motion(V, 0, 0);
@@ -134,8 +140,9 @@ BruteLoads brute_force(const TailRotorParameters& p, double rho, double V, doubl
       const double th = theta0 + p.twist * r - p.tan_delta3 * beta;
       const double aUT = th * UT - UP;  // alpha * U_T
       const double dL = lifting ? 0.5 * rho * c * a * aUT * UT : 0.0;
-      const double dD = 0.5 * rho * c *
-                        ((lifting ? a * aUT * UP : 0.0) + p.drag_d0 * UT * UT + p.drag_d1 * aUT * UT + p.drag_d2 * aUT * aUT);
+      const double dD =
+          0.5 * rho * c *
+          ((lifting ? a * aUT * UP : 0.0) + p.drag_d0 * UT * UT + p.drag_d1 * aUT * UT + p.drag_d2 * aUT * aUT);
       const Eigen::Vector3d dF = dL * n - dD * et;
       out.force += w * dF;
       out.moment += w * (r * er).cross(-dD * et);  // torque of the drag
@@ -156,8 +163,8 @@ BruteLoads brute_force(const TailRotorParameters& p, double rho, double V, doubl
 
 // AD (AutoDiffN<8>) Jacobian of (force_T, moment_T) w.r.t. (V_x, V_y, V_z, theta_0).
 template <typename AD>
-Eigen::Matrix<double, 6, 4> ad_jacobian(const TailRotorParameters& p, const Eigen::Vector3d& v, double theta,
-                                        int nder, bool* converged = nullptr) {
+Eigen::Matrix<double, 6, 4> ad_jacobian(const TailRotorParameters& p, const Eigen::Vector3d& v, double theta, int nder,
+                                        bool* converged = nullptr) {
   Vec3<AD> va;
   for (int i = 0; i < 3; ++i) va(i) = AD(v(i), nder, i);
   const AD th(theta, nder, 3);
@@ -184,7 +191,10 @@ Eigen::Matrix<double, 6, 4> cd_jacobian(const TailRotorParameters& p, const Eige
     const double h = j < 3 ? 1e-3 : 1e-5;
     Eigen::Vector3d vp = v, vm = v;
     double tp = theta, tm = theta;
-    if (j < 3) vp(j) += h, vm(j) -= h; else tp += h, tm -= h;
+    if (j < 3)
+      vp(j) += h, vm(j) -= h;
+    else
+      tp += h, tm -= h;
     J.col(j) = (outputs(vp, tp) - outputs(vm, tm)) / (2 * h);
   }
   return J;
@@ -204,9 +214,9 @@ void check_jacobians(const Eigen::Matrix<double, 6, 4>& ad, const Eigen::Matrix<
 }
 
 bool all_finite(const TailRotorResult<double>& r) {
-  return r.force_T.allFinite() && r.moment_T.allFinite() && std::isfinite(r.lambda) &&
-         std::isfinite(r.flap_a0) && std::isfinite(r.flap_a1) && std::isfinite(r.flap_b1) &&
-         std::isfinite(r.mu) && std::isfinite(r.wind_azimuth) && std::isfinite(r.residual);
+  return r.force_T.allFinite() && r.moment_T.allFinite() && std::isfinite(r.lambda) && std::isfinite(r.flap_a0) &&
+         std::isfinite(r.flap_a1) && std::isfinite(r.flap_b1) && std::isfinite(r.mu) && std::isfinite(r.wind_azimuth) &&
+         std::isfinite(r.residual);
 }
 
 }  // namespace
@@ -296,7 +306,8 @@ TEST_CASE("delta-3: flapping up lowers the pitch", "[tail_rotor]") {
   TailRotorParameters p0 = uh60(), p7 = uh60();
   p0.tan_delta3 = 0.0;
   p7.tan_delta3 = 0.7;
-  for (const Eigen::Vector3d& v : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(-60, -200, 5)}) {
+  for (const Eigen::Vector3d& v :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(-60, -200, 5)}) {
     const auto r0 = solve(p0, v, 0.45), r7 = solve(p7, v, 0.45);
     REQUIRE(r0.converged);
     REQUIRE(r7.converged);
@@ -368,7 +379,8 @@ TEST_CASE("classic limit: central hinge, no spring, no delta-3, full blade", "[t
   const double V = 150, theta = 0.45, mu = V / d.tip_speed;
   const auto r = solve(p, Eigen::Vector3d(-V, 0, 0), theta);
   const double lam = r.lambda, g = d.gamma;
-  CHECK(r.flap_a0 == Approx(g * (theta * (1 + mu * mu) / 8 + d.th1 * (1.0 / 10 + mu * mu / 12) - lam / 6)).epsilon(1e-10));
+  CHECK(r.flap_a0 ==
+        Approx(g * (theta * (1 + mu * mu) / 8 + d.th1 * (1.0 / 10 + mu * mu / 12) - lam / 6)).epsilon(1e-10));
   CHECK(r.flap_a1 == Approx(2 * mu * (4 * theta / 3 + d.th1 - lam) / (1 - mu * mu / 2)).epsilon(1e-10));
   CHECK(r.flap_b1 == Approx(4.0 / 3 * mu * r.flap_a0 / (1 + mu * mu / 2)).epsilon(1e-10));
   // centrally hinged, no spring: no hub moment
@@ -431,7 +443,8 @@ TEST_CASE("AD derivatives match central differences of the converged solution", 
   }
   // values of the AD solution equal the double solution
   const auto rd = solve(uh60(), cases[1], thetas[1]);
-  Vec3<AutoDiffN<8>> va(AutoDiffN<8>(cases[1](0), 8, 0), AutoDiffN<8>(cases[1](1), 8, 1), AutoDiffN<8>(cases[1](2), 8, 2));
+  Vec3<AutoDiffN<8>> va(AutoDiffN<8>(cases[1](0), 8, 0), AutoDiffN<8>(cases[1](1), 8, 1),
+                        AutoDiffN<8>(cases[1](2), 8, 2));
   const auto ra = tail_rotor_loads<AutoDiffN<8>>(uh60(), va, AutoDiffN<8>(thetas[1], 8, 3), kRho);
   CHECK(ra.thrust.value() == Approx(rd.thrust).epsilon(1e-14));
   CHECK(ra.iterations == rd.iterations);
@@ -463,10 +476,10 @@ TEST_CASE("no NaN: hover, zero air, reverse inflow, edgewise flow, bad input", "
   const TailRotorParameters p = uh60();
   const double tip = p.omega * p.radius;
   const std::array<Eigen::Vector3d, 8> vs{
-      Eigen::Vector3d(0, 0, 0),        Eigen::Vector3d(0, 0, -0.3 * tip),  // strong reverse flow: windmill
-      Eigen::Vector3d(0, 0, 0.3 * tip), Eigen::Vector3d(0, 0, -0.06 * tip), // vortex-ring region
+      Eigen::Vector3d(0, 0, 0),          Eigen::Vector3d(0, 0, -0.3 * tip),   // strong reverse flow: windmill
+      Eigen::Vector3d(0, 0, 0.3 * tip),  Eigen::Vector3d(0, 0, -0.06 * tip),  // vortex-ring region
       Eigen::Vector3d(-0.6 * tip, 0, 0), Eigen::Vector3d(0.3 * tip, -0.3 * tip, -50),
-      Eigen::Vector3d(1e-9, 0, 0),     Eigen::Vector3d(-0.9 * tip, 0, 0.1 * tip)};
+      Eigen::Vector3d(1e-9, 0, 0),       Eigen::Vector3d(-0.9 * tip, 0, 0.1 * tip)};
   for (const auto& v : vs)
     for (const double theta : {-0.5, 0.0, 0.15, 0.5}) {
       INFO("v " << v.transpose() << " theta " << theta);

@@ -64,8 +64,10 @@ TEST_CASE("hover trims: thrust balances the weight, inflow from momentum theory"
       const double cw = weight_coefficient(t.c.helicopter);
       // flt-rotor has no aerodynamic fuselage; the UH-60A's download on the fuselage and tail and
       // the tail-rotor's vertical component take a few percent more
-      if (std::string(name) == "flt-rotor") CHECK(ct == Approx(cw).epsilon(0.005));
-      else CHECK(ct == Approx(cw).epsilon(0.05));
+      if (std::string(name) == "flt-rotor")
+        CHECK(ct == Approx(cw).epsilon(0.005));
+      else
+        CHECK(ct == Approx(cw).epsilon(0.05));
       // Pitt-Peters in hover: lambda_0 = C_T / (2 lambda), i.e. momentum theory
       const double lambda0 = j["inflow"]["lambda_0"].get<double>();
       CHECK(std::abs(lambda0) == Approx(std::sqrt(ct / 2.0)).epsilon(0.02));

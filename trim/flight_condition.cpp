@@ -46,8 +46,8 @@ void validate(const FlightCondition& f) {
   require_finite(f.heading_offset, "heading", "heading");
   require_finite(f.turn_rate, "turn_rate", "turn rate");
   if (f.speed < 0.0)
-    throw OptionError(speed_option, std::string(speed_name) +
-                                        " must be >= 0 (fly backwards or sideways with the track angle)");
+    throw OptionError(speed_option,
+                      std::string(speed_name) + " must be >= 0 (fly backwards or sideways with the track angle)");
   if (f.wind_speed < 0.0) throw OptionError("wind", "wind speed must be >= 0");
   if (airspeed && std::abs(f.climb_rate) > f.speed)
     throw OptionError("climb", "climb rate " + std::to_string(f.climb_rate) + " exceeds the airspeed " +

@@ -33,14 +33,14 @@ namespace rotorad::trim {
 struct FlightCondition {
   enum class Speed { kAirspeed, kGroundSpeed };
   Speed speed_kind = Speed::kAirspeed;
-  double speed = 0.0;          // airspeed (along the path) or horizontal ground speed, >= 0
-  double climb_rate = 0.0;     // positive up; relative to the air (airspeed) or the ground
-  double track = 0.0;          // rad from north
-  double wind_speed = 0.0;     // >= 0
-  double wind_from = 0.0;      // rad from north, the direction the wind blows from
-  double heading_offset = 0.0; // theta_z - air-path direction, rad, when the side-slip is not prescribed
+  double speed = 0.0;              // airspeed (along the path) or horizontal ground speed, >= 0
+  double climb_rate = 0.0;         // positive up; relative to the air (airspeed) or the ground
+  double track = 0.0;              // rad from north
+  double wind_speed = 0.0;         // >= 0
+  double wind_from = 0.0;          // rad from north, the direction the wind blows from
+  double heading_offset = 0.0;     // theta_z - air-path direction, rad, when the side-slip is not prescribed
   std::optional<double> sideslip;  // rad, body-axis beta; makes theta_z a trim unknown
-  double turn_rate = 0.0;      // rad/s, positive right
+  double turn_rate = 0.0;          // rad/s, positive right
 
   // The wind as an air-mass velocity in I.
   Eigen::Vector3d wind_I() const;
@@ -50,8 +50,8 @@ struct FlightCondition {
 };
 
 // Throws OptionError naming the flight option (speed, ground_speed, climb, wind, sideslip, ...)
-// and the reason when the flight condition is impossible (negative speed, climb faster than the airspeed, side slip in hover,
-// non-finite values).
+// and the reason when the flight condition is impossible (negative speed, climb faster than the airspeed, side slip in
+// hover, non-finite values).
 void validate(const FlightCondition& flight);
 
 // Writes the flight condition into the base model input X: R', R'', Euler angle theta_z and

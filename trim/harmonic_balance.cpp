@@ -49,8 +49,8 @@ void fourier_series(const VectorX<T>& V, int off, int nh, double psi, T& x, T& d
 
 // Writes the rotor DOF of every blade at blade-1 azimuth psi into X (rates with psi' = omega).
 template <typename T>
-void set_rotor_state(const Layout& L, const std::vector<int>& types, const VectorX<T>& V, int first_coefficient,
-                     int nh, double psi, const T& omega, VectorX<T>& X) {
+void set_rotor_state(const Layout& L, const std::vector<int>& types, const VectorX<T>& V, int first_coefficient, int nh,
+                     double psi, const T& omega, VectorX<T>& X) {
   const int nc = 2 * nh + 1;
   for (size_t jt = 0; jt < types.size(); ++jt) {
     const int off = first_coefficient + static_cast<int>(jt) * nc;
@@ -159,8 +159,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
     equation_names_.push_back("sideslip_eq");
     add_to_group("sideslip");
   }
-  if (settings.azimuth_points < 2 * nh + 1)
-    throw InvalidInput("trim: azimuth points must be at least 2 harmonics + 1");
+  if (settings.azimuth_points < 2 * nh + 1) throw InvalidInput("trim: azimuth points must be at least 2 harmonics + 1");
   // incidence schedules (the loader checked that the mixer has the schedule's input)
   for (size_t j = 0; j < P.tail_surfaces.size(); ++j) {
     const auto& sp = P.tail_surfaces[j];
@@ -174,7 +173,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
     const auto it = std::find(mx.inputs.begin(), mx.inputs.end(), sp.schedule.input);
     if (it == mx.inputs.end())
       throw InvalidInput("trim: the schedule of " + sp.name + " reads mixer input " + sp.schedule.input +
-                                  ", which the mixer does not have");
+                         ", which the mixer does not have");
     const int k = static_cast<int>(it - mx.inputs.begin());
     const Eigen::MatrixXd G_inv = mx.gain.fullPivLu().inverse();
     ss.row = G_inv.row(k);
@@ -187,7 +186,7 @@ HarmonicBalance::HarmonicBalance(const Model& model, const TrimSettings& setting
   // rather than crashing there (a case cut after [trim], or --set trim.*=[]).
   if (unknowns() == 0 || equations() == 0)
     throw InvalidInput("trim: the selection is empty (" + std::to_string(unknowns()) + " unknowns, " +
-                                std::to_string(equations()) + " equations): select unknowns and equations in [trim]");
+                       std::to_string(equations()) + " equations): select unknowns and equations in [trim]");
 }
 
 std::vector<int> HarmonicBalance::scheduled_inputs() const {
@@ -240,7 +239,8 @@ void HarmonicBalance::hold(int xi, double value) {
   if (!std::isfinite(value)) throw InvalidInput("hold: the value must be finite");
   base_(xi) = value;
   // a held incidence overrides the surface's schedule
-  scheduled_.erase(std::remove_if(scheduled_.begin(), scheduled_.end(), [&](const ScheduledSurface& ss) { return ss.x_index == xi; }),
+  scheduled_.erase(std::remove_if(scheduled_.begin(), scheduled_.end(),
+                                  [&](const ScheduledSurface& ss) { return ss.x_index == xi; }),
                    scheduled_.end());
 }
 
@@ -261,7 +261,8 @@ Eigen::VectorXd HarmonicBalance::initial_guess() const {
     const double twist_75 = r.aero.twist_root + r.aero.twist_slope * 0.75 * r.radius;
     for (size_t i = 0; i < fixed_x_.size(); ++i) {
       if (fixed_x_[i] == L.x()) V(i) = lambda;
-      if (fixed_x_[i] == L.theta() + kPitch * L.nb) V(i) = 6.0 * cw / (sigma * r.aero.lift_slope) + 1.5 * lambda - twist_75;
+      if (fixed_x_[i] == L.theta() + kPitch * L.nb)
+        V(i) = 6.0 * cw / (sigma * r.aero.lift_slope) + 1.5 * lambda - twist_75;
     }
   }
   return V;
@@ -329,9 +330,12 @@ VectorX<T> HarmonicBalance::state_in(const VectorX<T>& V, double psi) const {
   return X;
 }
 
-Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) const { return state_in<double>(V, psi); }
+Eigen::VectorXd HarmonicBalance::state_at(const Eigen::VectorXd& V, double psi) const {
+  return state_in<double>(V, psi);
+}
 
-Eigen::MatrixXd HarmonicBalance::state_tangents_at(const Eigen::VectorXd& V, const Eigen::MatrixXd& dV, double psi) const {
+Eigen::MatrixXd HarmonicBalance::state_tangents_at(const Eigen::VectorXd& V, const Eigen::MatrixXd& dV,
+                                                   double psi) const {
   using S = TangentScalar;
   if (V.size() != unknowns() || dV.rows() != unknowns() || dV.cols() > kTangentDirections)
     throw std::invalid_argument("state_tangents_at: V or dV has the wrong size");

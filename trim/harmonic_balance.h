@@ -86,20 +86,20 @@ class HarmonicBalance {
   TrimSettings settings_;
   FlightCondition flight_;
   Eigen::VectorXd base_;
-  std::vector<int> fixed_x_;          // X indices of the adjusted non-rotor inputs, in V order
-  std::vector<int> rotor_types_;      // selected rotor DOF types
-  std::vector<int> equation_fixed_;   // selected fixed equations (E indices)
+  std::vector<int> fixed_x_;         // X indices of the adjusted non-rotor inputs, in V order
+  std::vector<int> rotor_types_;     // selected rotor DOF types
+  std::vector<int> equation_fixed_;  // selected fixed equations (E indices)
   std::vector<int> equation_augmented_;
   std::vector<double> scale_rotor_, scale_fixed_, scale_augmented_;
   bool sideslip_equation_ = false;
   // surfaces flying their incidence schedule: i_TS = schedule(u, position) - a_y, with the input's
   // position (fraction of travel) = (row . (c - bias)) / travel from the mixer's controls c
   struct ScheduledSurface {
-    int x_index = -1;         // i_TS of the surface
+    int x_index = -1;  // i_TS of the surface
     int surface = 0;
-    double incidence = 0.0;   // a_y
-    Eigen::RowVectorXd row;   // the input's row of the mixer's inverse gain
-    double bias_term = 0.0;   // row . bias
+    double incidence = 0.0;  // a_y
+    Eigen::RowVectorXd row;  // the input's row of the mixer's inverse gain
+    double bias_term = 0.0;  // row . bias
     double travel = 1.0;
     std::vector<int> control_x;  // X indices of the mixer's controls
   };
@@ -116,14 +116,14 @@ class HarmonicBalance {
 struct TrimResult {
   bool converged = false;
   Eigen::VectorXd V;
-  double residual_norm = 0.0;   // max |F| (scaled)
+  double residual_norm = 0.0;  // max |F| (scaled)
   int iterations = 0;
-  int model_evaluations = 0;    // model evaluations (an AD chunk counts as one)
-  int residual_evaluations = 0; // calls of F(V)
-  int jacobian_evaluations = 0; // calls of dF/dV
+  int model_evaluations = 0;     // model evaluations (an AD chunk counts as one)
+  int residual_evaluations = 0;  // calls of F(V)
+  int jacobian_evaluations = 0;  // calls of dF/dV
   std::string message;
-  bool iteration_limit = false; // stopped at the iteration (hybrid: evaluation) limit
-  std::string solver_status;    // Ipopt's return status in words; empty for the hybrid method
+  bool iteration_limit = false;  // stopped at the iteration (hybrid: evaluation) limit
+  std::string solver_status;     // Ipopt's return status in words; empty for the hybrid method
 };
 
 // max |F_i| over each equation group.

@@ -71,8 +71,8 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, const TrimLimits
   Eigen::HybridNonLinearSolver<HybridFunctor> solver(f);
   r.V = V0 ? *V0 : hb.initial_guess();
   if (r.V.size() != hb.unknowns()) {
-    r.message = "the starting point has " + std::to_string(r.V.size()) + " unknowns, the trim " +
-                std::to_string(hb.unknowns());
+    r.message =
+        "the starting point has " + std::to_string(r.V.size()) + " unknowns, the trim " + std::to_string(hb.unknowns());
     r.V.resize(0);
     return r;
   }
@@ -94,9 +94,10 @@ TrimResult solve_hybrid(const HarmonicBalance& hb, bool use_ad, const TrimLimits
   r.residual_norm = F.allFinite() ? F.cwiseAbs().maxCoeff() : INFINITY;
   r.iterations = static_cast<int>(solver.iter - 1);  // accepted steps
   r.converged = std::isfinite(r.residual_norm) && r.residual_norm <= tolerance;
-  r.message = r.converged ? "converged"
-                          : "not converged (max |F| = " + std::to_string(r.residual_norm) + ")" +
-                                (limit_reached ? ", iteration limit " + std::to_string(max_iterations) + " reached" : "");
+  r.message = r.converged
+                  ? "converged"
+                  : "not converged (max |F| = " + std::to_string(r.residual_norm) + ")" +
+                        (limit_reached ? ", iteration limit " + std::to_string(max_iterations) + " reached" : "");
   const int chunks = ad::chunk_passes(hb.unknowns());
   // each residual evaluates the model at every trim azimuth; an AD Jacobian once per chunk
   r.model_evaluations = (residual_calls + (use_ad ? jacobian_calls * chunks : 0)) * hb.azimuth_points();

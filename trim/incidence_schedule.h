@@ -30,7 +30,8 @@ T scheduled_incidence(const IncidenceSchedule& s, T airspeed, T position) {
   const T u = (airspeed - s.airspeed[i]) / (s.airspeed[i + 1] - s.airspeed[i]);
   const T w = (position - s.position[j]) / (s.position[j + 1] - s.position[j]);
   auto at = [&](int a, int p) { return s.incidence[static_cast<size_t>(a * np + p)]; };
-  T value = (1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) + u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1));
+  T value =
+      (1.0 - u) * ((1.0 - w) * at(i, j) + w * at(i, j + 1)) + u * ((1.0 - w) * at(i + 1, j) + w * at(i + 1, j + 1));
   if (value_of(value) < s.min) value = T(s.min) + 0.0 * value;
   if (value_of(value) > s.max) value = T(s.max) + 0.0 * value;
   return value;

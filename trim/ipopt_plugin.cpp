@@ -155,10 +155,10 @@ int solve(const rotorad_nlp& nlp, const rotorad_ipopt_options& o, double* x_solu
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(problem)));
   r.has_solution = problem->has_solution ? 1 : 0;
   r.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
-  r.outcome = status == Ipopt::Solve_Succeeded                ? ROTORAD_IPOPT_SOLVED
-              : status == Ipopt::Solved_To_Acceptable_Level   ? ROTORAD_IPOPT_ACCEPTABLE
-              : status == Ipopt::Maximum_Iterations_Exceeded  ? ROTORAD_IPOPT_ITERATION_LIMIT
-                                                              : ROTORAD_IPOPT_FAILED;
+  r.outcome = status == Ipopt::Solve_Succeeded               ? ROTORAD_IPOPT_SOLVED
+              : status == Ipopt::Solved_To_Acceptable_Level  ? ROTORAD_IPOPT_ACCEPTABLE
+              : status == Ipopt::Maximum_Iterations_Exceeded ? ROTORAD_IPOPT_ITERATION_LIMIT
+                                                             : ROTORAD_IPOPT_FAILED;
   set_text(r.status, sizeof r.status, status_text(status));
   return 0;
 }
@@ -168,9 +168,9 @@ int solve(const rotorad_nlp& nlp, const rotorad_ipopt_options& o, double* x_solu
 extern "C" {
 
 __attribute__((visibility("default"))) int rotorad_ipopt_solve(const rotorad_nlp* nlp,
-                                                               const rotorad_ipopt_options* options,
-                                                               double* x_solution, rotorad_ipopt_result* result,
-                                                               char* error, size_t error_size) {
+                                                               const rotorad_ipopt_options* options, double* x_solution,
+                                                               rotorad_ipopt_result* result, char* error,
+                                                               size_t error_size) {
   if (!nlp || !options || !result) {
     set_text(error, error_size, "null argument");
     return 1;

@@ -19,44 +19,44 @@ extern "C" {
 typedef int (*rotorad_nlp_fn)(void* ctx, const double* x, double* out);
 
 struct rotorad_nlp {
-  int n;                           // unknowns
-  int m;                           // constraints
-  const double* x_lower;           // n bounds each (-1e19 / 1e19: none)
+  int n;                  // unknowns
+  int m;                  // constraints
+  const double* x_lower;  // n bounds each (-1e19 / 1e19: none)
   const double* x_upper;
-  const double* g_lower;           // m bounds each (equal: an equation)
+  const double* g_lower;  // m bounds each (equal: an equation)
   const double* g_upper;
-  const double* x_start;           // n
-  int jacobian_nonzeros;           // entries of dg/dx, in the order of the triplets below
-  const int* jacobian_rows;        // 0-based
+  const double* x_start;     // n
+  int jacobian_nonzeros;     // entries of dg/dx, in the order of the triplets below
+  const int* jacobian_rows;  // 0-based
   const int* jacobian_cols;
-  void* ctx;                       // handed to every callback
-  rotorad_nlp_fn objective;        // out: 1 value
-  rotorad_nlp_fn gradient;         // out: n values
-  rotorad_nlp_fn constraints;      // out: m values
-  rotorad_nlp_fn jacobian;         // out: jacobian_nonzeros values
+  void* ctx;                   // handed to every callback
+  rotorad_nlp_fn objective;    // out: 1 value
+  rotorad_nlp_fn gradient;     // out: n values
+  rotorad_nlp_fn constraints;  // out: m values
+  rotorad_nlp_fn jacobian;     // out: jacobian_nonzeros values
 };
 
 struct rotorad_ipopt_options {
-  int limited_memory_hessian;      // 0: exact Hessian with no entries (the feasibility problem)
-  int monotone_barrier;            // 1: mu_strategy monotone, 0: adaptive
-  double tolerance;                // tol, constr_viol_tol and acceptable_constr_viol_tol
+  int limited_memory_hessian;  // 0: exact Hessian with no entries (the feasibility problem)
+  int monotone_barrier;        // 1: mu_strategy monotone, 0: adaptive
+  double tolerance;            // tol, constr_viol_tol and acceptable_constr_viol_tol
   int max_iterations;
-  int print_level;                 // Ipopt's own output (0: none)
-  int openmp_threads;              // MUMPS's OpenMP threads for this call (0: leave as they are)
+  int print_level;     // Ipopt's own output (0: none)
+  int openmp_threads;  // MUMPS's OpenMP threads for this call (0: leave as they are)
 };
 
 enum rotorad_ipopt_outcome {
-  ROTORAD_IPOPT_SOLVED = 0,               // Solve_Succeeded
-  ROTORAD_IPOPT_ACCEPTABLE = 1,           // Solved_To_Acceptable_Level
-  ROTORAD_IPOPT_ITERATION_LIMIT = 2,      // Maximum_Iterations_Exceeded
-  ROTORAD_IPOPT_FAILED = 3,               // any other return, or Ipopt not initialised
+  ROTORAD_IPOPT_SOLVED = 0,           // Solve_Succeeded
+  ROTORAD_IPOPT_ACCEPTABLE = 1,       // Solved_To_Acceptable_Level
+  ROTORAD_IPOPT_ITERATION_LIMIT = 2,  // Maximum_Iterations_Exceeded
+  ROTORAD_IPOPT_FAILED = 3,           // any other return, or Ipopt not initialised
 };
 
 struct rotorad_ipopt_result {
-  int outcome;                     // rotorad_ipopt_outcome
-  int iterations;                  // Ipopt's iteration count
-  int has_solution;                // x_solution holds Ipopt's final iterate
-  char status[128];                // what Ipopt returned, in words
+  int outcome;       // rotorad_ipopt_outcome
+  int iterations;    // Ipopt's iteration count
+  int has_solution;  // x_solution holds Ipopt's final iterate
+  char status[128];  // what Ipopt returned, in words
 };
 
 // Runs Ipopt on `nlp`; writes the final iterate to x_solution (n values) when has_solution.

@@ -95,7 +95,11 @@ TrimSparseJacobian sparse_jacobian(const HarmonicBalance& hb, const IpoptTrimOpt
 class TrimProblem {
  public:
   TrimProblem(const HarmonicBalance& hb, const IpoptTrimOptions& o, const Eigen::VectorXd& V0)
-      : hb_(hb), o_(o), V0_(V0), jac_(sparse_jacobian(hb, o, V0, J0_)), sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
+      : hb_(hb),
+        o_(o),
+        V0_(V0),
+        jac_(sparse_jacobian(hb, o, V0, J0_)),
+        sticks_(o.stick_travel_bounds ? stick_rows(hb) : std::nullopt) {
     const int n = hb.unknowns();
     lower_ = Eigen::VectorXd::Constant(n, -1e19);
     upper_ = Eigen::VectorXd::Constant(n, 1e19);
@@ -118,7 +122,8 @@ class TrimProblem {
     }
     const auto& P = hb.model().parameters();
     const double mass = P.fuselage.mass + P.rotor.blade_count * P.rotor.blade_mass + P.rotor.hub_mass;
-    const double g = P.environment.gravity > 0.0 ? P.environment.gravity : P.rotor.omega * P.rotor.omega * P.rotor.radius;
+    const double g =
+        P.environment.gravity > 0.0 ? P.environment.gravity : P.rotor.omega * P.rotor.omega * P.rotor.radius;
     power_scale_ = 1.0 / (mass * g * P.rotor.omega * P.rotor.radius);
     // the problem's fixed data: bounds, start and the Jacobian's triplets (equations, then sticks)
     const int m = hb.equations() + stick_count();
@@ -367,8 +372,10 @@ TrimResult solve_ipopt(const HarmonicBalance& hb, const IpoptTrimOptions& option
   if (failed) throw OperationFailed(std::string("Ipopt failed: ") + error);
   r.V = out.has_solution ? solution : start;
   Eigen::VectorXd F;
-  if (const Eigen::VectorXd* at_solution = problem.residual_at(r.V)) F = *at_solution;
-  else hb.residual<double>(r.V, F);
+  if (const Eigen::VectorXd* at_solution = problem.residual_at(r.V))
+    F = *at_solution;
+  else
+    hb.residual<double>(r.V, F);
   r.residual_norm = F.allFinite() ? F.cwiseAbs().maxCoeff() : INFINITY;
   r.iterations = out.iterations;
   const bool solved = out.outcome == ROTORAD_IPOPT_SOLVED || out.outcome == ROTORAD_IPOPT_ACCEPTABLE;

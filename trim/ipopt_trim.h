@@ -40,8 +40,8 @@ struct IpoptTrimOptions {
   std::vector<std::pair<std::string, double>> reference;
   bool stick_travel_bounds = true;  // 0..100 % of travel when the case has a mixer
   std::vector<UnknownBound> bounds;
-  TrimLimits limits;                // tolerance on max |F| (scaled) and on the optimality error
-  int print_level = 0;              // Ipopt's own output (0: none)
+  TrimLimits limits;    // tolerance on max |F| (scaled) and on the optimality error
+  int print_level = 0;  // Ipopt's own output (0: none)
   // The feasibility problem (no objective) is solved without a Hessian (Newton's step on F = 0);
   // true: with the L-BFGS approximation the objectives use (for comparison).
   bool limited_memory_hessian = false;
@@ -71,7 +71,6 @@ void load_ipopt();
 // Unknowns not fixed by a bound with lower == upper.
 int free_unknowns(const HarmonicBalance& hb, const IpoptTrimOptions& options);
 
-
 }  // namespace rotorad::trim
 
 namespace rotorad {
@@ -79,10 +78,10 @@ namespace rotorad {
 template <>
 struct EnumNames<trim::TrimObjective> {
   static constexpr const char* option = "objective";
-  static constexpr std::array<EnumName<trim::TrimObjective>, 3> names{{
-      {trim::TrimObjective::kNone, "none"},
-      {trim::TrimObjective::kMinimumPower, "power"},
-      {trim::TrimObjective::kMinimumControlDeviation, "control-deviation"}}};
+  static constexpr std::array<EnumName<trim::TrimObjective>, 3> names{
+      {{trim::TrimObjective::kNone, "none"},
+       {trim::TrimObjective::kMinimumPower, "power"},
+       {trim::TrimObjective::kMinimumControlDeviation, "control-deviation"}}};
 };
 
 }  // namespace rotorad

@@ -65,10 +65,11 @@ MomentBudget moment_budget(const HarmonicBalance& hb, const Eigen::VectorXd& V) 
     c.push_back(about_cg("inertia", ld.fuselage_inertia, b.p_mc_F));
     c.push_back(about_cg("mount", ld.mount, b.p_mc_F));
     accumulate(b.components, c, 1.0 / M);
-    accumulate(b.main_rotor_parts,
-               {about_cg("aerodynamic", ld.main_rotor_aero, b.p_mc_F), about_cg("gravity", ld.main_rotor_gravity, b.p_mc_F),
-                about_cg("inertia", ld.main_rotor_inertia, b.p_mc_F)},
-               1.0 / M);
+    accumulate(
+        b.main_rotor_parts,
+        {about_cg("aerodynamic", ld.main_rotor_aero, b.p_mc_F), about_cg("gravity", ld.main_rotor_gravity, b.p_mc_F),
+         about_cg("inertia", ld.main_rotor_inertia, b.p_mc_F)},
+        1.0 / M);
     b.hub_moment_F += ld.hub_moment_F / M;
     b.hinge_offset_moment_F += ld.hinge_offset_moment_F / M;
     theta = X.segment<3>(L.f());  // the attitude does not change over the revolution
@@ -76,8 +77,8 @@ MomentBudget moment_budget(const HarmonicBalance& hb, const Eigen::VectorXd& V) 
   b.total.name = "total";
   for (const auto& e : b.components) b.total.force_F += e.force_F, b.total.moment_F += e.moment_F;
   // eq. 8-13: E_moment = S^T L_total (about m), E_force = C_IF Q_total, linear in the loads
-  const Eigen::Matrix3d C_IF = rotation_about(Axis::kZ, theta(2)) * rotation_about(Axis::kY, theta(1)) *
-                               rotation_about(Axis::kX, theta(0));
+  const Eigen::Matrix3d C_IF =
+      rotation_about(Axis::kZ, theta(2)) * rotation_about(Axis::kY, theta(1)) * rotation_about(Axis::kX, theta(0));
   const double cx = std::cos(theta(0)), sx = std::sin(theta(0)), cy = std::cos(theta(1)), sy = std::sin(theta(1));
   Eigen::Matrix3d S;
   S << 1.0, 0.0, -sy, 0.0, cx, sx * cy, 0.0, -sx, cx * cy;  // eq. 171, as in core/helicopter.cpp

@@ -8,7 +8,7 @@
 namespace rotorad::trim {
 
 std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                              int probes, unsigned seed, bool dense_without_saving) {
+                                                             int probes, unsigned seed, bool dense_without_saving) {
   auto s = std::make_shared<TrimJacobianStructure>();
   const int m = hb.equations(), n = hb.unknowns();
   std::vector<std::set<int>> rows(m);
@@ -66,8 +66,9 @@ void make_dense(TrimJacobianStructure& s, int m, int n) {
 
 }  // namespace
 
-std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                                       Eigen::MatrixXd* J_at_V) {
+std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb,
+                                                                      const Eigen::VectorXd& V,
+                                                                      Eigen::MatrixXd* J_at_V) {
   const int m = hb.equations(), n = hb.unknowns();
   Eigen::MatrixXd J = hb.jacobian(V);
   const int chunks = ad::chunk_passes(n);
@@ -110,8 +111,9 @@ std::string TrimStructureCache::key(const HarmonicBalance& hb) {
   return k.str();
 }
 
-std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                                     bool* probed, Eigen::MatrixXd* J_at_V) {
+std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const HarmonicBalance& hb,
+                                                                     const Eigen::VectorXd& V, bool* probed,
+                                                                     Eigen::MatrixXd* J_at_V) {
   const std::string k = key(hb);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -131,8 +133,10 @@ std::shared_ptr<const TrimJacobianStructure> TrimStructureCache::get(const Harmo
   if (probed) *probed = inserted;
   // J(V) belongs to the structure this call stored (a concurrent probe's is the same pattern)
   if (J_at_V) {
-    if (inserted) *J_at_V = std::move(J);
-    else J_at_V->resize(0, 0);
+    if (inserted)
+      *J_at_V = std::move(J);
+    else
+      J_at_V->resize(0, 0);
   }
   return it->second;
 }
@@ -145,8 +149,8 @@ size_t TrimStructureCache::size() const {
 TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, const Eigen::VectorXd& V, int probes, unsigned seed)
     : TrimSparseJacobian(hb, probe_structure(hb, V, probes, seed), true) {}
 
-TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb, std::shared_ptr<const TrimJacobianStructure> structure,
-                                       bool count_setup)
+TrimSparseJacobian::TrimSparseJacobian(const HarmonicBalance& hb,
+                                       std::shared_ptr<const TrimJacobianStructure> structure, bool count_setup)
     : hb_(&hb), s_(std::move(structure)), setup_chunks_(count_setup ? s_->setup_chunks : 0) {}
 
 namespace {

@@ -37,22 +37,23 @@ struct TrimJacobianStructure {
   ad::SparsityPattern pattern;
   std::vector<int> colours;
   int colour_count = 0;
-  int setup_chunks = 0;      // AD residual evaluations the detection took
+  int setup_chunks = 0;       // AD residual evaluations the detection took
   std::vector<int> row, col;  // column-major order
 };
 
 // Probes hb's Jacobian structure about V (see above); `dense_without_saving`: the full pattern
 // when the colouring needs as many AD chunks as the dense Jacobian.
 std::shared_ptr<const TrimJacobianStructure> probe_structure(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                              int probes = 1, unsigned seed = 7,
-                                                              bool dense_without_saving = false);
+                                                             int probes = 1, unsigned seed = 7,
+                                                             bool dense_without_saving = false);
 
 // The structure probed at V itself when the colouring of J(V)'s nonzeros saves no AD chunk: then
 // the full dense pattern is exact at every point (zeros at V only make J(V) look sparser), and
 // J(V) is returned in *J_at_V, the first Jacobian a solver starting at V needs, so the probe costs
 // nothing extra. Otherwise the perturbed probe above (sparse pattern) and J_at_V is emptied.
-std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb, const Eigen::VectorXd& V,
-                                                                       Eigen::MatrixXd* J_at_V);
+std::shared_ptr<const TrimJacobianStructure> probe_structure_at_start(const HarmonicBalance& hb,
+                                                                      const Eigen::VectorXd& V,
+                                                                      Eigen::MatrixXd* J_at_V);
 
 // Structures by selection, for one model at a time or several (the key holds the model's address,
 // so the owner of the cache must keep the models it trims alive while the cache is in use, as a

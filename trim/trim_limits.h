@@ -13,7 +13,7 @@ namespace rotorad::trim {
 struct TrimLimits {
   static constexpr double kDefaultTolerance = 1e-9;
   static constexpr int kDefaultMaxIterations = 400;
-  double tolerance = kDefaultTolerance;      // converged when max |F| (scaled residuals) <= tolerance
+  double tolerance = kDefaultTolerance;        // converged when max |F| (scaled residuals) <= tolerance
   int max_iterations = kDefaultMaxIterations;  // Ipopt iterations; hybrid: accepted steps
   // OptionError naming "tolerance" (not a finite number > 0) or "max_iterations" (< 1).
   void validate() const {

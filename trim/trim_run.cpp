@@ -16,7 +16,8 @@ TrimRun run_trim(const HarmonicBalance& hb, const TrimRunOptions& o, const Eigen
     run.result = solve_ipopt(hb, io, V0);
   } else {
     if (o.ipopt.objective != TrimObjective::kNone || !o.ipopt.bounds.empty())
-      throw OptionError("objective/bound", "objectives and bounds need the solver ipopt (the hybrid method solves square systems)");
+      throw OptionError("objective/bound",
+                        "objectives and bounds need the solver ipopt (the hybrid method solves square systems)");
     run.result = solve_hybrid(hb, o.solver == TrimSolver::kHybridAd, o.limits, V0);
     // the hybrid method's limit counts residual evaluations (MINPACK's maxfev)
     run.result.iteration_limit = !run.result.converged && run.result.residual_evaluations >= o.limits.max_iterations;

@@ -37,10 +37,9 @@ namespace rotorad {
 template <>
 struct EnumNames<trim::TrimSolver> {
   static constexpr const char* option = "solver";
-  static constexpr std::array<EnumName<trim::TrimSolver>, 3> names{{
-      {trim::TrimSolver::kHybridAd, "hybrid-ad"},
-      {trim::TrimSolver::kHybridFd, "hybrid-fd"},
-      {trim::TrimSolver::kIpopt, "ipopt"}}};
+  static constexpr std::array<EnumName<trim::TrimSolver>, 3> names{{{trim::TrimSolver::kHybridAd, "hybrid-ad"},
+                                                                    {trim::TrimSolver::kHybridFd, "hybrid-fd"},
+                                                                    {trim::TrimSolver::kIpopt, "ipopt"}}};
 };
 
 }  // namespace rotorad

@@ -7,8 +7,8 @@ namespace rotorad {
 
 struct TrimSettings {
   Selection selection;
-  int harmonics = 2;         // nhTRM
-  int azimuth_points = 30;   // MPTTRM
+  int harmonics = 2;        // nhTRM
+  int azimuth_points = 30;  // MPTTRM
 };
 
 }  // namespace rotorad

@@ -16,8 +16,8 @@ namespace rotorad::trim {
 
 namespace {
 
-using units::kPi;
 using units::kDegPerRad;
+using units::kPi;
 
 }  // namespace
 
@@ -29,8 +29,8 @@ template <typename T>
 struct Reported {
   T ct{0.0}, torque{0.0}, tail_torque{0.0}, tail_thrust{0.0}, mu{0.0};
   bool tail_ok = true;
-  std::vector<T> stick_percent;  // the mixer's inputs, in its order
-  Vec3<T> theta;                 // Euler angles at psi = 0, rad
+  std::vector<T> stick_percent;         // the mixer's inputs, in its order
+  Vec3<T> theta;                        // Euler angles at psi = 0, rad
   T speed{0.0}, alpha{0.0}, beta{0.0};  // air data of the reference point, rad
   std::optional<Vec3<T>> inflow;
   T main_thrust{0.0}, main_power{0.0}, tail_power{0.0}, total_power{0.0};
@@ -91,7 +91,8 @@ Reported<T> reported(const HarmonicBalance& hb, const State& state) {
   if (L.nx == 3) q.inflow = Vec3<T>(X0(L.x()), X0(L.x() + 1), X0(L.x() + 2));
   const auto& rotor = P.rotor;
   const double omega_r = rotor.omega * rotor.radius;
-  q.main_thrust = q.ct * model.seeded_value<T>(ModelSeed::kAirDensity) * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
+  q.main_thrust =
+      q.ct * model.seeded_value<T>(ModelSeed::kAirDensity) * kPi * rotor.radius * rotor.radius * omega_r * omega_r;
   q.main_power = q.torque * rotor.omega;
   q.tail_power = model.has_tail_rotor() ? T(q.tail_torque * P.tail_rotor.rotor.omega) : T(0.0 * q.tail_torque);
   q.total_power = q.main_power + q.tail_power;
@@ -146,8 +147,10 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   const auto& names = hb.unknown_names();
   for (int i = 0; i < hb.unknowns(); ++i) {
     const int xi = hb.unknown_x_index(i);
-    if (xi >= L.theta()) s.controls.push_back({names[i], r.V(i), input_quantity(L, xi) == InputQuantity::kAngle});
-    else if (xi < 0) s.harmonics.emplace_back(names[i], r.V(i));
+    if (xi >= L.theta())
+      s.controls.push_back({names[i], r.V(i), input_quantity(L, xi) == InputQuantity::kAngle});
+    else if (xi < 0)
+      s.harmonics.emplace_back(names[i], r.V(i));
   }
   const MixerParameters& mx = P.mixer;
   for (size_t k = 0; k < q.stick_percent.size(); ++k) {
@@ -158,7 +161,8 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   const Eigen::VectorXd X0 = hb.state_at(r.V, 0.0);
   for (int xi : hb.scheduled_inputs()) {
     const int k = xi - (L.u() + kTailSurface0);
-    s.scheduled_incidence_deg.emplace_back(P.tail_surfaces[k].name, (P.tail_surfaces[k].incidence + X0(xi)) * kDegPerRad);
+    s.scheduled_incidence_deg.emplace_back(P.tail_surfaces[k].name,
+                                           (P.tail_surfaces[k].incidence + X0(xi)) * kDegPerRad);
   }
   s.attitude = {q.theta(0) * kDegPerRad, q.theta(1) * kDegPerRad, q.theta(2) * kDegPerRad};
   s.air_data = {q.speed, q.alpha * kDegPerRad, q.beta * kDegPerRad, q.mu};

@@ -20,8 +20,8 @@ struct TrimControl {
 };
 
 struct StickPosition {
-  std::string name;        // the mixer's input (collective, longitudinal, lateral, pedal)
-  double percent = 0.0;    // of travel
+  std::string name;      // the mixer's input (collective, longitudinal, lateral, pedal)
+  double percent = 0.0;  // of travel
   double inches = 0.0;
   double travel_in = 0.0;
   bool within_travel = true;
