@@ -154,6 +154,7 @@ add_library(rotorad_trim STATIC
 target_link_libraries(rotorad_trim PUBLIC rotorad_ad)
 add_library(rotorad_linear STATIC
   linear/linearizer.cpp
+  linear/linearizer_tangents.cpp
   linear/frequency_response.cpp
   linear/modes.cpp
   linear/eigenvalue_derivatives.cpp

@@ -101,7 +101,7 @@ class EigenvalueForms {
   // the forms (body8: 16 at most for its 8 eigenvalues) where dA takes one per chunk of the
   // Jacobian's columns.
   Eigen::MatrixXcd tangents(const std::vector<linear::TrimTangentPass>& passes) const;
-  // The forms' first-order functional (linear::Linearizer::bilinear_functional) of a case rebuilt
+  // The forms' first-order functional (linear::LinearizerTangents::bilinear_functional) of a case rebuilt
   // at another value of a parameter, at its trim states for the held V: differenced over the
   // rebuilt cases, the eigenvalues' partial derivatives in the parameter at the held trim.
   Eigen::VectorXcd functional(const Case& rebuilt, const Model& model, const trim::HarmonicBalance& balance) const;

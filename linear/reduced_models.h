@@ -30,7 +30,7 @@ StateSpace quasi_static(const StateSpace& model, std::vector<StateSpaceTangent>*
 StateSpace body8(const StateSpace& quasi_static_model, std::vector<StateSpaceTangent>* tangents = nullptr);
 
 // Bilinear forms through the reductions (eigenvalue derivatives w dA v without dA, for
-// Linearizer::bilinear_tangents): forms on a reduced model become forms on the model it was
+// LinearizerTangents::bilinear_tangents): forms on a reduced model become forms on the model it was
 // reduced from whose derivatives are theirs, for every derivative of that model (exactly: the
 // reductions' own derivatives, as the tangents above, written for one form).
 //

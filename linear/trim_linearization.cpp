@@ -36,7 +36,7 @@ StateSpace linearize_trim_with_tangents(const Linearizer& lin, const trim::Harmo
   const Eigen::MatrixXd dXR = hb.state_tangents_at(V, dV, psi);
   Eigen::MatrixXd dX(XR.size(), dV.cols());
   for (Eigen::Index t = 0; t < dV.cols(); ++t) dX.col(t) = lin.from_rotating_tangent(XR, dXR.col(t));
-  return lin.linearize_with_tangents(lin.from_rotating(XR), dX, evaluated, tangents);
+  return LinearizerTangents(lin).linearize_with_tangents(lin.from_rotating(XR), dX, evaluated, tangents);
 }
 
 namespace {
@@ -126,7 +126,7 @@ TrimJacobians::TrimJacobians(const Linearizer& lin, const trim::HarmonicBalance&
 
 void TrimJacobians::set_forms(const BilinearForms& forms) {
   forms_.clear();
-  for (const Linearizer::JacobianAt& J : jacobians_) forms_.push_back(lin_->forms_at(J, forms));
+  for (const Linearizer::JacobianAt& J : jacobians_) forms_.push_back(LinearizerTangents(*lin_).forms_at(J, forms));
 }
 
 Eigen::MatrixXcd TrimJacobians::tangents(const std::vector<TrimTangentPass>& passes) const {
@@ -134,7 +134,7 @@ Eigen::MatrixXcd TrimJacobians::tangents(const std::vector<TrimTangentPass>& pas
   Eigen::MatrixXcd sum;
   for (size_t k = 0; k < psi_.size(); ++k) {
     const Eigen::VectorXd XR = hb_->state_at(V_, psi_[k]);
-    std::vector<Linearizer::TangentPass> at(passes.size());
+    std::vector<TangentPass> at(passes.size());
     for (size_t p = 0; p < passes.size(); ++p) {
       const Eigen::MatrixXd dXR = hb_->state_tangents_at(V_, passes[p].dV, psi_[k]);
       at[p].evaluated = passes[p].evaluated;
@@ -142,7 +142,7 @@ Eigen::MatrixXcd TrimJacobians::tangents(const std::vector<TrimTangentPass>& pas
       for (Eigen::Index t = 0; t < passes[p].dV.cols(); ++t)
         at[p].dX.col(t) = lin_->from_rotating_tangent(XR, dXR.col(t));
     }
-    const Eigen::MatrixXcd f = lin_->bilinear_tangents(forms_[k], at);
+    const Eigen::MatrixXcd f = LinearizerTangents(*lin_).bilinear_tangents(forms_[k], at);
     if (k == 0) sum = Eigen::MatrixXcd::Zero(f.rows(), f.cols());
     sum += weight_[k] * f;
   }
@@ -153,8 +153,8 @@ Eigen::VectorXcd TrimJacobians::functional(const Linearizer& other, const trim::
   if (forms_.size() != psi_.size()) throw std::logic_error("TrimJacobians: set_forms first");
   Eigen::VectorXcd sum;
   for (size_t k = 0; k < psi_.size(); ++k) {
-    const Eigen::VectorXcd f =
-        lin_->bilinear_functional(forms_[k], other_balance.model(), trim_point(other, other_balance, V_, psi_[k]));
+    const Eigen::VectorXcd f = LinearizerTangents(*lin_).bilinear_functional(
+        forms_[k], other_balance.model(), trim_point(other, other_balance, V_, psi_[k]));
     if (k == 0) sum = Eigen::VectorXcd::Zero(f.size());
     sum += weight_[k] * f;
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "linear/linearizer.h"
+#include "linear/linearizer_tangents.h"
 #include "trim/harmonic_balance.h"
 
 #include <optional>
@@ -29,7 +30,7 @@ StateSpace linearize_trim(const Linearizer& lin, const trim::HarmonicBalance& hb
 StateSpace averaged_model(const Linearizer& lin, const trim::HarmonicBalance& hb, const Eigen::VectorXd& V, int points,
                           Derivatives d = Derivatives::kAD, double step = 1e-5);
 
-// The same with exact derivatives along the trim's tangents (Linearizer::linearize_with_tangents):
+// The same with exact derivatives along the trim's tangents (LinearizerTangents::linearize_with_tangents):
 // tangent t moves the trim unknowns by dV.col(t) and, where `evaluated` is a seeded copy of the
 // model, its coefficient t by 1. tangents receives one per column of dV (at most
 // kTangentDirections).
@@ -49,7 +50,7 @@ struct TrimTangentPass {
 
 // The trim's linear model at one azimuth or averaged over the period (as linearize_trim and
 // averaged_model), with the Jacobians it came from kept for bilinear forms of it (the
-// derivatives of its eigenvalues without dA, Linearizer::FormsAt): the same forms at every
+// derivatives of its eigenvalues without dA, linear::FormsAt): the same forms at every
 // azimuth, their derivatives weighted as the average.
 class TrimJacobians {
  public:
@@ -59,10 +60,10 @@ class TrimJacobians {
   const StateSpace& model() const { return model_; }
   // Forms on model()'s states, prepared at every azimuth.
   void set_forms(const BilinearForms& forms);
-  // The forms' derivatives along the passes' tangents (Linearizer::bilinear_tangents): rows the
+  // The forms' derivatives along the passes' tangents (LinearizerTangents::bilinear_tangents): rows the
   // forms, columns the tangents in order.
   Eigen::MatrixXcd tangents(const std::vector<TrimTangentPass>& passes) const;
-  // Linearizer::bilinear_functional of another model at its trim states for V (its linearizer and
+  // LinearizerTangents::bilinear_functional of another model at its trim states for V (its linearizer and
   // harmonic balance: a case rebuilt at another value of a parameter).
   Eigen::VectorXcd functional(const Linearizer& other, const trim::HarmonicBalance& other_balance) const;
 
@@ -72,7 +73,7 @@ class TrimJacobians {
   Eigen::VectorXd V_;
   std::vector<double> psi_, weight_;
   std::vector<Linearizer::JacobianAt> jacobians_;
-  std::vector<Linearizer::FormsAt> forms_;
+  std::vector<FormsAt> forms_;
   StateSpace model_;
 };
 
