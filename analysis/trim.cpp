@@ -34,8 +34,6 @@ void add_once(std::vector<int>& v, int i) {
   if (std::find(v.begin(), v.end(), i) == v.end()) v.push_back(i);
 }
 
-// The Ipopt options of a trim, names checked against the unknowns, and the checks that the
-// selection fits the solver.
 }  // namespace
 
 void TrimOptions::validate() const {
@@ -51,6 +49,8 @@ void TrimOptions::validate() const {
     throw OptionError("objective/bound", "objectives and bounds need the solver ipopt");
 }
 
+// The Ipopt options of a trim, names checked against the unknowns, and the checks that the
+// selection fits the solver.
 trim::TrimRunOptions run_options(const TrimOptions& o, const trim::HarmonicBalance& hb, const std::string& source) {
   o.validate();
   trim::IpoptTrimOptions r;

@@ -20,13 +20,6 @@ namespace {
 
 std::string type_name(const py::handle& h) { return py::str(py::type::of(h).attr("__name__")); }
 
-// One of the names of the choice (core/enum_names.h), or OptionError naming the keyword.
-template <NamedEnum E>
-E choice(const std::string& key, const std::string& value) {
-  if (const auto e = parse_name<E>(value)) return *e;
-  throw OptionError(key, unknown_name_reason<E>(value));
-}
-
 // {name: value} into named values (deg for angles, as the command line).
 std::vector<analysis::NamedValue> named_values(const std::string& key, const py::object& o) {
   if (!py::isinstance<py::dict>(o)) throw OptionError(key, "expected a dict {name: value}, got " + type_name(o));
@@ -158,8 +151,8 @@ analysis::TrimOptions take_trim_options(Kwargs& kw) {
   if (auto v = kw.number("turn_rate")) f.turn_rate_deg_per_s = *v;
   if (auto o = kw.object("hold")) f.holds = named_values("hold", *o);
 
-  if (auto s = kw.text("solver")) r.solver = choice<trim::TrimSolver>("solver", *s);
-  if (auto s = kw.text("objective")) r.objective = choice<trim::TrimObjective>("objective", *s);
+  if (auto s = kw.text("solver")) r.solver = from_name<trim::TrimSolver>(*s);
+  if (auto s = kw.text("objective")) r.objective = from_name<trim::TrimObjective>(*s);
   if (auto o = kw.object("reference")) r.references = named_values("reference", *o);
   if (auto o = kw.object("bound")) {
     if (!py::isinstance<py::dict>(*o)) throw OptionError("bound", "expected a dict {name: (lower, upper)}");
@@ -197,13 +190,13 @@ namespace {
 linear::Frame take_frame(Kwargs& kw) {
   const auto s = kw.text("frame");
   if (!s) return linear::Frame::kNonrotating;
-  return choice<linear::Frame>("frame", *s);
+  return from_name<linear::Frame>(*s);
 }
 
 linear::Derivatives take_derivatives(Kwargs& kw) {
   const auto s = kw.text("derivatives");
   if (!s) return linear::Derivatives::kAD;
-  return choice<linear::Derivatives>("derivatives", *s);
+  return from_name<linear::Derivatives>(*s);
 }
 
 }  // namespace
@@ -213,9 +206,9 @@ analysis::LinearizeOptions take_linearize_options(Kwargs& kw) {
   r.trim = take_trim_options(kw);
   r.frame = take_frame(kw);
   r.azimuth_deg = kw.number("azimuth");
-  if (auto s = kw.text("reduce")) r.reduce = choice<analysis::Reduction>("reduce", *s);
+  if (auto s = kw.text("reduce")) r.reduce = from_name<analysis::Reduction>(*s);
   r.derivatives = take_derivatives(kw);
-  if (auto s = kw.text("inputs")) r.inputs = choice<analysis::LinearInputs>("inputs", *s);
+  if (auto s = kw.text("inputs")) r.inputs = from_name<analysis::LinearInputs>(*s);
   if (auto v = kw.flag("closed_loop")) r.closed_loop = *v;
   // bode=[("pitch_1s", "q"), ...] or ["pitch_1s:q", ...]
   if (auto o = kw.object("bode")) {
@@ -253,7 +246,7 @@ analysis::PeriodicOptions take_periodic_options(Kwargs& kw) {
   r.frame = take_frame(kw);
   if (auto v = kw.integer("harmonics")) r.harmonics = *v;
   if (auto v = kw.integer("points")) r.points = *v;
-  if (auto s = kw.text("harmonic_method")) r.method = choice<periodic::HarmonicMethod>("harmonic_method", *s);
+  if (auto s = kw.text("harmonic_method")) r.method = from_name<periodic::HarmonicMethod>(*s);
   r.derivatives = take_derivatives(kw);
   if (auto v = kw.flag("floquet")) r.floquet = *v;
   if (auto v = kw.integer("floquet_steps")) r.floquet_steps = *v;
@@ -279,7 +272,7 @@ analysis::SimulateOptions take_simulate_options(Kwargs& kw) {
   r.final_time = kw.number("tf");
   r.tolerance = kw.number("tolint");
   r.output_points = kw.integer("points");
-  if (auto s = kw.text("integrator")) r.integrator = choice<analysis::Integrator>("integrator", *s);
+  if (auto s = kw.text("integrator")) r.integrator = from_name<analysis::Integrator>(*s);
   if (auto v = kw.flag("linear")) r.linear = *v;
   if (auto v = kw.flag("open_loop")) r.open_loop = *v;
   return r;
