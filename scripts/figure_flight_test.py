@@ -475,7 +475,7 @@ def origins_section(data):
     chosen = ", ".join(f"{a} \"{v}\"" for a, v in reference.items())
     return ["### Where the stick travels sit (the rigging's origins)", "",
             "GenHel's rigging gives blade angles in degrees per inch of GenHel's control positions X, but not where "
-            "each travel begins. io/case_file.cpp places every travel so that its centre gives the centre of the "
+            "each travel begins. core/mixer.cpp (`compose_genhel_rigging`) places every travel so that its centre gives the centre of the "
             "head travel limits, with the other inputs at the centres of their travels (`\"centred\"`) or with the "
             "collective full down and the pedal at XP = 0 (`\"collective_down\"`), chosen for each mixed input by "
             f"`travel_reference` (`uh60a-ballin`: {chosen}; the evidence for each is below). The reference moves only "
