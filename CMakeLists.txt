@@ -105,16 +105,16 @@ add_library(rotorad_core STATIC
   core/plugin_loader.cpp
   core/heap_policy.cpp
 )
-# The model's evaluation (one very large function per scalar type) outgrows GCC's default inline
-# growth limits, and GCC then leaves Eigen's fixed-size assignment loops out of line: every
-# AutoDiffScalar operation became a call, and an 8-wide AD pass cost 2.5x what it does inlined
-# (perf: call_dense_assignment_loop<Matrix<double,8,1>> at 36 % self time; benchmarks/RESULTS.md).
-# Raised for this one file; clang (the fuzz build) inlines it by default. Not in a sanitizer build,
-# where speed does not matter and the raised limits made this one file's -O1 ASan compile take
-# over 40 CPU minutes and 10 GB.
+# The model's evaluation is a sequence of stage functions (core/helicopter.cpp). GCC leaves Eigen's
+# fixed-size assignment loops of the AD scalars' derivative vectors out of line in functions that
+# large: every AutoDiffScalar operation becomes a call, and a 16-wide AD Jacobian costs twice what it
+# does inlined (perf: call_dense_assignment_loop<Matrix<double,16,1>> at 23 % self time;
+# benchmarks/CONSOLIDATION_RESULTS.md). ROTORAD_FLATTEN_STAGES marks each stage [[gnu::flatten]],
+# which inlines every non-virtual call into it (no raised inline limits needed). Not in a sanitizer
+# build, where speed does not matter and full inlining makes this one file's -O1 ASan compile very
+# long; clang (the fuzz build) inlines well without it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTORAD_SANITIZE)
-  set_source_files_properties(core/helicopter.cpp PROPERTIES COMPILE_OPTIONS
-    "--param=inline-unit-growth=1000;--param=large-function-growth=1000;--param=max-inline-insns-single=2000")
+  set_source_files_properties(core/helicopter.cpp PROPERTIES COMPILE_DEFINITIONS ROTORAD_FLATTEN_STAGES)
 endif()
 # Installed headers live under include/rotorad/ (consumers write <rotorad/analysis/trim.h>); they
 # include each other as "core/x.h", so include/rotorad is on the interface path too.

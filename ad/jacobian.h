@@ -11,7 +11,7 @@
 
 namespace rotorad::ad {
 
-// 16 directions per pass: with the evaluation inlined (CMakeLists.txt, core/helicopter.cpp) a pass
+// 16 directions per pass: with the evaluation's stages inlined whole (flatten: core/helicopter.cpp) a pass
 // of 16 costs about 1.4 passes of 8, so the UH-60A's full Jacobian takes 0.10-0.13 of central
 // differences against 0.17 with 8 (benchmarks/RESULTS.md). A ROTORAD_FEW_SCALARS build (sanitizers)
 // has no 16-wide type and keeps 8.

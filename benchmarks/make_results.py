@@ -78,10 +78,10 @@ lines.append("- Colouring helps little on the full X: the fixed-DOF and inflow e
              "blade input, so those dense rows keep most columns apart; it pays on the per-blade blocks "
              "and on the harmonic-balance trim Jacobian, whose blade rows are sparse.")
 lines.append("- GCC left Eigen's fixed-size assignment loops out of line in the model's very large evaluation "
-             "function (its inline growth limits), which made every AutoDiffScalar operation a call; the limits "
-             "are raised for core/helicopter.cpp (CMakeLists.txt), which made an 8-wide pass about 2.5 times "
-             "faster (measured interleaved on 2026-12-16) and a 16-wide pass cheaper per direction than an 8-wide "
-             "one.")
+             "function (its inline growth limits), which made every AutoDiffScalar operation a call and an 8-wide "
+             "pass 2.5 times slower (measured interleaved on 2026-12-16); the evaluation's stages are now marked "
+             "flatten (core/helicopter.cpp, CMakeLists.txt), which inlines them whole and makes a 16-wide pass "
+             "cheaper per direction than an 8-wide one (benchmarks/CONSOLIDATION_RESULTS.md).")
 lines.append(f"- 16-wide chunks halve the number of evaluations; each moves twice the derivative data. The default "
              f"chunk (`ad::kChunk`) is {accuracy['uh60a'].get('default_chunk', 8)}; the ratios above say which is "
              "faster on this machine.")
