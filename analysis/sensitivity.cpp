@@ -191,109 +191,153 @@ void add_linear_derivatives(SensitivityResult& r, Eigen::Index col, const linear
 
 }  // namespace
 
-SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
-                              const SensitivityOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (parameters.empty()) throw OptionError("param", "give at least one parameter");
-  if (!(std::isfinite(o.relative_step) && o.relative_step > 0.0 && o.relative_step <= 0.1))
+void SensitivityOptions::validate() const {
+  if (!(std::isfinite(relative_step) && relative_step > 0.0 && relative_step <= 0.1))
     throw OptionError("relative_step", "must be a finite number in (0, 0.1]");
-  if (o.linearize.trim.objective != trim::TrimObjective::kNone)
+  if (linearize.trim.objective != trim::TrimObjective::kNone)
     throw OptionError("objective",
                       "sensitivities differentiate the trim equations F(V, p) = 0; an optimised trim (an objective) "
                       "would need its optimality conditions: trim without an objective");
-  if (o.linearize.closed_loop) throw OptionError("closed_loop", "sensitivities are of the open-loop model");
-  for (size_t k = 0; k < parameters.size(); ++k) {
-    parameter_step(parameters[k], o.relative_step);
-    for (size_t j = 0; j < k; ++j)
-      if (parameters[j].name == parameters[k].name) throw OptionError("param", parameters[k].name + " given twice");
+  if (linearize.closed_loop) throw OptionError("closed_loop", "sensitivities are of the open-loop model");
+  linearize.validate();
+}
+
+namespace {
+
+// One sensitivity computation in stages; each stage fills part of the result and the state the
+// later ones read. The order: the held trim and its factorised Jacobian; the seeded parameters'
+// exact trim tangents; the model's partials (kModel); the linear model and its eigen-analysis;
+// the seeded parameters' exact linear tangents (kLinear); then each parameter, exact or by its
+// stencil; last, the eigenvalue forms along every trim tangent (kEigenvalues).
+class SensitivityRun {
+ public:
+  SensitivityRun(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
+                 const SensitivityOptions& o)
+      : c_(c), model_(model), parameters_(parameters), o_(o) {}
+
+  SensitivityResult run() {
+    check_parameters();
+    r_.of = o_.of;
+    hold_trim();
+    seeded_trim_tangents();
+    if (o_.of == SensitivityOf::kModel) model_partials_at_trim();
+    linear_model_at_trim();
+    exact_linear_tangents();
+    for (size_t k = 0; k < parameters_.size(); ++k) parameter(k);
+    if (eigenvalue_forms_) eigenvalue_form_tangents();
+    return std::move(r_);
   }
 
-  SensitivityResult r;
-  r.of = o.of;
-  r.trim = trim(c, model, o.linearize.trim);
-  require_converged(r.trim, c.source, "no sensitivities");
-  const trim::HarmonicBalance& hb = *r.trim.balance;
-  if (hb.unknowns() != hb.equations())
-    throw OptionError("trim", "the trim has " + std::to_string(hb.unknowns()) + " unknowns and " +
-                                  std::to_string(hb.equations()) +
-                                  " equations; the implicit function theorem needs a square system");
-  const Eigen::VectorXd& V = r.trim.result.V;
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(hb.jacobian(V));
-  if (!(lu.rcond() > 1e-14))
-    throw OperationFailed("the trim Jacobian dF/dV is singular (reciprocal condition " + std::to_string(lu.rcond()) +
-                          "): the trim is not locally unique, so it has no derivative; no sensitivities");
+ private:
+  bool want_linear() const { return o_.of == SensitivityOf::kLinear || o_.of == SensitivityOf::kEigenvalues; }
+  Eigen::Index np() const { return static_cast<Eigen::Index>(parameters_.size()); }
+  const trim::HarmonicBalance& hb() const { return *r_.trim.balance; }
+  const Eigen::VectorXd& V() const { return r_.trim.result.V; }
 
-  const size_t np = parameters.size();
-  const Eigen::Index nv = hb.unknowns();
-  TrimSensitivity& ts = r.trim_sensitivity;
-  ts.unknowns = hb.unknown_names();
-  ts.values = V;
-  ts.d_dp.resize(nv, static_cast<Eigen::Index>(np));
-  const auto base_outputs = trim::reported_outputs(hb, V);
-  for (const auto& [name, value] : base_outputs) ts.outputs.push_back(name);
-  ts.output_values = values_of(base_outputs);
-  ts.outputs_d_dp.resize(ts.output_values.size(), static_cast<Eigen::Index>(np));
-
-  // the exact partials of the residual (and of E, Y for kModel) in the parameters the model
-  // carries as AD inputs, from one evaluation of a seeded copy at the held trim, and the reported
-  // outputs' total derivatives along the trim's tangent (V* + s dV*/dp, p + s), exactly, from one
-  // revolution of the same copy
-  const SeededParameters seeded = seeded_parameters(model, parameters);
-  const Eigen::Index n_seeded = static_cast<Eigen::Index>(seeded.index.size());
-  Eigen::MatrixXd dF_ad(hb.equations(), n_seeded), dV_ad(nv, n_seeded), outputs_ad(ts.output_values.size(), n_seeded);
-  for (Eigen::Index first = 0; first < n_seeded; first += ad::kSeedDirections) {  // passes of kSeedDirections
-    const Eigen::Index count = std::min<Eigen::Index>(ad::kSeedDirections, n_seeded - first);
-    const Model seeded_model =
-        ad::seeded_copy(model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + first,
-                                                                 seeded.coefficients.begin() + first + count));
-    const auto seeded_balance = harmonic_balance(c, seeded_model, o.linearize.trim);
-    VectorX<ad::SeedScalar> F_ad;
-    seeded_balance->residual<ad::SeedScalar>(ad::to_seed_scalar(V), F_ad);
-    dF_ad.middleCols(first, count) = ad::seed_derivatives(F_ad, static_cast<int>(count));
-    if (!dF_ad.middleCols(first, count).allFinite())
-      throw OperationFailed("the trim residual's parameter partials are not finite; no sensitivities");
-    dV_ad.middleCols(first, count) = -lu.solve(dF_ad.middleCols(first, count));  // dV*/dp, exactly
-    std::vector<std::string> names;
-    outputs_ad.middleCols(first, count) =
-        trim::reported_output_tangents(*seeded_balance, V, dV_ad.middleCols(first, count), &names);
-    if (names != ts.outputs) throw std::logic_error("sensitivity: the output tangents are not the reported outputs");
+  void check_parameters() const {
+    if (parameters_.empty()) throw OptionError("param", "give at least one parameter");
+    o_.validate();
+    for (size_t k = 0; k < parameters_.size(); ++k) {
+      parameter_step(parameters_[k], o_.relative_step);
+      for (size_t j = 0; j < k; ++j)
+        if (parameters_[j].name == parameters_[k].name)
+          throw OptionError("param", parameters_[k].name + " given twice");
+    }
   }
 
-  const bool want_linear = o.of == SensitivityOf::kLinear || o.of == SensitivityOf::kEigenvalues;
-  if (o.of == SensitivityOf::kModel) {
+  // The converged trim, its Jacobian dF/dV factorised (the implicit function theorem's), and the
+  // trim sensitivity's names and values.
+  void hold_trim() {
+    r_.trim = trim(c_, model_, o_.linearize.trim);
+    require_converged(r_.trim, c_.source, "no sensitivities");
+    if (hb().unknowns() != hb().equations())
+      throw OptionError("trim", "the trim has " + std::to_string(hb().unknowns()) + " unknowns and " +
+                                    std::to_string(hb().equations()) +
+                                    " equations; the implicit function theorem needs a square system");
+    lu_.compute(hb().jacobian(V()));
+    if (!(lu_.rcond() > 1e-14))
+      throw OperationFailed("the trim Jacobian dF/dV is singular (reciprocal condition " + std::to_string(lu_.rcond()) +
+                            "): the trim is not locally unique, so it has no derivative; no sensitivities");
+    TrimSensitivity& ts = r_.trim_sensitivity;
+    ts.unknowns = hb().unknown_names();
+    ts.values = V();
+    ts.d_dp.resize(hb().unknowns(), np());
+    base_outputs_ = trim::reported_outputs(hb(), V());
+    for (const auto& [name, value] : base_outputs_) ts.outputs.push_back(name);
+    ts.output_values = values_of(base_outputs_);
+    ts.outputs_d_dp.resize(ts.output_values.size(), np());
+  }
+
+  // The exact partials of the residual in the parameters the model carries as AD inputs, from one
+  // evaluation of a seeded copy at the held trim; dV*/dp from them; and the reported outputs'
+  // total derivatives along the trim's tangent (V* + s dV*/dp, p + s), exactly, from one
+  // revolution of the same copy. In passes of kSeedDirections.
+  void seeded_trim_tangents() {
+    seeded_ = seeded_parameters(model_, parameters_);
+    n_seeded_ = static_cast<Eigen::Index>(seeded_.index.size());
+    const TrimSensitivity& ts = r_.trim_sensitivity;
+    Eigen::MatrixXd dF_ad(hb().equations(), n_seeded_);
+    dV_ad_.resize(hb().unknowns(), n_seeded_);
+    outputs_ad_.resize(ts.output_values.size(), n_seeded_);
+    for (Eigen::Index first = 0; first < n_seeded_; first += ad::kSeedDirections) {
+      const Eigen::Index count = std::min<Eigen::Index>(ad::kSeedDirections, n_seeded_ - first);
+      const Model seeded_model = ad::seeded_copy(model_, seeded_coefficients(first, count));
+      const auto seeded_balance = harmonic_balance(c_, seeded_model, o_.linearize.trim);
+      VectorX<ad::SeedScalar> F_ad;
+      seeded_balance->residual<ad::SeedScalar>(ad::to_seed_scalar(V()), F_ad);
+      dF_ad.middleCols(first, count) = ad::seed_derivatives(F_ad, static_cast<int>(count));
+      if (!dF_ad.middleCols(first, count).allFinite())
+        throw OperationFailed("the trim residual's parameter partials are not finite; no sensitivities");
+      dV_ad_.middleCols(first, count) = -lu_.solve(dF_ad.middleCols(first, count));  // dV*/dp, exactly
+      std::vector<std::string> names;
+      outputs_ad_.middleCols(first, count) =
+          trim::reported_output_tangents(*seeded_balance, V(), dV_ad_.middleCols(first, count), &names);
+      if (names != ts.outputs) throw std::logic_error("sensitivity: the output tangents are not the reported outputs");
+    }
+  }
+
+  std::vector<ad::ModelCoefficient> seeded_coefficients(Eigen::Index first, Eigen::Index count) const {
+    return {seeded_.coefficients.begin() + first, seeded_.coefficients.begin() + first + count};
+  }
+
+  // kModel: the model at the held state (the trim's at the azimuth), and the seeded parameters'
+  // exact partials there, all in one set of passes.
+  void model_partials_at_trim() {
     ModelPartials mp;
-    mp.azimuth_deg = o.linearize.azimuth_deg.value_or(0.0);
+    mp.azimuth_deg = o_.linearize.azimuth_deg.value_or(0.0);
     if (!std::isfinite(mp.azimuth_deg)) throw OptionError("azimuth", "must be finite");
-    mp.X = hb.state_at(V, units::deg_to_rad(mp.azimuth_deg));
-    const Layout& L = model.layout();
+    mp.X = hb().state_at(V(), units::deg_to_rad(mp.azimuth_deg));
+    const Layout& L = model_.layout();
     mp.E.resize(L.size_e());
     mp.Y.resize(L.size_y());
-    evaluate<double>(model, trim::HarmonicBalance::representation(), mp.X, mp.E, mp.Y);
+    evaluate<double>(model_, trim::HarmonicBalance::representation(), mp.X, mp.E, mp.Y);
     const auto names = layout_names(L, false, true, false);
     mp.inputs = names.x;
     mp.equations = names.e;
     mp.outputs = names.y;
-    mp.dE_dp.resize(L.size_e(), static_cast<Eigen::Index>(np));
-    mp.dY_dp.resize(L.size_y(), static_cast<Eigen::Index>(np));
-    r.model_partials = std::move(mp);
+    mp.dE_dp.resize(L.size_e(), np());
+    mp.dY_dp.resize(L.size_y(), np());
+    r_.model_partials = std::move(mp);
+    if (!seeded_.index.empty())
+      ad::coefficient_partials(model_, trim::HarmonicBalance::representation(), r_.model_partials->X,
+                               seeded_.coefficients, dE_ad_, dY_ad_);
   }
-  // the model's exact partials at the held state, all seeded parameters in one set of passes
-  Eigen::MatrixXd dE_ad, dY_ad;
-  if (r.model_partials && !seeded.index.empty())
-    ad::coefficient_partials(model, trim::HarmonicBalance::representation(), r.model_partials->X, seeded.coefficients,
-                             dE_ad, dY_ad);
-  LinearizeOptions lo = o.linearize;
-  lo.bode.clear();
-  if (want_linear) r.linear = linearize_at(c, model, r.trim, lo);
-  if (o.of == SensitivityOf::kLinear) r.linear_sensitivity.emplace();
-  if (o.of == SensitivityOf::kEigenvalues) {
+
+  // kLinear, kEigenvalues: the linear model at the trim; kEigenvalues: its eigen-analysis, with a
+  // label per eigenvalue (its dominant state).
+  void linear_model_at_trim() {
+    lo_ = o_.linearize;
+    lo_.bode.clear();
+    if (want_linear()) r_.linear = linearize_at(c_, model_, r_.trim, lo_);
+    if (o_.of == SensitivityOf::kLinear) r_.linear_sensitivity.emplace();
+    if (o_.of != SensitivityOf::kEigenvalues) return;
     EigenvalueSensitivity es;
-    const linear::StateSpace& ss = r.linear->model;
+    const linear::StateSpace& ss = r_.linear->model;
     es.decomposition = linear::eigen_decomposition(ss.A);
     const Eigen::Index n = es.decomposition.eigenvalues.size();
     es.frequency.resize(n);
     es.damping.resize(n);
-    const double reference_speed = c.helicopter.rotor.omega * c.helicopter.rotor.radius;
+    const double reference_speed = c_.helicopter.rotor.omega * c_.helicopter.rotor.radius;
     for (Eigen::Index i = 0; i < n; ++i) {
       const std::complex<double> l = es.decomposition.eigenvalues(i);
       es.frequency(i) = std::abs(l);
@@ -305,215 +349,282 @@ SensitivityResult sensitivity(const Case& c, const Model& model, const std::vect
       if (strip) label.resize(label.size() - 4);
       es.labels.push_back(label);
     }
-    es.d_dp.resize(n, static_cast<Eigen::Index>(np));
-    es.frequency_d_dp.resize(n, static_cast<Eigen::Index>(np));
-    es.damping_d_dp.resize(n, static_cast<Eigen::Index>(np));
-    r.eigenvalue_sensitivity = std::move(es);
+    es.d_dp.resize(n, np());
+    es.frequency_d_dp.resize(n, np());
+    es.damping_d_dp.resize(n, np());
+    r_.eigenvalue_sensitivity = std::move(es);
   }
 
-  // The exact tangents for the seeded parameters by second-order AD (ad/second_order.h): tangent
-  // j of a pass moves V by dV*/dp_j and coefficient j of a seeded copy by 1, kTangentDirections
-  // parameters per pass, no rebuilt model. kLinear: the linear models' dA/dp, ..., dD/dp, here.
-  // kEigenvalues: the eigenvalues' derivatives only, as bilinear forms w dA v (EigenvalueForms:
-  // a few second-order evaluations per azimuth and pass), after the loop below, whose differenced
-  // parameters add their trim tangents to the same passes and difference the forms' first-order
-  // functional at their rebuilt cases (one pass of the forms' directions, not a linear model).
-  const auto seeded_passes = [&](std::vector<Model>& evaluated, const Eigen::MatrixXd& dV_all,
-                                 Eigen::Index n_coefficients) {
+  // The passes of second-order AD (ad/second_order.h) along the trim tangents dV_all: tangent j
+  // of a pass moves V by its column and, for the first n_coefficients columns, coefficient j of a
+  // seeded copy by 1; kTangentDirections per pass, no rebuilt model. `evaluated` holds the copies.
+  std::vector<linear::TrimTangentPass> seeded_passes(std::vector<Model>& evaluated, const Eigen::MatrixXd& dV_all,
+                                                     Eigen::Index n_coefficients) const {
     std::vector<linear::TrimTangentPass> passes;
     evaluated.reserve(static_cast<size_t>((dV_all.cols() + kTangentDirections - 1) / kTangentDirections));
     for (Eigen::Index first = 0; first < dV_all.cols(); first += kTangentDirections) {
       const Eigen::Index count = std::min<Eigen::Index>(kTangentDirections, dV_all.cols() - first);
       // the pass's seeded coefficients (tangents past them move the state only)
       const Eigen::Index seeded_here = std::clamp<Eigen::Index>(n_coefficients - first, 0, count);
-      const Model* m = &model;
+      const Model* m = &model_;
       if (seeded_here > 0) {
-        evaluated.push_back(ad::seeded_copy(
-            model, std::vector<ad::ModelCoefficient>(seeded.coefficients.begin() + first,
-                                                     seeded.coefficients.begin() + first + seeded_here)));
+        evaluated.push_back(ad::seeded_copy(model_, seeded_coefficients(first, seeded_here)));
         m = &evaluated.back();
       }
       passes.push_back({m, dV_all.middleCols(first, count)});
     }
     return passes;
-  };
-  std::vector<std::optional<linear::StateSpaceTangent>> exact_linear(np);
-  if (o.of == SensitivityOf::kLinear && ad::has_second_order() && !seeded.index.empty()) {
-    std::vector<Model> evaluated;  // (the passes refer to them)
-    const auto passes = seeded_passes(evaluated, dV_ad, n_seeded);
-    for (size_t p = 0; p < passes.size(); ++p) {
-      std::vector<linear::StateSpaceTangent> tangents;
-      linearize_at_with_tangents(c, model, r.trim, lo, *passes[p].evaluated, passes[p].dV, tangents);
-      for (size_t j = 0; j < tangents.size(); ++j)
-        exact_linear[seeded.index[p * kTangentDirections + j]] = std::move(tangents[j]);
-    }
   }
-  std::optional<EigenvalueForms> eigenvalue_forms;
-  if (o.of == SensitivityOf::kEigenvalues && ad::has_second_order())
-    eigenvalue_forms.emplace(c, model, r.trim, lo, r.eigenvalue_sensitivity->decomposition);
-  std::optional<Eigen::VectorXcd> base_functional;  // (the one-sided stencils' nominal point)
-  // differenced parameters on the forms: their trim tangents and the partials at the held trim
-  std::vector<size_t> differenced;
-  std::vector<Eigen::VectorXd> differenced_dV;
-  std::vector<Eigen::VectorXcd> differenced_partials;
 
-  for (size_t k = 0; k < np; ++k) {
-    const CaseParameter& p = parameters[k];
-    const Eigen::Index col = static_cast<Eigen::Index>(k);
-    const double h = parameter_step(p, o.relative_step);
-    const int direction = seeded.direction_of(k);
-    const bool linear_exact = exact_linear[k].has_value() || (eigenvalue_forms && direction >= 0);
-    if (direction >= 0 && (linear_exact || !want_linear)) {  // all exact: nothing to difference
-      r.parameters.push_back({p.name, p.value, h, kCentral.name, "ad", linear_exact ? "ad" : ""});
-      ts.d_dp.col(col) = dV_ad.col(direction);
-      ts.outputs_d_dp.col(col) = outputs_ad.col(direction);
-      if (r.model_partials) {
-        r.model_partials->dE_dp.col(col) = dE_ad.col(direction);
-        r.model_partials->dY_dp.col(col) = dY_ad.col(direction);
+  // The exact tangents of the seeded parameters. kLinear: the linear models' dA/dp, ..., dD/dp,
+  // here. kEigenvalues: the eigenvalues' derivatives only, as bilinear forms w dA v
+  // (EigenvalueForms: a few second-order evaluations per azimuth and pass), in
+  // eigenvalue_form_tangents, to which the differenced parameters add their trim tangents (and
+  // difference the forms' first-order functional at their rebuilt cases: one pass of the forms'
+  // directions, not a linear model).
+  void exact_linear_tangents() {
+    exact_linear_.assign(parameters_.size(), std::nullopt);
+    if (o_.of == SensitivityOf::kLinear && ad::has_second_order() && !seeded_.index.empty()) {
+      std::vector<Model> evaluated;  // (the passes refer to them)
+      const auto passes = seeded_passes(evaluated, dV_ad_, n_seeded_);
+      for (size_t p = 0; p < passes.size(); ++p) {
+        std::vector<linear::StateSpaceTangent> tangents;
+        linearize_at_with_tangents(c_, model_, r_.trim, lo_, *passes[p].evaluated, passes[p].dV, tangents);
+        for (size_t j = 0; j < tangents.size(); ++j)
+          exact_linear_[seeded_.index[p * kTangentDirections + j]] = std::move(tangents[j]);
       }
-      if (exact_linear[k]) add_linear_derivatives(r, col, *exact_linear[k]);  // (the forms' after the loop)
-      continue;
     }
-    // the model at the stencil's points: a seeded coefficient's copies of the model itself (no
-    // case rebuilt, no bound: the central stencil), otherwise the rebuilt cases
-    Rebuilt rb;
-    if (direction >= 0) {
-      rb.cases.assign(kCentral.offsets.size(), RebuiltCase{});
-      for (size_t i = 0; i < kCentral.offsets.size(); ++i)
-        rb.cases[i] = {
-            c, std::make_shared<const Model>(ad::coefficient_copy(
-                   model, seeded.coefficients[static_cast<size_t>(direction)], p.value + kCentral.offsets[i] * h))};
-    } else {
-      rb = rebuild_around(p, h, r.model_rebuilds);
-    }
-    const Stencil& st = *rb.stencil;
-    r.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference",
-                            linear_exact  ? "ad"
-                            : want_linear ? "difference"
-                                          : ""});
-    const size_t n = st.offsets.size();
+    if (o_.of == SensitivityOf::kEigenvalues && ad::has_second_order())
+      eigenvalue_forms_.emplace(c_, model_, r_.trim, lo_, r_.eigenvalue_sensitivity->decomposition);
+  }
 
-    // the harmonic balance and the residual at the held trim, at each offset (0: the nominal one)
+  // Parameter k: all exact (a seeded parameter whose linear tangents are exact too, or none are
+  // wanted), or by its stencil.
+  void parameter(size_t k) {
+    const CaseParameter& p = parameters_[k];
+    const double h = parameter_step(p, o_.relative_step);
+    const int direction = seeded_.direction_of(k);
+    const bool linear_exact = exact_linear_[k].has_value() || (eigenvalue_forms_ && direction >= 0);
+    if (direction >= 0 && (linear_exact || !want_linear()))
+      exact_parameter(k, h, direction, linear_exact);
+    else
+      differenced_parameter(k, h, direction, linear_exact);
+  }
+
+  void exact_parameter(size_t k, double h, int direction, bool linear_exact) {
+    const CaseParameter& p = parameters_[k];
+    const Eigen::Index col = static_cast<Eigen::Index>(k);
+    r_.parameters.push_back({p.name, p.value, h, kCentral.name, "ad", linear_exact ? "ad" : ""});
+    r_.trim_sensitivity.d_dp.col(col) = dV_ad_.col(direction);
+    r_.trim_sensitivity.outputs_d_dp.col(col) = outputs_ad_.col(direction);
+    if (r_.model_partials) {
+      r_.model_partials->dE_dp.col(col) = dE_ad_.col(direction);
+      r_.model_partials->dY_dp.col(col) = dY_ad_.col(direction);
+    }
+    if (exact_linear_[k]) add_linear_derivatives(r_, col, *exact_linear_[k]);  // (the forms' come last)
+  }
+
+  // The model at the stencil's points: a seeded coefficient's copies of the model itself (no case
+  // rebuilt, no bound: the central stencil), otherwise the rebuilt cases.
+  Rebuilt stencil_models(const CaseParameter& p, double h, int direction) {
+    if (direction < 0) return rebuild_around(p, h, r_.model_rebuilds);
+    Rebuilt rb;
+    rb.cases.assign(kCentral.offsets.size(), RebuiltCase{});
+    for (size_t i = 0; i < kCentral.offsets.size(); ++i)
+      rb.cases[i] = {
+          c_, std::make_shared<const Model>(ad::coefficient_copy(
+                  model_, seeded_.coefficients[static_cast<size_t>(direction)], p.value + kCentral.offsets[i] * h))};
+    return rb;
+  }
+
+  // The harmonic balance at each of the stencil's points (0: the nominal one), and, for a
+  // differenced parameter, the residual at the held trim there.
+  std::vector<std::shared_ptr<const trim::HarmonicBalance>> stencil_balances(const CaseParameter& p, const Rebuilt& rb,
+                                                                             int direction, double h,
+                                                                             std::vector<Eigen::VectorXd>& F) const {
+    const Stencil& st = *rb.stencil;
+    const size_t n = st.offsets.size();
     std::vector<std::shared_ptr<const trim::HarmonicBalance>> balances(n);
-    std::vector<Eigen::VectorXd> F(n);
+    F.assign(n, Eigen::VectorXd());
     for (size_t s = 0; s < n; ++s) {
       if (st.offsets[s] == 0.0) {
-        balances[s] = r.trim.balance;
+        balances[s] = r_.trim.balance;
       } else {
-        auto b = harmonic_balance(rb.cases[s].c, *rb.cases[s].model, o.linearize.trim);
-        if (b->unknown_names() != hb.unknown_names() || b->equation_names() != hb.equation_names())
+        auto b = harmonic_balance(rb.cases[s].c, *rb.cases[s].model, o_.linearize.trim);
+        if (b->unknown_names() != hb().unknown_names() || b->equation_names() != hb().equation_names())
           throw OptionError("param",
                             p.name + " changes the trim's unknowns or equations; it is not a continuous parameter");
         balances[s] = std::move(b);
       }
       if (direction >= 0) continue;  // dF/dp is exact: no residual to difference
-      balances[s]->residual<double>(V, F[s]);
+      balances[s]->residual<double>(V(), F[s]);
       if (!F[s].allFinite())
         throw OperationFailed(p.name + " = " + std::to_string(p.value + st.offsets[s] * h) +
                               ": the trim residual is not finite there; no sensitivities");
     }
+    return balances;
+  }
+
+  // The model's own partials at the held state by the stencil (kModel, a differenced parameter).
+  void differenced_model_partials(const CaseParameter& p, Eigen::Index col, const Rebuilt& rb, double h) {
+    ModelPartials& mp = *r_.model_partials;
+    const Stencil& st = *rb.stencil;
+    const size_t n = st.offsets.size();
+    std::vector<Eigen::VectorXd> E(n), Y(n);
+    for (size_t s = 0; s < n; ++s) {
+      if (st.offsets[s] == 0.0) {
+        E[s] = mp.E, Y[s] = mp.Y;
+        continue;
+      }
+      const Model& m = *rb.cases[s].model;
+      if (m.layout().size_x() != mp.X.size())
+        throw OptionError("param", p.name + " changes the model's inputs X; it is not a continuous parameter");
+      E[s].resize(m.layout().size_e());
+      Y[s].resize(m.layout().size_y());
+      evaluate<double>(m, trim::HarmonicBalance::representation(), mp.X, E[s], Y[s]);
+    }
+    mp.dE_dp.col(col) = apply(st, E, h);
+    mp.dY_dp.col(col) = apply(st, Y, h);
+  }
+
+  // The eigenvalue forms' partials in p at the held trim, by the stencil; their part along the
+  // trim tangent dV comes in eigenvalue_form_tangents.
+  void differenced_form_partials(size_t k, const Rebuilt& rb,
+                                 const std::vector<std::shared_ptr<const trim::HarmonicBalance>>& balances,
+                                 const Eigen::VectorXd& dV, double h) {
+    const Stencil& st = *rb.stencil;
+    std::vector<Eigen::VectorXcd> functionals(st.offsets.size());
+    for (size_t s = 0; s < st.offsets.size(); ++s) {
+      if (st.offsets[s] != 0.0) {
+        try {
+          functionals[s] = eigenvalue_forms_->functional(rb.cases[s].c, *rb.cases[s].model, *balances[s]);
+        } catch (const OptionError&) {
+          throw OptionError("param", parameters_[k].name + " changes the linear model's states, inputs or outputs");
+        }
+      } else {
+        if (!base_functional_) base_functional_ = eigenvalue_forms_->functional(c_, model_, hb());
+        functionals[s] = *base_functional_;
+      }
+    }
+    differenced_.push_back(k);
+    differenced_dV_.push_back(dV);
+    differenced_partials_.push_back(apply(st, functionals, h));
+  }
+
+  // A differenced parameter: dV*/dp from the stencil's residuals (or exactly, for a seeded one
+  // whose linear tangents are not), then everything computed from the trim along its tangent
+  // (V* + s dV, p + s) at each point: the reported outputs and the linear models.
+  void differenced_parameter(size_t k, double h, int direction, bool linear_exact) {
+    const CaseParameter& p = parameters_[k];
+    const Eigen::Index col = static_cast<Eigen::Index>(k);
+    const Rebuilt rb = stencil_models(p, h, direction);
+    const Stencil& st = *rb.stencil;
+    r_.parameters.push_back({p.name, p.value, h, st.name, direction >= 0 ? "ad" : "difference",
+                             linear_exact    ? "ad"
+                             : want_linear() ? "difference"
+                                             : ""});
+    const size_t n = st.offsets.size();
+    std::vector<Eigen::VectorXd> F;
+    const auto balances = stencil_balances(p, rb, direction, h, F);
+    TrimSensitivity& ts = r_.trim_sensitivity;
     const Eigen::VectorXd dV =
-        direction >= 0 ? Eigen::VectorXd(dV_ad.col(direction)) : Eigen::VectorXd(-lu.solve(apply(st, F, h)));
+        direction >= 0 ? Eigen::VectorXd(dV_ad_.col(direction)) : Eigen::VectorXd(-lu_.solve(apply(st, F, h)));
     ts.d_dp.col(col) = dV;
-    if (r.model_partials && direction >= 0) {  // exact
-      r.model_partials->dE_dp.col(col) = dE_ad.col(direction);
-      r.model_partials->dY_dp.col(col) = dY_ad.col(direction);
-    } else if (r.model_partials) {  // the model's own partials at the held state, by the same stencil
-      ModelPartials& mp = *r.model_partials;
-      std::vector<Eigen::VectorXd> E(n), Y(n);
-      for (size_t s = 0; s < n; ++s) {
-        if (st.offsets[s] == 0.0) {
-          E[s] = mp.E, Y[s] = mp.Y;
-          continue;
-        }
-        const Model& m = *rb.cases[s].model;
-        if (m.layout().size_x() != mp.X.size())
-          throw OptionError("param", p.name + " changes the model's inputs X; it is not a continuous parameter");
-        E[s].resize(m.layout().size_e());
-        Y[s].resize(m.layout().size_y());
-        evaluate<double>(m, trim::HarmonicBalance::representation(), mp.X, E[s], Y[s]);
-      }
-      mp.dE_dp.col(col) = apply(st, E, h);
-      mp.dY_dp.col(col) = apply(st, Y, h);
+    if (r_.model_partials && direction >= 0) {  // exact
+      r_.model_partials->dE_dp.col(col) = dE_ad_.col(direction);
+      r_.model_partials->dY_dp.col(col) = dY_ad_.col(direction);
+    } else if (r_.model_partials) {
+      differenced_model_partials(p, col, rb, h);
     }
+    if (eigenvalue_forms_) differenced_form_partials(k, rb, balances, dV, h);
 
-    if (eigenvalue_forms) {  // the forms' partials in p at the held trim, by the same stencil
-      std::vector<Eigen::VectorXcd> functionals(n);
-      for (size_t s = 0; s < n; ++s) {
-        if (st.offsets[s] != 0.0) {
-          try {
-            functionals[s] = eigenvalue_forms->functional(rb.cases[s].c, *rb.cases[s].model, *balances[s]);
-          } catch (const OptionError&) {
-            throw OptionError("param", p.name + " changes the linear model's states, inputs or outputs");
-          }
-        } else {
-          if (!base_functional) base_functional = eigenvalue_forms->functional(c, model, hb);
-          functionals[s] = *base_functional;
-        }
-      }
-      differenced.push_back(k);
-      differenced_dV.push_back(dV);
-      differenced_partials.push_back(apply(st, functionals, h));
-    }
-
-    // everything computed from the trim, along its tangent (V* + s dV, p + s)
     std::vector<Eigen::VectorXd> outputs(n);
     std::vector<linear::StateSpace> models(n);
     for (size_t s = 0; s < n; ++s) {
       if (st.offsets[s] == 0.0) {
         outputs[s] = ts.output_values;
-        if (want_linear) models[s] = r.linear->model;
+        if (want_linear()) models[s] = r_.linear->model;
         continue;
       }
-      trim::TrimResult moved = r.trim.result;
-      moved.V = V + st.offsets[s] * h * dV;
+      trim::TrimResult moved = r_.trim.result;
+      moved.V = V() + st.offsets[s] * h * dV;
       if (direction < 0) {  // (a seeded parameter's are exact)
         const auto named = trim::reported_outputs(*balances[s], moved.V);
-        if (named.size() != base_outputs.size())
+        if (named.size() != base_outputs_.size())
           throw OptionError("param", p.name + " changes the trim's reported outputs; it is not a continuous parameter");
         outputs[s] = values_of(named);
       }
-      if (want_linear && !linear_exact && !eigenvalue_forms) {
-        TrimSolution at = r.trim;
+      if (want_linear() && !linear_exact && !eigenvalue_forms_) {
+        TrimSolution at = r_.trim;
         at.balance = balances[s];
         at.result = moved;
         at.status = TrimStatus::kConverged;  // the trim's first-order continuation, not a solve
-        models[s] = linearize_at(rb.cases[s].c, *rb.cases[s].model, at, lo).model;
-        const linear::StateSpace& m0 = r.linear->model;
+        models[s] = linearize_at(rb.cases[s].c, *rb.cases[s].model, at, lo_).model;
+        const linear::StateSpace& m0 = r_.linear->model;
         if (!same_signals(models[s].states, m0.states) || !same_signals(models[s].inputs, m0.inputs) ||
             !same_signals(models[s].outputs, m0.outputs))
           throw OptionError("param", p.name + " changes the linear model's states, inputs or outputs");
       }
     }
-    ts.outputs_d_dp.col(col) = direction >= 0 ? Eigen::VectorXd(outputs_ad.col(direction)) : apply(st, outputs, h);
-    if (!want_linear || eigenvalue_forms) continue;
+    ts.outputs_d_dp.col(col) = direction >= 0 ? Eigen::VectorXd(outputs_ad_.col(direction)) : apply(st, outputs, h);
+    if (!want_linear() || eigenvalue_forms_) return;
     const auto matrices = [&](Eigen::MatrixXd linear::StateSpace::*member) {
       std::vector<Eigen::MatrixXd> m(n);
       for (size_t s = 0; s < n; ++s) m[s] = models[s].*member;
       return apply(st, m, h);
     };
-    // (an exact tangent never reaches here: its parameter is all exact, above)
+    // (an exact tangent never reaches here: its parameter is all exact)
     add_linear_derivatives(
-        r, col,
+        r_, col,
         linear::StateSpaceTangent{matrices(&linear::StateSpace::A), matrices(&linear::StateSpace::B),
                                   matrices(&linear::StateSpace::C), matrices(&linear::StateSpace::D)});
   }
-  // the forms along every tangent: the seeded parameters' (and their coefficients), then the
-  // differenced ones' (the state only), in shared passes
-  if (eigenvalue_forms) {
-    const Eigen::Index nd = static_cast<Eigen::Index>(differenced.size());
-    Eigen::MatrixXd dV_all(nv, n_seeded + nd);
-    dV_all.leftCols(n_seeded) = dV_ad;
-    for (Eigen::Index j = 0; j < nd; ++j) dV_all.col(n_seeded + j) = differenced_dV[static_cast<size_t>(j)];
+
+  // kEigenvalues: the forms along every trim tangent, the seeded parameters' (and their
+  // coefficients), then the differenced ones' (the state only), in shared passes.
+  void eigenvalue_form_tangents() {
+    const Eigen::Index nd = static_cast<Eigen::Index>(differenced_.size());
+    Eigen::MatrixXd dV_all(hb().unknowns(), n_seeded_ + nd);
+    dV_all.leftCols(n_seeded_) = dV_ad_;
+    for (Eigen::Index j = 0; j < nd; ++j) dV_all.col(n_seeded_ + j) = differenced_dV_[static_cast<size_t>(j)];
     std::vector<Model> evaluated;
-    const Eigen::MatrixXcd d =
-        dV_all.cols() > 0 ? eigenvalue_forms->tangents(seeded_passes(evaluated, dV_all, n_seeded)) : Eigen::MatrixXcd();
-    for (Eigen::Index j = 0; j < n_seeded; ++j)
-      add_eigenvalue_derivatives(r, static_cast<Eigen::Index>(seeded.index[static_cast<size_t>(j)]), d.col(j));
+    const Eigen::MatrixXcd d = dV_all.cols() > 0
+                                   ? eigenvalue_forms_->tangents(seeded_passes(evaluated, dV_all, n_seeded_))
+                                   : Eigen::MatrixXcd();
+    for (Eigen::Index j = 0; j < n_seeded_; ++j)
+      add_eigenvalue_derivatives(r_, static_cast<Eigen::Index>(seeded_.index[static_cast<size_t>(j)]), d.col(j));
     for (Eigen::Index j = 0; j < nd; ++j)
-      add_eigenvalue_derivatives(r, static_cast<Eigen::Index>(differenced[static_cast<size_t>(j)]),
-                                 d.col(n_seeded + j) + differenced_partials[static_cast<size_t>(j)]);
+      add_eigenvalue_derivatives(r_, static_cast<Eigen::Index>(differenced_[static_cast<size_t>(j)]),
+                                 d.col(n_seeded_ + j) + differenced_partials_[static_cast<size_t>(j)]);
   }
+
+  const Case& c_;
+  const Model& model_;
+  const std::vector<CaseParameter>& parameters_;
+  const SensitivityOptions& o_;
+  SensitivityResult r_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;                   // dF/dV at the trim
+  std::vector<std::pair<std::string, double>> base_outputs_;  // the trim's reported outputs
+  SeededParameters seeded_;                                   // the exact ones
+  Eigen::Index n_seeded_ = 0;
+  Eigen::MatrixXd dV_ad_, outputs_ad_;                                  // their trim tangents, exactly
+  Eigen::MatrixXd dE_ad_, dY_ad_;                                       // their model partials (kModel)
+  LinearizeOptions lo_;                                                 // the linearization's options
+  std::vector<std::optional<linear::StateSpaceTangent>> exact_linear_;  // (kLinear)
+  std::optional<EigenvalueForms> eigenvalue_forms_;                     // (kEigenvalues)
+  std::optional<Eigen::VectorXcd> base_functional_;                     // (the one-sided stencils' nominal point)
+  // differenced parameters on the forms: their trim tangents and the partials at the held trim
+  std::vector<size_t> differenced_;
+  std::vector<Eigen::VectorXd> differenced_dV_;
+  std::vector<Eigen::VectorXcd> differenced_partials_;
+};
+
+}  // namespace
+
+SensitivityResult sensitivity(const Case& c, const Model& model, const std::vector<CaseParameter>& parameters,
+                              const SensitivityOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SensitivityResult r = SensitivityRun(c, model, parameters, o).run();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -60,6 +60,9 @@ struct SensitivityOptions {
   SensitivityOf of = SensitivityOf::kEigenvalues;
   // The step in p: relative_step * |p|, or relative_step (in the case's units) where p = 0.
   double relative_step = 1e-3;
+  // OptionError (named by the option) for a step outside (0, 0.1], an objective, a closed loop,
+  // or bad linearize options.
+  void validate() const;
 };
 
 struct ParameterStep {
