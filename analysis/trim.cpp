@@ -157,22 +157,7 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
       throw OperationFailed(std::string("the model could not be evaluated during the trim: ") + e.what());
     }
   }();
-  s.result = std::move(run.result);
-  s.summary = std::move(run.summary);
-  s.wall_seconds = run.wall_seconds;
-  s.solver_status = s.result.solver_status;
-  if (s.result.V.size() != hb->unknowns())
-    s.status = TrimStatus::kNoPoint;
-  else if (s.summary.converged)
-    s.status = TrimStatus::kConverged;
-  else if (!s.summary.tail_rotor_converged)
-    s.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
-  else if (!s.summary.residual_finite)
-    s.status = TrimStatus::kNonFinite;
-  else if (s.result.iteration_limit)
-    s.status = TrimStatus::kIterationLimit;
-  else
-    s.status = TrimStatus::kNotConverged;
+  static_cast<trim::TrimRun&>(s) = std::move(run);
   if (s.status != TrimStatus::kNoPoint) s.budget = trim::moment_budget(*hb, s.result.V);
   s.balance = hb;
   return s;

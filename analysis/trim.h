@@ -52,24 +52,13 @@ struct TrimOptions {
   void validate() const;
 };
 
-enum class TrimStatus {
-  kConverged,
-  kIterationLimit,         // the solver stopped at max_iterations
-  kNotConverged,           // the solver stopped elsewhere (no progress, Ipopt's other statuses)
-  kTailRotorNotConverged,  // a tail-rotor solve over the revolution did not converge (loads not valid)
-  kNonFinite,              // the residual is not finite at the solver's point
-  kNoPoint,                // the solver could not start (message says why)
-};
+using trim::TrimStatus;
 
-struct TrimSolution {
-  TrimStatus status = TrimStatus::kNoPoint;
-  bool converged() const { return status == TrimStatus::kConverged; }
+// A trim as the operation gives it: the trim layer's outcome (status, the solver's point, its
+// summary, the wall time: trim::TrimRun) with the operation's context.
+struct TrimSolution : trim::TrimRun {
   TrimSolver solver = TrimSolver::kHybridAd;
-  std::string solver_status;  // Ipopt's return status, empty for the hybrid method
-  trim::TrimResult result;    // the solver's outcome (V, iterations, evaluations)
-  trim::TrimSummary summary;  // controls, sticks, attitude, power, residual norms
   double tolerance = 0.0;
-  double wall_seconds = 0.0;
   std::string case_name;
   FlightSpec flight;  // as given (knots, ft/min, deg), holds included
   trim::TrimObjective objective = trim::TrimObjective::kNone;
@@ -122,19 +111,3 @@ void add_rotor_speed_dof(Selection& selection);
 
 }  // namespace rotorad::analysis
 
-namespace rotorad {
-
-// The status as reports print it (never read back as an option).
-template <>
-struct EnumNames<analysis::TrimStatus> {
-  static constexpr const char* option = "status";
-  static constexpr std::array<EnumName<analysis::TrimStatus>, 6> names{
-      {{analysis::TrimStatus::kConverged, "converged"},
-       {analysis::TrimStatus::kIterationLimit, "iteration limit"},
-       {analysis::TrimStatus::kNotConverged, "not converged"},
-       {analysis::TrimStatus::kTailRotorNotConverged, "tail rotor not converged"},
-       {analysis::TrimStatus::kNonFinite, "residual not finite"},
-       {analysis::TrimStatus::kNoPoint, "no point"}}};
-};
-
-}  // namespace rotorad

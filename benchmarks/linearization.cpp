@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   f.speed = 100.0 * 1.6878098571;
   const trim::HarmonicBalance hb(model, c.trim, f);
   const trim::TrimRun run = trim::run_trim(hb, {});
-  if (!run.converged) {
+  if (!run.converged()) {
     std::cerr << "trim did not converge\n";
     return 1;
   }

@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     }
     const trim::HarmonicBalance hb(model, ct.trim, flight);
     const trim::TrimRun run = trim::run_trim(hb, {});
-    t["trim_converged"] = run.converged;
+    t["trim_converged"] = run.converged();
     t["trim_message"] = run.result.message;
     j["torsion_as_is"] = t;
   }
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
     const Model& model = *mc.model;
     const trim::HarmonicBalance hb(model, mc.trim, flight);
     const trim::TrimRun run = trim::run_trim(hb, {});
-    if (!run.converged) {
+    if (!run.converged()) {
       std::cerr << "bench_simulation: the 100 kt trim of the " << mc.name << " model did not converge\n";
       return 1;
     }

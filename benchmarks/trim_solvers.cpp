@@ -102,7 +102,7 @@ nlohmann::json measure(const trim::HarmonicBalance& hb, trim::TrimSolver s, int 
   if (s != trim::TrimSolver::kIpopt) before_run = run;
   const double first_wall = median(first_walls), first_cpu = median(first_cpus);
   return {{"solver", rotorad::to_string(s)},
-          {"converged", run.converged && first.converged},
+          {"converged", run.converged() && first.converged()},
           {"residual_norm", run.result.residual_norm},
           {"iterations", run.result.iterations},
           {"model_evaluations", run.result.model_evaluations},

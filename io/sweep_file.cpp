@@ -347,7 +347,7 @@ SweepFile::SweepFile(const analysis::Sweep& sweep, std::string path, SweepFormat
   const trim::HarmonicBalance& hb = sweep.reference_balance();
   trim::TrimResult guess;
   guess.V = hb.initial_guess();
-  const json templ = trim_summary_json(hb, guess, trim::summarize(hb, guess, sweep.options().base.tolerance));
+  const json templ = trim_summary_json(hb, trim::judge_point(hb, guess, sweep.options().base.tolerance));
   auto& cols = columns_;
   for (const char* key : {"speed_kt", "converged", "residual_norm", "iterations", "model_evaluations", "wall_seconds"})
     cols.push_back({key, [key](const json& r) { return member(r, key); }});

@@ -35,10 +35,11 @@ nlohmann::json flight_json(const analysis::FlightSpec& f) {
   return j;
 }
 
-nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimResult& r,
-                                 const trim::TrimSummary& s) {
+nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimRun& run) {
+  const trim::TrimResult& r = run.result;
+  const trim::TrimSummary& s = run.summary;
   nlohmann::json j;
-  j["converged"] = s.converged;
+  j["converged"] = run.converged();
   j["tail_rotor_converged"] = s.tail_rotor_converged;
   j["iteration_limit"] = r.iteration_limit;
   j["residual_norm"] = r.residual_norm;
@@ -93,18 +94,18 @@ nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::Tr
     j["scheduled_incidence"].push_back({{"name", name}, {"deg", deg}});
   j["unknowns"] = nlohmann::json::object();
   for (int i = 0; i < hb.unknowns(); ++i) j["unknowns"][hb.unknown_names()[i]] = r.V(i);
-  if (!s.converged) j["unsatisfied_equations"] = s.unsatisfied_equations;
+  if (!run.converged()) j["unsatisfied_equations"] = s.unsatisfied_equations;
   return j;
 }
 
 nlohmann::json trim_json(const analysis::TrimSolution& t) {
-  nlohmann::json j = t.balance ? trim_summary_json(*t.balance, t.result, t.summary) : nlohmann::json::object();
+  nlohmann::json j = t.balance ? trim_summary_json(*t.balance, t) : nlohmann::json::object();
   j["converged"] = t.converged();
   j["case"] = t.case_name;
   j["flight"] = flight_json(t.flight);
   j["objective"] = rotorad::to_string(t.objective);
   j["solver"] = rotorad::to_string(t.solver);
-  if (!t.solver_status.empty()) j["solver_status"] = t.solver_status;
+  if (!t.result.solver_status.empty()) j["solver_status"] = t.result.solver_status;
   j["status"] = rotorad::to_string(t.status);
   j["wall_seconds"] = t.wall_seconds;
   if (t.budget) j["budget"] = budget_json(*t.budget);

@@ -20,8 +20,7 @@ nlohmann::json flight_json(const analysis::FlightSpec& flight);
 // A trim's summary as JSON (also for programs that run trim::run_trim themselves): converged,
 // residual norms, evaluations, controls, pilot controls, attitude, air data, inflow, power,
 // harmonics, unknowns, unsatisfied equations.
-nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimResult& result,
-                                 const trim::TrimSummary& summary);
+nlohmann::json trim_summary_json(const trim::HarmonicBalance& hb, const trim::TrimRun& run);
 
 // Everything a trim reports: status and converged, solver and its status, residual norms per
 // group, unsatisfied equations, iterations and evaluations, wall time, controls (rad and deg),

@@ -98,7 +98,7 @@ void bind_trim(py::module_& m) {
           "converged, iteration limit, not converged, tail rotor not converged, residual not finite or no point")
       .def_property_readonly("message", [](const PyTrim& t) { return t.s.summary.message; })
       .def_property_readonly("solver", [](const PyTrim& t) { return std::string(rotorad::to_string(t.s.solver)); })
-      .def_property_readonly("solver_status", [](const PyTrim& t) { return t.s.solver_status; })
+      .def_property_readonly("solver_status", [](const PyTrim& t) { return t.s.result.solver_status; })
       .def_property_readonly("tail_rotor_converged", [](const PyTrim& t) { return t.s.summary.tail_rotor_converged; })
       .def_property_readonly(
           "residual_norm", [](const PyTrim& t) { return t.s.result.residual_norm; }, "max |F| (scaled residuals)")

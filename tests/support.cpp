@@ -101,7 +101,7 @@ Trimmed trim_case(const Model& model, const TrimSettings& settings, const trim::
   Trimmed t;
   t.hb = std::make_unique<trim::HarmonicBalance>(model, settings, flight);
   const trim::TrimRun run = trim::run_trim(*t.hb, {});
-  if (!run.converged) throw std::runtime_error("test trim did not converge: " + run.result.message);
+  if (!run.converged()) throw std::runtime_error("test trim did not converge: " + run.result.message);
   t.V = run.result.V;
   return t;
 }

@@ -221,7 +221,7 @@ TEST_CASE("rotor-speed DOF: a torque step decelerates the rotor with its polar i
   // J at the hover trim
   trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   const trim::TrimRun t = trim::run_trim(hb, {});
-  REQUIRE(t.converged);
+  REQUIRE(t.converged());
   Eigen::MatrixXd dE, dY;
   ad::jacobian(model, Representation{}, hb.state_at(t.result.V, 0.0), {L.fdd() + kPsi}, dE, dY);
   const double J = -dE(L.f_eq() + kPsi, 0);

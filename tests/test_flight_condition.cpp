@@ -24,9 +24,9 @@ nlohmann::json trim_report(const char* case_name, const trim::FlightCondition& f
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, f);
   const trim::TrimRun run = trim::run_trim(hb, {});
-  const nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+  const nlohmann::json report = trim_summary_json(hb, run);
   INFO(report.dump(1));
-  REQUIRE(run.converged);
+  REQUIRE(run.converged());
   return report;
 }
 

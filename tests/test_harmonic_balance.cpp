@@ -4,6 +4,9 @@
 #include "io/model_from_case.h"
 #include "trim/harmonic_balance.h"
 #include "trim/hybrid_solver.h"
+#include "trim/trim_run.h"
+
+#include <limits>
 
 #include <catch2/catch.hpp>
 
@@ -86,4 +89,29 @@ TEST_CASE("UH-60A trims in hover with thrust balancing the weight", "[trim][phys
   const double ct_weight =
       weight / (p.environment.air_density * 3.14159265358979323846 * p.rotor.radius * p.rotor.radius * OR * OR);
   CHECK(thrust == Approx(ct_weight).epsilon(0.05));
+}
+
+TEST_CASE("a trim's verdict: the solver's claim, the residual at the tolerance and a point", "[trim]") {
+  const Case c = load_case("bousman");
+  const Model model = build_model(c);
+  const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
+  const trim::TrimRun run = trim::run_trim(hb, {});
+  REQUIRE(run.status == trim::TrimStatus::kConverged);
+  REQUIRE(run.converged());
+  CHECK(run.summary.unsatisfied_equations.empty());
+  // the same point at a tolerance it does not meet: not converged, whatever the solver claimed
+  const trim::TrimRun strict = trim::judge_point(hb, run.result, 0.0);
+  CHECK(strict.status == trim::TrimStatus::kNotConverged);
+  CHECK(!strict.summary.unsatisfied_equations.empty());
+  // a point the solver did not claim (the initial guess) is not converged even where F is small
+  trim::TrimResult guess;
+  guess.V = hb.initial_guess();
+  CHECK(trim::judge_point(hb, guess, 1e300).status == trim::TrimStatus::kNotConverged);
+  guess.iteration_limit = true;
+  CHECK(trim::judge_point(hb, guess, 1e300).status == trim::TrimStatus::kIterationLimit);
+  // a residual that is not finite, and no point at all
+  trim::TrimResult bad = run.result;
+  bad.V(0) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(trim::judge_point(hb, bad, 1e-9).status == trim::TrimStatus::kNonFinite);
+  CHECK(trim::judge_point(hb, trim::TrimResult{}, 1e-9).status == trim::TrimStatus::kNoPoint);
 }

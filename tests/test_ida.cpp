@@ -58,7 +58,7 @@ TEST_CASE("the helicopter's implicit form: zero residual at the explicit rates, 
   f.speed = 100.0 * 1.6878098571;
   trim::HarmonicBalance hb(model, c.trim, f);
   const trim::TrimRun t = trim::run_trim(hb, {});
-  REQUIRE(t.converged);
+  REQUIRE(t.converged());
   const sim::Simulator s(model, c.integration.selection, hb.state_at(t.result.V, 0.3));
   const sim::ImplicitForm imp(s);
   Eigen::VectorXd z = s.initial_state();

@@ -74,8 +74,8 @@ TEST_CASE("a trim flies the schedule and --hold overrides it", "[schedule][trim]
     const trim::HarmonicBalance hb(model, c.trim, f);
     REQUIRE(hb.scheduled_inputs().size() == 2);
     const trim::TrimRun run = trim::run_trim(hb, {});
-    REQUIRE(run.converged);
-    const nlohmann::json j = trim_summary_json(hb, run.result, run.summary);
+    REQUIRE(run.converged());
+    const nlohmann::json j = trim_summary_json(hb, run);
     const double alpha = j["air_data"]["angle_of_attack_deg"].get<double>() * kDeg;
     const double beta = j["air_data"]["sideslip_deg"].get<double>() * kDeg;
     const double u_kt = j["air_data"]["airspeed"].get<double>() * std::cos(alpha) * std::cos(beta) / kKnot;

@@ -130,7 +130,7 @@ TEST_CASE("UH-60A linear models about trim", "[linear][physics]") {
     f.speed = kt * 1.6878098571;
     auto hb = std::make_unique<trim::HarmonicBalance>(model, c.trim, f);
     const trim::TrimRun run = trim::run_trim(*hb, {});
-    REQUIRE(run.converged);
+    REQUIRE(run.converged());
     return std::make_pair(std::move(hb), run.result.V);
   };
   const linear::Linearizer nonrot(model, c.linearization.selection, linear::Frame::kNonrotating);
@@ -162,7 +162,7 @@ TEST_CASE("axisymmetric hover: the nonrotating model is constant over azimuth", 
   const Model model = build_model(c);
   const trim::HarmonicBalance hb(model, c.trim, trim::FlightCondition{});
   const trim::TrimRun run = trim::run_trim(hb, {});
-  REQUIRE(run.converged);
+  REQUIRE(run.converged());
   const linear::Linearizer lin(model, c.linearization.selection, linear::Frame::kNonrotating);
   const auto a = linear::linearize_trim(lin, hb, run.result.V, 0.0);
   const auto scale = a.A.cwiseAbs().maxCoeff();

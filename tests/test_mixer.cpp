@@ -68,8 +68,8 @@ TEST_CASE("UH-60A stick signs: forward stick with speed, disk tilt with stick", 
     f.speed = kt * 1.6878098571;
     const trim::HarmonicBalance hb(model, c.trim, f);
     const trim::TrimRun run = trim::run_trim(hb, {});
-    REQUIRE(run.converged);
-    return trim_summary_json(hb, run.result, run.summary);
+    REQUIRE(run.converged());
+    return trim_summary_json(hb, run);
   };
   const auto hover = trim_at(1.0), fast = trim_at(100.0);
   CHECK(percent(fast, "longitudinal") > percent(hover, "longitudinal") + 10.0);

@@ -30,9 +30,9 @@ Trimmed trim_case(const std::string& name, double speed, const std::vector<std::
   f.speed = speed;
   const trim::HarmonicBalance hb(model, c.trim, f);
   trim::TrimRun run = trim::run_trim(hb, {});
-  nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+  nlohmann::json report = trim_summary_json(hb, run);
   INFO(report.dump(1));
-  REQUIRE(run.converged);
+  REQUIRE(run.converged());
   return {std::move(c), std::move(model), std::move(run), std::move(report)};
 }
 

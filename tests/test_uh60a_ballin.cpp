@@ -38,9 +38,9 @@ TEST_CASE("uh60a-ballin trims from hover to 160 kt in 10 kt steps", "[ballin][tr
     f.speed = kt == 0 ? 0.5 : kt * 1.6878098571;  // hover at 0.5 ft/s, off the inflow's singular point
     const trim::HarmonicBalance hb(model, c.trim, f);
     const trim::TrimRun run = trim::run_trim(hb, {}, V.size() ? &V : nullptr);
-    const nlohmann::json report = trim_summary_json(hb, run.result, run.summary);
+    const nlohmann::json report = trim_summary_json(hb, run);
     INFO(kt << " kt: " << report.value("message", std::string()));
-    REQUIRE(run.converged);
+    REQUIRE(run.converged());
     V = run.result.V;
     for (const auto& p : report["pilot_controls"]) {
       INFO(p["name"].get<std::string>() << " " << p["percent"].get<double>() << " %");

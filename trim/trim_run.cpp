@@ -22,9 +22,29 @@ TrimRun run_trim(const HarmonicBalance& hb, const TrimRunOptions& o, const Eigen
     // the hybrid method's limit counts residual evaluations (MINPACK's maxfev)
     run.result.iteration_limit = !run.result.converged && run.result.residual_evaluations >= o.limits.max_iterations;
   }
-  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.summary = summarize(hb, run.result, o.limits.tolerance);
-  run.converged = run.summary.converged;
+  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run = judge_point(hb, std::move(run.result), o.limits.tolerance);
+  run.wall_seconds = wall_seconds;
+  return run;
+}
+
+TrimRun judge_point(const HarmonicBalance& hb, TrimResult result, double tolerance) {
+  TrimRun run;
+  run.result = std::move(result);
+  run.summary = summarize(hb, run.result, tolerance);
+  const TrimSummary& s = run.summary;
+  if (run.result.V.size() != hb.unknowns())
+    run.status = TrimStatus::kNoPoint;
+  else if (run.result.converged && s.tail_rotor_converged && s.residual_finite && s.unsatisfied_equations.empty())
+    run.status = TrimStatus::kConverged;
+  else if (!s.tail_rotor_converged)
+    run.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
+  else if (!s.residual_finite)
+    run.status = TrimStatus::kNonFinite;
+  else if (run.result.iteration_limit)
+    run.status = TrimStatus::kIterationLimit;
+  else
+    run.status = TrimStatus::kNotConverged;
   return run;
 }
 

@@ -140,7 +140,6 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   if (with_residual) hb.residual<double>(r.V, F);
   s.tail_rotor_converged = tail_ok;
   s.residual_finite = with_residual && F.allFinite();
-  s.converged = with_residual && r.converged && tail_ok && s.residual_finite && F.cwiseAbs().maxCoeff() <= tolerance;
   if (with_residual) s.residual_norms = group_residual_norms(hb, F);
   if (!tail_ok) s.message = "the tail-rotor solve did not converge at some azimuth";
 
@@ -176,9 +175,8 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   p.tail_rotor_torque = q.tail_torque;
   p.tail_rotor = q.tail_power;
   p.total = q.total_power;
-  if (!s.converged)
-    for (int i = 0; i < F.size(); ++i)
-      if (!(std::abs(F(i)) <= tolerance)) s.unsatisfied_equations.push_back(hb.equation_names()[i]);
+  for (int i = 0; i < F.size(); ++i)
+    if (!(std::abs(F(i)) <= tolerance)) s.unsatisfied_equations.push_back(hb.equation_names()[i]);
   return s;
 }
 

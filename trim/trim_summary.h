@@ -46,15 +46,13 @@ struct TrimPower {  // revolution averages, case units
   double total = 0.0, thrust_coefficient = 0.0;
 };
 
+// What a trim point means (the verdict on it is TrimRun::status, trim/trim_run.h).
 struct TrimSummary {
-  // The solver's verdict, the tail rotor's and the residual's together: converged only when the
-  // solver converged, every tail-rotor solve over the revolution converged and max |F| <= tolerance.
-  bool converged = false;
-  bool tail_rotor_converged = true;
+  bool tail_rotor_converged = true;  // every tail-rotor solve over the revolution
   bool residual_finite = true;
   std::string message;
   std::vector<std::pair<std::string, double>> residual_norms;  // per equation group
-  std::vector<std::string> unsatisfied_equations;              // |F_i| > tolerance, when not converged
+  std::vector<std::string> unsatisfied_equations;              // |F_i| > tolerance (or not finite)
   // Empty when the solver returned no point (result.V empty).
   std::vector<TrimControl> controls;
   std::vector<std::pair<std::string, double>> harmonics;
