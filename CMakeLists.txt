@@ -218,6 +218,7 @@ add_library(rotorad_io STATIC
   io/sweep_file.cpp
   io/case_parameter.cpp
   io/sensitivity_output.cpp
+  io/input_spec.cpp
   ${BUILTIN_CPP}
 )
 target_link_libraries(rotorad_io PUBLIC rotorad_analysis rotorad_core fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@
 // `sweep` share, and what the Python module takes as keyword arguments.
 #pragma once
 
-#include "analysis/case.h"
+#include "core/case.h"
 #include "trim/flight_condition.h"
 #include "trim/harmonic_balance.h"
 

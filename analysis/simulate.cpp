@@ -123,7 +123,7 @@ void build_plant(const Case& c, const Model& model, const SimulateOptions& o, co
   p.input_names = p.closed ? p.closed->wiring().command_names() : p.G->input_names();
   for (const auto& spec : o.inputs) {
     try {
-      p.signals.push_back(sim::parse_input(spec, c.helicopter.mixer, p.input_names));
+      p.signals.push_back(sim::make_input_signal(spec, c.helicopter.mixer, p.input_names));
     } catch (const InvalidInput& e) {
       throw OptionError("input", e.what());
     }

@@ -6,6 +6,7 @@
 
 #include "core/enum_names.h"
 #include "analysis/trim.h"
+#include "sim/input_signals.h"
 
 #include <Eigen/Core>
 #include <functional>
@@ -24,9 +25,9 @@ enum class Integrator {
 
 struct SimulateOptions {
   TrimOptions trim;  // trim.rotor_speed_dof also adds the rotor-speed DOF to the integration
-  // Inputs about trim in the grammar of sim/input_signals.h, e.g. "collective:step:1in@0.5",
-  // "pitch_1s:doublet:0.5deg@1+0.5", "lateral:csv:FILE".
-  std::vector<std::string> inputs;
+  // Inputs about trim (sim/input_signals.h); io/input_spec.h reads them from the command line's
+  // grammar, e.g. "collective:step:1in@0.5", "pitch_1s:doublet:0.5deg@1+0.5", "lateral:csv:FILE".
+  std::vector<sim::InputSpec> inputs;
   std::optional<double> final_time;  // s; default the case's integration.final_time
   std::optional<double> tolerance;   // TOLINT; default the case's
   std::optional<int> output_points;  // NPTINT; default the case's
@@ -37,7 +38,7 @@ struct SimulateOptions {
   std::function<void(double t, double final_time)> progress;
 
   // The checks that need no case, the trim's included (tf > 0, tolint and points within the
-  // bounds of sim/integration_settings.h): OptionError naming the option. The number of rotor
+  // bounds of core/integration_settings.h): OptionError naming the option. The number of rotor
   // revolutions, which needs the case's rotor speed, is checked by simulate.
   void validate() const;
 };

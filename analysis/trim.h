@@ -5,7 +5,7 @@
 #pragma once
 
 #include "core/enum_names.h"
-#include "analysis/case.h"
+#include "core/case.h"
 #include "analysis/flight.h"
 #include "trim/harmonic_balance.h"
 #include "trim/ipopt_trim.h"

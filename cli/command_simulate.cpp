@@ -6,6 +6,7 @@
 #include "analysis/simulate.h"
 #include "cli/commands.h"
 #include "cli/trim_options.h"
+#include "io/input_spec.h"
 #include "io/model_from_case.h"
 #include "io/simulation_output.h"
 
@@ -48,7 +49,7 @@ int run(const SimulateOptions& o) {
   analysis::SimulateOptions so;
   so.trim = trim_options(o.flight, o.solver);
   so.trim.rotor_speed_dof = o.rotor_speed_dof;
-  so.inputs = o.inputs;
+  for (const auto& text : o.inputs) so.inputs.push_back(parse_input_spec(text));
   so.final_time = o.final_time;
   so.tolerance = o.tolerance;
   so.output_points = o.points;

@@ -114,7 +114,7 @@ Case build_case(const toml::table& doc, const std::string& source) {
     IntegrationSettings& s = out.integration;
     s.final_time = t->opt_float("final_time", s.final_time);
     check_positive(c, t->key("final_time"), s.final_time);
-    // the bounds that keep a run finite in time and memory (sim/integration_settings.h)
+    // the bounds that keep a run finite in time and memory (core/integration_settings.h)
     const double revolutions = s.final_time * h.rotor.omega / (2.0 * kPi);
     if (!(revolutions <= IntegrationSettings::kMaxRevolutions))
       c.fail(t->key("final_time"),

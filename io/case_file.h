@@ -5,7 +5,7 @@
 // unknown key raises CaseError naming the file, the key and the reason.
 #pragma once
 
-#include "analysis/case.h"
+#include "core/case.h"
 #include "core/case_error.h"
 
 #include <map>

@@ -3,7 +3,7 @@
 // builds a Case from them. Internal to io/.
 #pragma once
 
-#include "analysis/case.h"
+#include "core/case.h"
 #include "io/toml_reader.h"
 
 #include <optional>

@@ -5,7 +5,7 @@
 #include "bindings.h"
 
 #include "core/case_error.h"
-#include "sim/input_signals.h"
+#include "io/input_spec.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -259,15 +259,17 @@ analysis::SimulateOptions take_simulate_options(Kwargs& kw) {
   analysis::SimulateOptions r;
   r.trim = take_trim_options(kw);
   if (auto o = kw.object("inputs")) {
+    std::vector<std::string> texts;
     if (py::isinstance<py::str>(*o)) {
-      r.inputs.push_back(o->cast<std::string>());
+      texts.push_back(o->cast<std::string>());
     } else {
       try {
-        r.inputs = o->cast<std::vector<std::string>>();
+        texts = o->cast<std::vector<std::string>>();
       } catch (const py::cast_error&) {
         throw OptionError("inputs", "expected input specifications, e.g. [\"collective:step:1in@0.5\"]");
       }
     }
+    for (const auto& text : texts) r.inputs.push_back(parse_input_spec(text));
   }
   r.final_time = kw.number("tf");
   r.tolerance = kw.number("tolint");

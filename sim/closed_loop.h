@@ -29,7 +29,7 @@
 // dr to G's outputs and the controls.
 #pragma once
 
-#include "sim/integration_settings.h"
+#include "core/integration_settings.h"
 #include "linear/state_space.h"
 #include "sim/blocks.h"
 #include "sim/implicit_form.h"

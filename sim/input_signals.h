@@ -1,32 +1,51 @@
 // Control inputs for simulations, as perturbations about trim: step, pulse, doublet, ramp,
-// frequency sweep, or a sampled time series from a CSV file (flight-test inputs). Parsed from
-// the command line's `--input` specifications:
+// frequency sweep, or a sampled time series (flight-test inputs). An InputSpec says what the user
+// asked for (io/input_spec.h reads it from the command line's `--input` text and a series from
+// its CSV file); make_input_signal gives it its meaning for a case and a simulation: the input's
+// unit, the mixer's travel and the controls it may drive.
 //
-//   NAME:step:AMP@T0              AMP from T0 on
-//   NAME:pulse:AMP@T0+WIDTH       AMP from T0 to T0 + WIDTH
-//   NAME:doublet:AMP@T0+WIDTH     +AMP for WIDTH, then -AMP for WIDTH
-//   NAME:ramp:AMP@T0+DURATION     linear from 0 at T0 to AMP at T0 + DURATION, then held
-//   NAME:sweep:AMP@T0+DURATION:F0-F1
-//                                 AMP sin(phase), frequency rising linearly from F0 to F1 Hz
-//   NAME:csv:FILE                 columns time (s), value (in the input's unit); linear
-//                                 interpolation, zero before the first and held after the last
-//
-// NAME is a pilot input of the case's mixer (longitudinal, lateral, collective, pedal: AMP in
-// inches, "in", or percent of travel, "%") or a model control: angle controls (pitch_0, pitch_1s,
-// theta_0TR, i_TS1, ...: core/input_units.h) take degrees, "deg", or radians, "rad"; the others (torque, gust_x, ...)
-// take the case's units. Bare numbers are inches, degrees or case units. Times in seconds, with
-// an optional "s".
+// NAME is a pilot input of the case's mixer (longitudinal, lateral, collective, pedal: amplitudes
+// in inches or percent of travel) or a model control: angle controls (pitch_0, pitch_1s,
+// theta_0TR, i_TS1, ...: core/input_units.h) take degrees or radians; the others (torque,
+// gust_x, ...) take the case's units. Amplitudes without a unit are inches, degrees or case units.
 #pragma once
 
+#include "core/enum_names.h"
 #include "core/input_units.h"
 #include "core/mixer.h"
 
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotorad::sim {
+
+enum class InputShape {
+  kStep,     // amplitude from start on
+  kPulse,    // amplitude from start to start + width
+  kDoublet,  // +amplitude for width, then -amplitude for width
+  kRamp,     // linear from 0 at start to amplitude at start + width, then held
+  kSweep,    // amplitude sin(phase), the frequency rising linearly from f0 to f1 Hz over width
+  kSamples,  // a time series, linearly interpolated: zero before the first sample, held after the last
+};
+
+enum class AmplitudeUnit { kDefault, kInches, kPercent, kDegrees, kRadians };
+
+struct InputSpec {
+  std::string text;  // as given, for messages and the result's metadata
+  std::string name;
+  InputShape shape = InputShape::kStep;
+  double amplitude = 0.0;
+  AmplitudeUnit unit = AmplitudeUnit::kDefault;
+  double start = 0.0, width = 0.0;  // s
+  double f0 = 0.0, f1 = 0.0;        // Hz (kSweep)
+  // kSamples: (time s, value in the input's default unit: inches, degrees or case units), times
+  // increasing, values finite; and where they came from.
+  std::vector<std::pair<double, double>> samples;
+  std::string samples_source;
+};
 
 struct InputSignal {
   std::string name;                       // as given
@@ -39,13 +58,15 @@ struct InputSignal {
   std::vector<double> breaks;
 };
 
+// The signal of a spec for a case's mixer and a simulation's controls. Throws InvalidInput with
+// the spec's text and the reason: a name that is neither a pilot input nor one of
+// control_names, a unit the input does not take, a pilot input beyond the stick's whole travel,
+// an angle beyond 90 deg, a shape's times or frequencies out of range.
+InputSignal make_input_signal(const InputSpec& spec, const MixerParameters& mixer,
+                              const std::vector<std::string>& control_names);
+
 // The breaks of all signals, sorted and without repeats.
 std::vector<double> input_breaks(const std::vector<InputSignal>& signals);
-
-// Throws InvalidInput with the specification and the reason (unknown names or kinds,
-// malformed numbers, pilot inputs beyond the stick's whole travel, angles beyond 90 deg).
-InputSignal parse_input(const std::string& spec, const MixerParameters& mixer,
-                        const std::vector<std::string>& control_names);
 
 // The deltas of the model controls at time t (the order of control_names) from a set of signals:
 // pilot inputs go through the mixer gain.
@@ -53,3 +74,19 @@ Eigen::VectorXd control_deltas(const std::vector<InputSignal>& signals, const Mi
                                const std::vector<std::string>& control_names, double t);
 
 }  // namespace rotorad::sim
+
+namespace rotorad {
+
+// The shapes as the `--input` grammar names them (NAME:KIND:...).
+template <>
+struct EnumNames<sim::InputShape> {
+  static constexpr const char* option = "input";
+  static constexpr std::array<EnumName<sim::InputShape>, 6> names{{{sim::InputShape::kStep, "step"},
+                                                                   {sim::InputShape::kPulse, "pulse"},
+                                                                   {sim::InputShape::kDoublet, "doublet"},
+                                                                   {sim::InputShape::kRamp, "ramp"},
+                                                                   {sim::InputShape::kSweep, "sweep"},
+                                                                   {sim::InputShape::kSamples, "csv"}}};
+};
+
+}  // namespace rotorad

@@ -24,7 +24,7 @@
 
 #include "core/helicopter.h"
 #include "core/selection.h"
-#include "sim/integration_settings.h"
+#include "core/integration_settings.h"
 #include "sim/mass_matrix_compression.h"
 #include "sim/runge_kutta.h"
 #include "linear/state_selection.h"

@@ -69,6 +69,7 @@ TEST_CASE("every choice's names round-trip through to_string and from_name") {
   check_table<trim::TrimObjective>();
   check_table<sim::RkMethod>();
   check_table<sim::BlockRole>();
+  check_table<sim::InputShape>();
   check_table<linear::Frame>();
   check_table<linear::Derivatives>();
   check_table<periodic::HarmonicMethod>();

@@ -2,7 +2,8 @@
 // small steps give nonlinear and linearized responses that agree, and 1-inch steps responses that
 // separate; the CSV and metadata files; exit codes.
 #include "io/case_file.h"
-#include "sim/input_signals.h"
+#include "io/input_spec.h"
+#include "core/case_error.h"
 #include "tests/support.h"
 
 #include <catch2/catch.hpp>
@@ -36,7 +37,10 @@ double relative_difference(const std::vector<std::map<std::string, double>>& row
 
 TEST_CASE("input signals over time", "[sim][inputs]") {
   const MixerParameters mixer = load_case("uh60a").helicopter.mixer;
-  auto value = [&](const std::string& spec, double t) { return sim::parse_input(spec, mixer, kControls).value(t); };
+  auto signal = [&](const std::string& text) {
+    return sim::make_input_signal(parse_input_spec(text), mixer, kControls);
+  };
+  auto value = [&](const std::string& text, double t) { return signal(text).value(t); };
   CHECK(value("collective:step:1in@0.5s", 0.49) == 0.0);
   CHECK(value("collective:step:1in@0.5s", 0.5) == 1.0);
   CHECK(value("collective:step:10%@0", 1.0) == Approx(1.0));  // 10 % of 10 in
@@ -61,13 +65,28 @@ TEST_CASE("input signals over time", "[sim][inputs]") {
   CHECK(value("collective:csv:" + csv, 9.0) == Approx(2.0));
   CHECK(value("collective:csv:" + csv, -1.0) == 0.0);
   // pilot inputs go through the mixer
-  const auto du =
-      sim::control_deltas({sim::parse_input("collective:step:1in@0", mixer, kControls)}, mixer, kControls, 1.0);
+  const auto du = sim::control_deltas({signal("collective:step:1in@0")}, mixer, kControls, 1.0);
   CHECK(du(0) == Approx(mixer.gain(2, 2)));  // pitch_0 per inch of collective
-  for (const char* bad : {"nothing:step:1@0", "collective:wobble:1@0", "collective:step:1deg@0", "pitch_0:step:1in@0",
-                          "collective:pulse:1@0", "collective:pulse:1@0+0", "collective:step:x@0",
-                          "collective:step:1@-1", "collective:csv:/no/such/file", "torque:step:1deg@0"})
-    CHECK_THROWS_AS(sim::parse_input(bad, mixer, kControls), std::invalid_argument);
+  // text outside the grammar is refused by the reader (io/input_spec.h), as an option, with no case
+  for (const char* bad : {"collective:wobble:1@0", "collective:pulse:1@0", "collective:pulse:1@0+0",
+                          "collective:step:x@0", "collective:step:1@-1", "collective:csv:/no/such/file",
+                          "collective:step:1@0:extra", "pedal:sweep:0.5@1+10", "collective:step"}) {
+    INFO(bad);
+    try {
+      (void)parse_input_spec(bad);
+      FAIL("accepted");
+    } catch (const OptionError& e) {
+      CHECK(e.key() == "input");
+    }
+  }
+  // what the case does not allow is refused when the spec meets the case (sim/input_signals.h):
+  // unknown names, units the input does not take, more than the stick's travel or 90 deg
+  for (const char* bad : {"nothing:step:1@0", "collective:step:1deg@0", "pitch_0:step:1in@0", "torque:step:1deg@0",
+                          "collective:step:11in@0", "pitch_0:step:91deg@0"}) {
+    INFO(bad);
+    const sim::InputSpec spec = parse_input_spec(bad);
+    CHECK_THROWS_AS(sim::make_input_signal(spec, mixer, kControls), InvalidInput);
+  }
 }
 
 TEST_CASE("small steps: nonlinear and linearized responses agree; 1-inch steps separate", "[cli][sim][physics]") {

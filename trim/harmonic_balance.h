@@ -14,7 +14,7 @@
 #pragma once
 
 #include "core/helicopter.h"
-#include "trim/trim_settings.h"
+#include "core/trim_settings.h"
 #include "trim/flight_condition.h"
 
 #include <Eigen/Core>

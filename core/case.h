@@ -5,9 +5,9 @@
 #pragma once
 
 #include "core/parameters.h"
-#include "linear/linearization_settings.h"
-#include "sim/integration_settings.h"
-#include "trim/trim_settings.h"
+#include "core/linearization_settings.h"
+#include "core/integration_settings.h"
+#include "core/trim_settings.h"
 
 #include <string>
 #include <vector>
