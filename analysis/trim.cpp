@@ -148,16 +148,8 @@ TrimSolution trim(const Case& c, const Model& model, const TrimOptions& o) {
   s.flight = o.flight;
   s.objective = o.objective;
   s.settings = hb->settings();
-  // the model's own domain checks (std::invalid_argument from core/, e.g. a state outside a
-  // table's range) end this trim as a failed operation, not as an internal error
-  trim::TrimRun run = [&] {
-    try {
-      return trim::run_trim(*hb, options, V0);
-    } catch (const std::invalid_argument& e) {
-      throw OperationFailed(std::string("the model could not be evaluated during the trim: ") + e.what());
-    }
-  }();
-  static_cast<trim::TrimRun&>(s) = std::move(run);
+  // (a component that cannot evaluate a state throws OperationFailed itself: core/model.h)
+  static_cast<trim::TrimRun&>(s) = trim::run_trim(*hb, options, V0);
   if (s.status != TrimStatus::kNoPoint) s.budget = trim::moment_budget(*hb, s.result.V);
   s.balance = hb;
   return s;

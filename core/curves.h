@@ -2,6 +2,7 @@
 // Carlson, "PCHIP"), C1 and shape preserving, templated so AD scalars pass through.
 #pragma once
 
+#include "core/case_error.h"
 #include "core/scalar.h"
 
 #include <algorithm>
@@ -16,9 +17,9 @@ class MonotoneCubic {
   MonotoneCubic() = default;
   MonotoneCubic(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
     const size_t n = x_.size();
-    if (n < 2 || y_.size() != n) throw std::invalid_argument("MonotoneCubic: need >= 2 matching points");
+    if (n < 2 || y_.size() != n) throw InvalidInput("MonotoneCubic: need >= 2 matching points");
     for (size_t i = 1; i < n; ++i)
-      if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("MonotoneCubic: breakpoints must increase");
+      if (!(x_[i] > x_[i - 1])) throw InvalidInput("MonotoneCubic: breakpoints must increase");
     std::vector<double> delta(n - 1);
     for (size_t i = 0; i + 1 < n; ++i) delta[i] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
     m_.assign(n, 0.0);

@@ -2,6 +2,7 @@
 // by the Biot-Savart law, v(P) = 1/(4 pi) int omega(X) x (P - X) / |P - X|^3 dX.
 #include "core/flat_wake.h"
 
+#include "core/case_error.h"
 #include "core/units.h"
 #include "core/quadrature.h"
 
@@ -32,7 +33,7 @@ void composite_rule(double a, double b, int panels, int order, std::vector<doubl
 }
 
 void check_options(const FlatWakeOptions& opt) {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("flat wake: " + what); };
+  auto fail = [](const std::string& what) { throw InvalidInput("flat wake: " + what); };
   if (opt.n_r < 1 || opt.r_panels < 1 || opt.n_psi < 1 || opt.psi_panels < 1)
     fail("quadrature orders and panel counts must be >= 1");
   if (!(opt.gap > 0.0) || !std::isfinite(opt.gap)) fail("gap must be finite and > 0");
@@ -96,7 +97,7 @@ FlatWakeParts integrate(const Eigen::Vector3d& p, double gamma0, const FlatWakeO
 
 FlatWakeParts parts(const Eigen::Vector3d& p, double gamma0, const FlatWakeOptions& opt) {
   check_options(opt);
-  if (!p.allFinite()) throw std::invalid_argument("flat wake: point must be finite");
+  if (!p.allFinite()) throw InvalidInput("flat wake: point must be finite");
   if (std::abs(p.z()) >= opt.gap) return integrate(p, gamma0, opt);
   // Inside the layer |z| < gap: from the value at +gap, v_z even and v_x, v_y odd in z.
   FlatWakeParts q = integrate(Eigen::Vector3d(p.x(), p.y(), opt.gap), gamma0, opt);
@@ -125,7 +126,7 @@ FlatWakeParts flat_wake_parts_per_ct(const Eigen::Vector3d& p_over_R, const Flat
 
 Eigen::Vector3d flat_wake_velocity(const Eigen::Vector3d& p_over_R, double gamma0, const FlatWakeOptions& opt) {
   if (!(opt.mu > 0.0) || !std::isfinite(opt.mu))
-    throw std::invalid_argument("flat wake: mu must be finite and > 0 (edgewise flow)");
+    throw InvalidInput("flat wake: mu must be finite and > 0 (edgewise flow)");
   const FlatWakeParts q = parts(p_over_R, gamma0, opt);
   return q.rotational + q.convected / opt.mu;
 }

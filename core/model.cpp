@@ -1,5 +1,6 @@
 #include "core/model.h"
 
+#include "core/case_error.h"
 #include "core/parameter_ranges.h"
 
 #include "core/units.h"
@@ -118,7 +119,7 @@ std::shared_ptr<const SpringModel> default_spring_model(const RotorParameters& r
         m.zero_angle = s.lag_damper_zero_angle;
         return std::make_shared<SpringModelAdapter<LinearLagDamper>>(m, "linear-lag-damper");
       }
-      throw std::invalid_argument("unknown user spring model '" + s.user_model + "'");
+      throw InvalidInput("unknown user spring model '" + s.user_model + "'");
     }
   }
   throw std::invalid_argument("unknown spring type");
@@ -130,9 +131,9 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
   const auto& r = p_.rotor;
   const auto& fu = p_.fuselage;
   if (r.blade_count < 1 || r.blade_count > kMaxBlades)
-    throw std::invalid_argument("blade count must be 1.." + std::to_string(kMaxBlades));
+    throw InvalidInput("blade count must be 1.." + std::to_string(kMaxBlades));
   if (static_cast<int>(r.blade_accelerometers.size()) > kMaxBladeAccelerometers)
-    throw std::invalid_argument("at most " + std::to_string(kMaxBladeAccelerometers) + " blade accelerometers");
+    throw InvalidInput("at most " + std::to_string(kMaxBladeAccelerometers) + " blade accelerometers");
   // the physical ranges the case loader applies, for parameters built in code too (the weight
   // coefficient needs the selection, which the model does not know: the loader checks it)
   validate(p_, "parameters", /*weight_on_rotor=*/false);
@@ -163,7 +164,7 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
 
   chain_ = build_chain(r, flap_before_lag_);
   if (p_.tail_surface_count != static_cast<int>(p_.tail_surfaces.size()))
-    throw std::invalid_argument("tail_surface_count must equal the number of tail surfaces");
+    throw InvalidInput("tail_surface_count must equal the number of tail surfaces");
   for (const auto& ts : p_.tail_surfaces) {
     TailSurfaceGeometry g;
     g.p_ms_F = station_to_F(ts.position);
@@ -197,7 +198,7 @@ Model::Model(HelicopterParameters parameters) : p_(std::move(parameters)) {
       fuselage_aero_ = std::make_shared<FuselageAeroLoadsModelAdapter<TableFuselageAero>>(m, "table");
       break;
     }
-    case FuselageAeroModel::kUser: throw std::invalid_argument("a user fuselage aerodynamic model must be set in code");
+    case FuselageAeroModel::kUser: throw InvalidInput("a user fuselage aerodynamic model must be set in code");
   }
 }
 

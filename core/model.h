@@ -51,6 +51,9 @@ inline constexpr int kMaxBladeAccelerometers = 8;
 // ---------------------------------------------------------------------------------------------
 // Replaceable component models. Each interface has one virtual `calc` per scalar type; wrap a
 // class with a template `operator()` in the matching *Adapter to implement all of them at once.
+// A component that cannot evaluate a state (outside its domain) throws OperationFailed
+// (core/case_error.h) saying why, or returns a non-finite value (a trim then ends "residual not
+// finite"); an operation reports either as its failure. Any other exception is an internal error.
 
 // Hinge state of one blade handed to a spring/damper model.
 template <typename T>

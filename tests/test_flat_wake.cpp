@@ -4,6 +4,7 @@
 // disk: hub value C_T/(2 mu), twice that far downstream; Baskin loading: thrust-weighted mean =
 // kappa C_T/(2 mu) with kappa from the Glauert series of the equivalent span loading), and
 // finiteness on and around the wake layer.
+#include "core/case_error.h"
 #include "core/flat_wake.h"
 
 #include <catch2/catch.hpp>
@@ -342,17 +343,17 @@ TEST_CASE("flat wake: finite everywhere, continuous through the layer edge", "[f
   CHECK((inside.head<2>() + 0.2 * edge.head<2>()).norm() < 1e-12 * edge.norm());
 }
 
-TEST_CASE("flat wake: invalid options are rejected", "[flat_wake]") {
+TEST_CASE("flat wake: invalid options are rejected as the library's input error", "[flat_wake]") {
   FlatWakeOptions opt;
   const V3 p(0.5, 0.2, 0.1);
   opt.mu = 0.0;
-  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), std::invalid_argument);
+  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), InvalidInput);
   opt = FlatWakeOptions{};
   opt.gap = 0.0;
-  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), std::invalid_argument);
+  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), InvalidInput);
   opt = FlatWakeOptions{};
   opt.n_r = 0;
-  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), std::invalid_argument);
+  CHECK_THROWS_AS(flat_wake_velocity_per_ct(p, opt), InvalidInput);
   opt = FlatWakeOptions{};
-  CHECK_THROWS_AS(flat_wake_velocity_per_ct(V3(NAN, 0.0, 0.1), opt), std::invalid_argument);
+  CHECK_THROWS_AS(flat_wake_velocity_per_ct(V3(NAN, 0.0, 0.1), opt), InvalidInput);
 }

@@ -1,6 +1,8 @@
 // Fuselage: free fall, rigid-body rotation outputs, mount springs and dampers, the rotor-rpm
 // DOF's polar inertia and torque equation, and the fuselage aerodynamic models.
 #include "ad/jacobian.h"
+#include "core/case_error.h"
+#include "core/curves.h"
 #include "core/fuselage_aero.h"
 #include "io/model_from_case.h"
 #include "tests/support.h"
@@ -212,4 +214,16 @@ TEST_CASE("fuselage downwash at the tail (GenHel table 3.5.4) turns the stabilat
                     Catch::Contains("fuselage.aero.downwash_at_tail.epsilon_deg"));
   CHECK_THROWS_WITH(load_case("uh60a-ballin", {"fuselage.aero.downwash_at_tail.alpha_deg=[0.0, 0.0]"}),
                     Catch::Contains("fuselage.aero.downwash_at_tail.alpha_deg"));
+}
+
+TEST_CASE("a table's breakpoints out of order, or a model part set in code only, are the library's input error",
+          "[fuselage]") {
+  // InvalidInput (core/case_error.h) is what the loader names by file and key; a plain
+  // std::invalid_argument would be an internal error
+  CHECK_THROWS_AS(MonotoneCubic({0.0, 2.0, 1.0}, {0.0, 1.0, 2.0}), InvalidInput);
+  CHECK_THROWS_AS(MonotoneCubic({0.0}, {0.0}), InvalidInput);
+  CHECK_NOTHROW(MonotoneCubic({0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}));
+  HelicopterParameters p = load_case("uh60a").helicopter;
+  p.fuselage.aero_model = FuselageAeroModel::kUser;
+  CHECK_THROWS_AS(Model(p), InvalidInput);
 }
