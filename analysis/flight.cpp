@@ -4,6 +4,7 @@
 #include "core/case_error.h"
 #include "core/input_units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -65,6 +66,13 @@ void apply_holds(const FlightSpec& spec, trim::HarmonicBalance& hb) {
     const int xi = trim::input_index(L, h.name);
     if (xi < 0) throw OptionError("hold", "\"" + h.name + "\" is not a model input");
     if (!std::isfinite(h.value)) throw OptionError("hold", h.name + ": the value is not finite");
+    // the shaft torque enters only the rotor-speed equation (eq. 54): without it a held torque
+    // would change nothing (it was accepted and ignored)
+    const auto& equations = hb.settings().selection.fixed_equations;
+    if (xi == L.u() + kTorque && std::find(equations.begin(), equations.end(), kPsi) == equations.end())
+      throw OptionError("hold", h.name +
+                                    ": the torque acts only through the rotor-speed equation, which this trim does "
+                                    "not have (the rotor_speed_dof option or the case's trim selection adds it)");
     try {
       hb.hold(xi, input_quantity(L, xi) == InputQuantity::kAngle ? h.value * kRadPerDeg : h.value);
     } catch (const InvalidInput& e) {  // the trim adjusts it, or it is the azimuth

@@ -28,6 +28,10 @@ void LinearizeOptions::validate() const {
   if (!bode.empty() && bode_points < 2) throw OptionError("bode_points", "must be >= 2");
 }
 
+double LinearizeOptions::azimuth_rad() const {
+  return azimuth_deg ? std::remainder(*azimuth_deg, 360.0) * kPi / 180.0 : 0.0;
+}
+
 LinearModel linearize(const Case& c, const Model& model, const LinearizeOptions& o) {
   o.validate();
   TrimSolution t = trim(c, model, o.trim);
@@ -78,12 +82,12 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   linear::StateSpace ss = [&] {
     try {
       if (tangents)
-        return o.azimuth_deg ? linear::linearize_trim_with_tangents(*lin, hb, t.result.V, *dV,
-                                                                    *o.azimuth_deg * kPi / 180.0, *evaluated, *tangents)
+        return o.azimuth_deg ? linear::linearize_trim_with_tangents(*lin, hb, t.result.V, *dV, o.azimuth_rad(),
+                                                                    *evaluated, *tangents)
                              : linear::averaged_model_with_tangents(
                                    *lin, hb, t.result.V, *dV, c.linearization.azimuth_points, *evaluated, *tangents);
       return o.azimuth_deg
-                 ? linear::linearize_trim(*lin, hb, t.result.V, *o.azimuth_deg * kPi / 180.0, o.derivatives, step)
+                 ? linear::linearize_trim(*lin, hb, t.result.V, o.azimuth_rad(), o.derivatives, step)
                  : linear::averaged_model(*lin, hb, t.result.V, c.linearization.azimuth_points, o.derivatives, step);
     } catch (const linear::SingularMassMatrix& e) {
       throw CaseError(c.source, "linearization", e.what());
@@ -92,8 +96,7 @@ LinearModel linearize_about(const Case& c, const Model& model, const TrimSolutio
   // the closed loop of the case's blocks (seed figure 22) around G's model, the blocks
   // linearized exactly at their initial conditions (figure 23) from the trim at the azimuth
   if (o.closed_loop) {
-    const Eigen::VectorXd X =
-        linear::trim_point(*lin, hb, t.result.V, o.azimuth_deg ? *o.azimuth_deg * kPi / 180.0 : 0.0);
+    const Eigen::VectorXd X = linear::trim_point(*lin, hb, t.result.V, o.azimuth_rad());
     Eigen::VectorXd E(model.layout().size_e()), Y(model.layout().size_y());
     evaluate<double>(model, lin->representation(), X, E, Y);
     try {
@@ -157,7 +160,7 @@ EigenvalueForms::EigenvalueForms(const Case& c, const Model& model, const TrimSo
   try {
     lin_.emplace(model, c.linearization.selection, o.frame);
     jacobians_.emplace(*lin_, *t.balance, t.result.V,
-                       o.azimuth_deg ? std::optional<double>(*o.azimuth_deg * kPi / 180.0) : std::nullopt,
+                       o.azimuth_deg ? std::optional<double>(o.azimuth_rad()) : std::nullopt,
                        c.linearization.azimuth_points);
   } catch (const InvalidInput& err) {  // (SingularMassMatrix among them)
     throw CaseError(c.source, "linearization", err.what());

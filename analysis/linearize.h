@@ -44,6 +44,9 @@ struct LinearizeOptions {
 
   // The checks that need no case, the trim's included: OptionError naming the option.
   void validate() const;
+  // The azimuth in rad, reduced to [-pi, pi] first (exactly, in degrees): any finite angle is an
+  // azimuth (1e308 deg made the harmonics' n psi overflow to a NaN model); 0 without one.
+  double azimuth_rad() const;
 };
 
 struct ClosedLoopInfo {

@@ -1,5 +1,7 @@
 #include "analysis/periodic.h"
 
+#include "core/work_bounds.h"
+
 #include "core/case_error.h"
 #include "linear/trim_linearization.h"
 
@@ -11,10 +13,14 @@ namespace rotorad::analysis {
 
 void PeriodicOptions::validate() const {
   trim.validate();
-  if (harmonics < 0) throw OptionError("harmonics", "must be >= 0");
-  if (points < 0) throw OptionError("points", "must be > 0 (or 0: the case's azimuth_points)");
-  if (floquet_steps != 0 && (floquet_steps < 2 || floquet_steps % 2 != 0))
-    throw OptionError("floquet_steps", "must be even and at least 2 (or 0: adaptive)");
+  if (harmonics < 0 || harmonics > kMaxHarmonics)
+    throw OptionError("harmonics", "must be within 0.." + std::to_string(kMaxHarmonics));
+  if (points < 0 || points > kMaxAzimuthPoints)
+    throw OptionError("points",
+                      "must be within 1.." + std::to_string(kMaxAzimuthPoints) + " (or 0: the case's azimuth_points)");
+  if (floquet_steps != 0 && (floquet_steps < 2 || floquet_steps % 2 != 0 || floquet_steps > kMaxFloquetSteps))
+    throw OptionError("floquet_steps",
+                      "must be even, within 2.." + std::to_string(kMaxFloquetSteps) + " (or 0: adaptive)");
   if (!(floquet_tolerance > 0.0) || !std::isfinite(floquet_tolerance))
     throw OptionError("floquet_tolerance", "must be a finite number > 0");
 }

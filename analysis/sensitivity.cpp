@@ -306,7 +306,7 @@ class SensitivityRun {
     ModelPartials mp;
     mp.azimuth_deg = o_.linearize.azimuth_deg.value_or(0.0);
     if (!std::isfinite(mp.azimuth_deg)) throw OptionError("azimuth", "must be finite");
-    mp.X = hb().state_at(V(), units::deg_to_rad(mp.azimuth_deg));
+    mp.X = hb().state_at(V(), o_.linearize.azimuth_rad());
     const Layout& L = model_.layout();
     mp.E.resize(L.size_e());
     mp.Y.resize(L.size_y());

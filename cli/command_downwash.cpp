@@ -25,7 +25,7 @@ int run_downwash(const DownwashOptions& o) {
   const std::string path = o.out.empty() ? default_downwash_path(c) : o.out;
   const DownwashTableSet set = build_downwash_tables(model);
   try {
-    write_downwash_file(path, model, set);
+    write_downwash_file(path, model, set, o.out.empty() ? ParentDirectories::kCreate : ParentDirectories::kMustExist);
   } catch (const std::exception& e) {
     throw CaseError(path, o.out.empty() ? "tail.wake.table_file" : "--out",
                     std::string("cannot write file: ") + e.what());

@@ -1,6 +1,7 @@
 // rotorad eval: the equations E and outputs Y at one input X, in full precision.
 #include "cli/commands.h"
 #include "ad/jacobian.h"
+#include "core/case_error.h"
 #include "io/model_from_case.h"
 
 #include <fmt/core.h>
@@ -34,10 +35,16 @@ int run_eval(const EvalOptions& o) {
   RotorSummary<double> s;
   ad::evaluate_double(model, rep, X, E, Y, &s);
   const auto names = layout_names(L, rep.rotor_nonrotating, rep.controls_nonrotating, rep.outputs_nonrotating);
+  // a state the model cannot evaluate is the state file's fault (or, at rest, the case's)
+  const auto not_finite = [&](const std::string& what) {
+    throw CaseError(o.at_rest ? c.source : o.state_file, "",
+                    "the model evaluates to a non-finite " + what + (o.at_rest ? " at rest" : " at this state") +
+                        ": a value lies outside what the model can evaluate (docs/case-format.md, physical ranges)");
+  };
   for (int i = 0; i < E.size(); ++i)
-    if (!std::isfinite(E(i))) throw std::runtime_error("equation " + names.e[i] + " is not finite");
+    if (!std::isfinite(E(i))) not_finite("equation " + names.e[i]);
   for (int i = 0; i < Y.size(); ++i)
-    if (!std::isfinite(Y(i))) throw std::runtime_error("output " + names.y[i] + " is not finite");
+    if (!std::isfinite(Y(i))) not_finite("output " + names.y[i]);
 
   // A tail-rotor solve that did not converge is never used silently (exit status 1).
   const bool tail_ok = s.tail_rotor_converged;

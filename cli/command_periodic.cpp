@@ -8,6 +8,7 @@
 #include "core/units.h"
 #include "cli/commands.h"
 #include "cli/trim_options.h"
+#include "io/atomic_file.h"
 #include "io/model_from_case.h"
 #include "io/periodic_json.h"
 #include "io/trim_json.h"
@@ -49,8 +50,7 @@ int run(const PeriodicOptions& o) {
   const Model model = build_model(c);
   const auto& P = c.helicopter;
   const std::string& out = o.out;
-  if (!out.empty() && !out.ends_with(".json") && !out.ends_with(".mat") && !out.ends_with(".csv"))
-    throw CaseError(out, "--out", "the output file must end in .json, .mat or .csv");
+  if (!out.empty()) (void)result_extension(out, {".json", ".mat", ".csv"});  // before the work
   analysis::PeriodicOptions po;
   po.trim = trim_options(o.flight, o.solver);
   po.frame = from_name<linear::Frame>(o.frame);

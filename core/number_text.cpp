@@ -6,6 +6,9 @@ namespace rotorad {
 
 std::optional<double> parse_number_text(const std::string& text) {
   if (text.empty()) return std::nullopt;
+  // decimal only: strtod also reads hexadecimal ("0x10" is 16, "0x1p4" too), which no user
+  // means by a speed or a tolerance
+  if (text.find_first_of("xX") != std::string::npos) return std::nullopt;
   try {
     size_t used = 0;
     const double v = std::stod(text, &used);

@@ -9,8 +9,9 @@
 
 namespace rotorad {
 
-// The value, or nullopt for empty text, text that is not a number, or a number followed by more
-// text ("1.5x", "1.5 "). "inf" and "nan" are numbers here: check std::isfinite where it matters.
+// The value, or nullopt for empty text, text that is not a decimal number (hexadecimal "0x10" is
+// refused), or a number followed by more text ("1.5x", "1.5 "). "inf" and "nan" are numbers here:
+// check std::isfinite where it matters.
 std::optional<double> parse_number_text(const std::string& text);
 
 }  // namespace rotorad

@@ -4,6 +4,8 @@
 // to other tables, the physical ranges of core/parameter_ranges.h) and reads files.
 #include "io/case_file.h"
 
+#include "core/work_bounds.h"
+
 #include "core/layout.h"
 #include "core/parameter_ranges.h"
 #include "core/units.h"
@@ -87,12 +89,12 @@ Case build_case(const toml::table& doc, const std::string& source) {
   const SelectionContext ctx{h.rotor.blade_count, h.tail_surface_count, h.rotor.inflow.model};
   if (auto t = operation_table(root, "trim", "harmonics", "azimuth_points")) {
     TrimSettings& s = out.trim;
-    s.harmonics = check_int_range(c, t->key("harmonics"), t->opt_int("harmonics", s.harmonics), 0, 20);
+    s.harmonics = check_int_range(c, t->key("harmonics"), t->opt_int("harmonics", s.harmonics), 0, kMaxHarmonics);
     const int64_t points = t->opt_int("azimuth_points", s.azimuth_points);
     if (points < 2 * s.harmonics + 1)
       c.fail(t->key("azimuth_points"),
              fmt::format("must be >= 2 harmonics + 1 = {} (got {})", 2 * s.harmonics + 1, points));
-    s.azimuth_points = check_int_range(c, t->key("azimuth_points"), points, 1);
+    s.azimuth_points = check_int_range(c, t->key("azimuth_points"), points, 1, kMaxAzimuthPoints);
     s.selection = read_selection(*t, ctx);
   }
   check_trim_selection(c, out.trim, root.has("trim"));
@@ -102,7 +104,8 @@ Case build_case(const toml::table& doc, const std::string& source) {
   validate(h, source, has_rmz(ts.fixed_equations) || has_rmz(ts.fixed_dofs) || has_rmz(ts.fixed_rate_dofs));
   if (auto t = operation_table(root, "linearization", "azimuth_points", "perturbation")) {
     LinearizationSettings& s = out.linearization;
-    s.azimuth_points = check_int_range(c, t->key("azimuth_points"), t->opt_int("azimuth_points", s.azimuth_points), 1);
+    s.azimuth_points = check_int_range(c, t->key("azimuth_points"), t->opt_int("azimuth_points", s.azimuth_points), 1,
+                                       kMaxAzimuthPoints);
     s.perturbation = t->opt_float("perturbation", s.perturbation);
     if (!(s.perturbation > 0.0 && s.perturbation <= 0.1))
       c.fail(t->key("perturbation"),

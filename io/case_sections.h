@@ -17,9 +17,16 @@ namespace rotorad::case_reader {
 StationPoint read_station_point(const Table& t);
 StationPoint read_point_table(const Table& parent, std::string_view k);
 
-// One breakpoint array (strictly increasing) and the value arrays that go with it.
+// One breakpoint array of angles in degrees (strictly increasing, within [lowest_deg, 180]) and
+// the value arrays that go with it (each entry within +-kMaxTableMagnitude).
 void read_table_group(const Table& t, std::string_view breakpoints, std::vector<double>& bp,
-                      const std::vector<std::pair<std::string_view, std::vector<double>*>>& values);
+                      const std::vector<std::pair<std::string_view, std::vector<double>*>>& values,
+                      double lowest_deg = -180.0);
+// A bound on table values far beyond any aircraft's, so that a table can never hold a number the
+// model's arithmetic overflows on (1e308 made a trim end with residual inf): a fuselage's force
+// per dynamic pressure of 1e6 ft^2 is a flat plate a thousand feet square, its moment per
+// dynamic pressure 1e6 ft^3 that plate's drag on a one-foot arm; coefficients are of order one.
+inline constexpr double kMaxTableMagnitude = 1e6;
 
 void read_rotor(const Table& t, RotorParameters& r);        // io/read_rotor.cpp
 void read_fuselage(const Table& t, FuselageParameters& f);  // io/read_fuselage.cpp

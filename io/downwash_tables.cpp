@@ -236,7 +236,8 @@ DownwashTableSet build_downwash_tables(const Model& model, DownwashBuild how) {
   return set;
 }
 
-void write_downwash_file(const std::string& path, const Model& model, const DownwashTableSet& tables) {
+void write_downwash_file(const std::string& path, const Model& model, const DownwashTableSet& tables,
+                         ParentDirectories parents) {
   nlohmann::json j;
   j["format"] = kFormat;
   j["hash"] = downwash_inputs_hash(model);
@@ -248,9 +249,9 @@ void write_downwash_file(const std::string& path, const Model& model, const Down
   if (!tables.tail_rotor.empty()) j["tail_rotor"] = table_json(tables.tail_rotor);
   if (is_binary_downwash_path(path)) {
     const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
-    write_file_atomically(path, std::string(bytes.begin(), bytes.end()), ParentDirectories::kCreate);  // a cache
+    write_file_atomically(path, std::string(bytes.begin(), bytes.end()), parents);
   } else {
-    write_file_atomically(path, j.dump() + "\n", ParentDirectories::kCreate);
+    write_file_atomically(path, j.dump() + "\n", parents);
   }
 }
 

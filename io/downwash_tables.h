@@ -9,6 +9,8 @@
 // rebuilt. Files are written to a temporary name and renamed, so none is ever half-written.
 #pragma once
 
+#include "io/atomic_file.h"
+
 #include "core/model.h"
 #include "io/case_file.h"
 
@@ -49,7 +51,9 @@ DownwashTableSet build_downwash_tables(const Model& model, DownwashBuild how = D
 // The tables as JSON, or as the same document in CBOR (RFC 8949, nlohmann::json::to_cbor) when
 // the path ends in .cbor: the caches are CBOR, since parsing the UH-60A's 250 kB of JSON numbers
 // took about 4 ms of every command's start; `rotorad downwash --out x.json` writes JSON.
-void write_downwash_file(const std::string& path, const Model& model, const DownwashTableSet& tables);
+// parents: kCreate for the case's cache, kMustExist for a file the user names (`downwash --out`).
+void write_downwash_file(const std::string& path, const Model& model, const DownwashTableSet& tables,
+                         ParentDirectories parents = ParentDirectories::kCreate);
 // The tables in the file if it exists, parses and its hash matches the model; nullopt if not.
 std::optional<DownwashTableSet> read_downwash_file(const std::string& path, const Model& model);
 bool is_binary_downwash_path(const std::string& path);  // ends in .cbor

@@ -88,9 +88,7 @@ ExportSet export_set(const nlohmann::json& j, const linear::StateSpace& ss) {
 }
 
 void write_linear_output(const std::string& path, const nlohmann::json& j, const linear::StateSpace& ss) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext != ".json" && ext != ".mat" && ext != ".csv")
-    throw CaseError(path, "--out", "the output file must end in .json, .mat or .csv");
+  const std::string ext = result_extension(path, {".json", ".mat", ".csv"});
   try {
     if (ext == ".json")
       write_file_atomically(path, j.dump(2) + "\n");

@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -232,13 +234,17 @@ void write_mat(const std::string& path, const ExportSet& set) {
   }
   const std::string header = header_text(set, plugin->version());
 
-  const fs::path target(path);
-  if (target.has_parent_path()) {  // a missing directory is the user's to create, not ours
-    std::error_code ec;
-    if (!fs::is_directory(target.parent_path(), ec))
-      throw fail("the directory " + target.parent_path().string() + " does not exist");
+  // (io/atomic_file.h's rule: a missing directory is the user's to create, not ours; a link is
+  // followed; a device or FIFO is written into, from a temporary file elsewhere)
+  OutputTarget target;
+  try {
+    target = output_target(path);
+  } catch (const std::exception& e) {
+    throw fail(e.what());
   }
-  TemporaryFile tmp(target.string() + ".tmp" + std::to_string(getpid()));
+  const fs::path tmp_dir = target.write_through ? fs::temp_directory_path() : fs::path();
+  TemporaryFile tmp(target.write_through ? tmp_dir / ("rotorad-mat.tmp" + std::to_string(getpid()))
+                                         : fs::path(target.path.string() + ".tmp" + std::to_string(getpid())));
 
   // The variables in the plugin's plain form, in the order matrices, name lists, strings, scalars;
   // they point into `set` and into the texts' tables below.
@@ -291,8 +297,18 @@ void write_mat(const std::string& path, const ExportSet& set) {
   if (plugin->write(tmp.path().c_str(), header.c_str(), vars.data(), vars.size(), error, sizeof error) != 0)
     throw fail(error);
 
+  if (target.write_through) {
+    std::ifstream in(tmp.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+      write_through(target.path, bytes);
+    } catch (const std::exception& e) {
+      throw fail(e.what());
+    }
+    return;  // (the temporary file is removed)
+  }
   std::error_code ec;
-  fs::rename(tmp.path(), target, ec);
+  fs::rename(tmp.path(), target.path, ec);
   if (ec) throw fail("cannot rename " + tmp.path().string() + " to it: " + ec.message());
   tmp.release();
 }

@@ -147,10 +147,9 @@ json periodic_json(const analysis::PeriodicModel& m) {
 }
 
 void write_periodic_output(const std::string& path, const analysis::PeriodicModel& m) {
-  if (!ends_with(path, ".json") && !ends_with(path, ".mat") && !ends_with(path, ".csv"))
-    throw CaseError(path, "--out", "the output file must end in .json, .mat or .csv");
+  const std::string ext = result_extension(path, {".json", ".mat", ".csv"});
   try {
-    if (ends_with(path, ".json"))
+    if (ext == ".json")
       write_file_atomically(path, periodic_json(m).dump(2) + "\n");
     else
       write_export(path, periodic_json(m), m.harmonics, m.floquet ? &*m.floquet : nullptr);

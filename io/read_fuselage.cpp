@@ -10,10 +10,13 @@ namespace rotorad::case_reader {
 
 // One breakpoint array (strictly increasing) and the value arrays that go with it.
 void read_table_group(const Table& t, std::string_view breakpoints, std::vector<double>& bp,
-                      const std::vector<std::pair<std::string_view, std::vector<double>*>>& values) {
+                      const std::vector<std::pair<std::string_view, std::vector<double>*>>& values, double lowest_deg) {
   const Checker& c = t.checker();
   const std::string bkey = t.key(breakpoints);
   bp = to_floats(c, t.require(breakpoints), bkey, 2, SIZE_MAX);
+  for (size_t i = 0; i < bp.size(); ++i)
+    if (!(bp[i] >= lowest_deg && bp[i] <= 180.0))
+      c.fail(indexed(bkey, i), fmt::format("an angle must be within [{}, 180] deg (got {})", lowest_deg, bp[i]));
   for (size_t i = 1; i < bp.size(); ++i)
     if (!(bp[i] > bp[i - 1]))
       c.fail(bkey,
@@ -23,6 +26,9 @@ void read_table_group(const Table& t, std::string_view breakpoints, std::vector<
     *out = to_floats(c, t.require(name), vkey, 0, SIZE_MAX);
     if (out->size() != bp.size())
       c.fail(vkey, fmt::format("must have as many entries as {} ({}), got {}", breakpoints, bp.size(), out->size()));
+    for (size_t i = 0; i < out->size(); ++i)
+      if (!(std::abs((*out)[i]) <= kMaxTableMagnitude))
+        c.fail(indexed(vkey, i), fmt::format("must be within +-{:g} (got {})", kMaxTableMagnitude, (*out)[i]));
   }
 }
 
@@ -37,7 +43,7 @@ void read_fuselage_table(const Table& t, FuselageTableAero& a) {
                     {"roll_beta", &a.roll_beta},
                     {"yaw_beta", &a.yaw_beta}});
   read_table_group(t, "abs_beta_deg", a.abs_beta_deg,
-                   {{"drag_abs_beta", &a.drag_abs_beta}, {"pitch_abs_beta", &a.pitch_abs_beta}});
+                   {{"drag_abs_beta", &a.drag_abs_beta}, {"pitch_abs_beta", &a.pitch_abs_beta}}, 0.0);
   const std::string angle = t.opt_string("lateral_angle").value_or("beta");
   if (angle != "beta" && angle != "psi")
     t.checker().fail(t.key("lateral_angle"),

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <Eigen/LU>
 
 namespace rotorad::case_reader {
@@ -17,6 +19,12 @@ namespace rotorad::case_reader {
 // and outputs names the model control of each c_k, with a leading '-' for a sign change.
 
 namespace {
+
+// A blade-pitch angle of the rigging (a bias, a head travel limit), deg: within +-90 deg, beyond
+// which a blade pitch means nothing (and 1e308 made the trim report infinite stick positions).
+void check_pitch_angle_deg(const Checker& c, const std::string& key, double deg) {
+  if (!(std::abs(deg) <= 90.0)) c.fail(key, fmt::format("must be within +-90 deg, a blade-pitch angle (got {})", deg));
+}
 
 // GenHel's mechanical rigging (core/mixer.h, docs/case-format.md): its gains, biases, mixing,
 // swashplate phase, head travel limits and travel references, composed into the affine mixer by
@@ -38,12 +46,15 @@ void read_genhel_rigging(const Table& g, MixerParameters& m) {
     if (k.req_float(name) == 0.0) c.fail(k.key(name), "must be non-zero");
   r.BIAS_C = b.req_float("BIAS_C"), r.BIAS_A = b.req_float("BIAS_A"), r.BIAS_B = b.req_float("BIAS_B"),
   r.BIAS_P = b.req_float("BIAS_P");
+  for (const char* name : {"BIAS_C", "BIAS_A", "BIAS_B", "BIAS_P"})
+    check_pitch_angle_deg(c, b.key(name), b.req_float(name));
   r.MIX_AC = x.req_float("MIX_AC"), r.MIX_BC = x.req_float("MIX_BC"), r.MIX_BP = x.req_float("MIX_BP");
   r.swashplate_phase_deg = g.req_float("swashplate_phase_deg");
   if (!(std::abs(r.swashplate_phase_deg) < 90.0))
     c.fail(g.key("swashplate_phase_deg"), fmt::format("must be within +-90 deg (got {})", r.swashplate_phase_deg));
   auto centre = [&](const char* name) {
     const auto v = to_floats(c, lim.require(name), lim.key(name), 2, 2);
+    for (double limit : v) check_pitch_angle_deg(c, lim.key(name), limit);
     if (!(v[0] < v[1])) c.fail(lim.key(name), "expected [lower, upper] with lower < upper");
     return 0.5 * (v[0] + v[1]);
   };
@@ -128,6 +139,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
     read_controls("controls", false);
     m.gain = units::kRadPerDeg * to_float_matrix(c, t.require("gain_deg_per_in"), t.key("gain_deg_per_in"), n, n);
     m.bias = units::kRadPerDeg * to_float_vector(t, "bias_deg", n);
+    for (size_t i = 0; i < n; ++i)
+      check_pitch_angle_deg(c, indexed(t.key("bias_deg"), i), units::kDegPerRad * m.bias(i));
   } else {
     if (n != 4) c.fail(t.key("inputs"), fmt::format("the genhel chain has four inputs, got {}", n));
     read_controls("outputs", true);
@@ -137,6 +150,8 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
     const Eigen::MatrixXd swash = to_float_matrix(c, g.require("swash"), g.key("swash"), 3, 3);
     const Eigen::VectorXd swash_bias = to_float_vector(g, "swash_bias_deg", 3);
     const double tail_gain = g.req_float("tail_gain"), tail_bias = g.req_float("tail_bias_deg");
+    for (int i = 0; i < 3; ++i) check_pitch_angle_deg(c, indexed(g.key("swash_bias_deg"), i), swash_bias(i));
+    check_pitch_angle_deg(c, g.key("tail_bias_deg"), tail_bias);
     const Eigen::MatrixXd servos = mix * link.asDiagonal();  // servo per inch
     Eigen::MatrixXd out(4, 4);
     out.topRows(3) = swash * servos.topRows(3);

@@ -113,7 +113,11 @@ void read_tail_rotor(const Table& e, TailRotorInstallation& tr) {
   p.blockage_break = e.opt_float("blockage_break", 1.0);
   check_positive(c, e.key("blockage_break"), p.blockage_break);
   p.tolerance = e.opt_float("tolerance", 1e-4);
-  check_positive(c, e.key("tolerance"), p.tolerance);
+  // |g| <= tolerance in units of Omega R, g of the order of the inflow (0.01-0.1): a double
+  // resolves it to about 1e-17, so a tolerance below 1e-14 is met only where g happens to round
+  // to zero (1e-20 made eval at rest fail while a trim passed); above 0.1 it accepts any inflow
+  if (!(p.tolerance >= 1e-14 && p.tolerance <= 0.1))
+    c.fail(e.key("tolerance"), fmt::format("must be within [1e-14, 0.1] (got {})", p.tolerance));
   p.max_iterations = check_int_range(c, e.key("max_iterations"), e.opt_int("max_iterations", 40), 1, 1000);
   const double nu2 = tail_rotor_flap_frequency_squared(p);
   if (!(nu2 > 0.0))
@@ -130,6 +134,10 @@ void read_tail_wake(const Table& e, TailWakeParameters& w, double radius) {
     const auto v = to_floats(c, e.require(k), e.key(k), 4, 4);
     if (!(v[0] < v[1] && v[1] < 0.0 && 0.0 < v[2] && v[2] < v[3]))
       c.fail(e.key(k), "must be lower bound < lower < 0 < upper < upper bound");
+    // offsets of a wake angle from the one that points the wake at the element: beyond half a
+    // turn either way they mean nothing (+-1e308 made the table's points non-finite)
+    if (!(v[0] >= -units::kPi && v[3] <= units::kPi))
+      c.fail(e.key(k), fmt::format("must lie within +-pi rad (got [{}, {}])", v[0], v[3]));
     std::copy(v.begin(), v.end(), out.begin());
   };
   bounds("alpha_bounds", w.alpha_bounds);

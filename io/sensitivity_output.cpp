@@ -199,7 +199,7 @@ ExportSet sensitivity_export_set(const analysis::SensitivityResult& r) {
 }
 
 void write_sensitivity_output(const std::string& path, const analysis::SensitivityResult& r) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = result_extension(path, {".json", ".mat", ".csv"});
   try {
     if (ext == ".json") {
       write_file_atomically(path, sensitivity_json(r).dump(2) + "\n");

@@ -145,6 +145,12 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
 // Rows that versions before the lock and the lost-point rule wrote for the points of a worker that
 // died: not converged, "worker process P ended (...) before this point", and in CSV without a
 // settings hash. They were never computed; a resume computes them.
+// The columns of a sweep row that hold numbers (all but the converged flag, the settings hash and
+// the message).
+bool is_number_column(const std::string& name) {
+  return name != "converged" && name != "settings_hash" && name != "message";
+}
+
 bool is_old_lost_row(bool converged, const std::string& message) {
   return !converged && message.rfind("worker process ", 0) == 0 &&
          message.find("before this point") != std::string::npos;
@@ -441,6 +447,17 @@ SweepFile::Resumed SweepFile::resume_csv(const std::string& text) {
                           rec.fields[hash_column] + ", this sweep " + settings_hash_ +
                           "); use --restart to overwrite it, or another --out");
     if (row.converged) {
+      // a converged point holds a finite number in every column but these three: anything else
+      // is a damaged file, which a resume must not report as converged points
+      for (size_t k = 0; k < columns_.size(); ++k) {
+        if (!is_number_column(columns_[k].name)) continue;
+        const auto v = parse_number_text(rec.fields[k]);
+        if (!v || !std::isfinite(*v))
+          throw CaseError(path, where + ", column " + columns_[k].name,
+                          "\"" + rec.fields[k] +
+                              "\" is not a finite number in a converged point (the file is "
+                              "damaged: use --restart to overwrite it)");
+      }
       Eigen::VectorXd V(n_unknowns);
       bool ok = true;
       for (size_t u = 0; u < n_unknowns && ok; ++u) {
@@ -509,6 +526,16 @@ SweepFile::Resumed SweepFile::resume_json(const std::string& text) {
       ++res.recomputed;
       continue;
     }
+    if (row.converged)
+      for (const auto& column : columns_) {
+        if (!is_number_column(column.name)) continue;
+        const json* v = column.get(p);
+        if (!v || !v->is_number() || !std::isfinite(v->get<double>()))
+          throw CaseError(path, where + ", " + column.name,
+                          (v ? v->dump() : std::string("nothing")) +
+                              " is not a finite number in a converged point (the file is damaged: use --restart "
+                              "to overwrite it)");
+      }
     if (row.converged && p.contains("unknowns")) {
       const auto V = unknowns_of(p, sweep_.unknown_names());
       if (!V)

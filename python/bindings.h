@@ -56,6 +56,22 @@ struct PySimulation {
 
 // The keyword arguments of one call. Each take_* consumes its key; finish() raises OptionError
 // for any key left over, so that a misspelt option is an error, not silently ignored.
+// Cases and results are made by rotorad's functions only: Class.__new__(Class) made an instance
+// with no value, whose first use crashed the interpreter (SIGSEGV). Every class of the module
+// gets a __new__ that refuses (pybind11 makes its own instances without calling it).
+inline void forbid_bare_instances(py::module_& m) {
+  for (const char* class_name :
+       {"Case", "Trim", "Mode", "LinearModel", "FloquetAnalysis", "PeriodicModel", "Simulation", "Sensitivity"}) {
+    if (!py::hasattr(m, class_name)) continue;
+    const std::string name = std::string("rotorad.") + class_name;
+    m.attr(class_name).attr("__new__") =
+        py::staticmethod(py::cpp_function([name](const py::args&, const py::kwargs&) -> py::object {
+          throw py::type_error(name +
+                               " is made by rotorad's functions (rotorad.load_case, rotorad.trim, ...), not directly");
+        }));
+  }
+}
+
 class Kwargs {
  public:
   explicit Kwargs(const py::kwargs& kwargs);

@@ -125,9 +125,23 @@ PyTrim trim_case(const py::object& case_, const py::kwargs& kwargs) {
 // started from the converged point nearest in speed (continuation), Ipopt's Jacobian structure
 // probed once. A point that does not converge, or whose flight condition is impossible, is in the
 // list with its status and message ("no point"), and the sweep goes on.
-std::vector<PyTrim> sweep(const py::object& case_, const std::vector<double>& speeds, bool continuation,
+// The speeds of a sweep, their number checked before they are copied (range(0, 10**9) took all
+// the memory before the sweep's own bound was reached).
+std::vector<double> sweep_speeds(const py::object& speeds) {
+  if (py::hasattr(speeds, "__len__") && py::len(speeds) > static_cast<size_t>(analysis::kMaxSweepPoints))
+    throw OptionError("speeds", "more than " + std::to_string(analysis::kMaxSweepPoints) + " points");
+  try {
+    return speeds.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw OptionError("speeds", "expected a list of speeds in knots, got " +
+                                    py::str(py::type::of(speeds).attr("__name__")).cast<std::string>());
+  }
+}
+
+std::vector<PyTrim> sweep(const py::object& case_, const py::object& speeds_in, bool continuation,
                           const py::kwargs& kwargs) {
   const PyCase& c = the_case(case_);
+  const std::vector<double> speeds = sweep_speeds(speeds_in);
   Kwargs kw(kwargs);
   if (kw.has("speed") || kw.has("ground_speed")) throw OptionError("speed", "a sweep takes its speeds from `speeds`");
   const bool ground = kw.flag("ground_speeds").value_or(false);
@@ -277,6 +291,7 @@ void define_module(py::module_& m) {
          kTrimOptions)
             .c_str());
 #endif
+  forbid_bare_instances(m);
 }
 
 }  // namespace rotorad::python

@@ -80,10 +80,9 @@ bool Kwargs::has(const char* key) const { return left_.count(key) != 0; }
 
 std::optional<py::object> Kwargs::object(const char* key) {
   const auto it = left_.find(key);
-  if (it == left_.end() || it->second.is_none()) {
-    if (it != left_.end()) left_.erase(it);
-    return std::nullopt;
-  }
+  if (it == left_.end()) return std::nullopt;
+  // None is not "the default": speed=None was a hover
+  if (it->second.is_none()) throw OptionError(key, "got None; leave the keyword out for its default");
   py::object o = it->second;
   left_.erase(it);
   return o;
@@ -108,7 +107,11 @@ std::optional<int> Kwargs::integer(const char* key) {
   if (!o) return std::nullopt;
   if (!py::isinstance<py::int_>(*o) || py::isinstance<py::bool_>(*o))
     throw OptionError(key, "expected an integer, got " + type_name(*o));
-  return o->cast<int>();
+  try {
+    return o->cast<int>();
+  } catch (const py::cast_error&) {  // beyond a C int ("Unable to cast Python instance ...")
+    throw OptionError(key, "expected an integer within +-2147483647, got " + py::str(*o).cast<std::string>());
+  }
 }
 
 std::optional<bool> Kwargs::flag(const char* key) {

@@ -95,7 +95,7 @@ void bind_trim(py::module_& m) {
           "converged", [](const PyTrim& t) { return t.s.converged(); }, "solver, tail rotor and residual all converged")
       .def_property_readonly(
           "status", [](const PyTrim& t) { return std::string(rotorad::to_string(t.s.status)); },
-          "converged, iteration limit, not converged, tail rotor not converged, residual not finite or no point")
+          "converged, iteration limit, not converged, tail rotor not converged, not finite or no point")
       .def_property_readonly("message", [](const PyTrim& t) { return t.s.summary.message; })
       .def_property_readonly("solver", [](const PyTrim& t) { return std::string(rotorad::to_string(t.s.solver)); })
       .def_property_readonly("solver_status", [](const PyTrim& t) { return t.s.result.solver_status; })

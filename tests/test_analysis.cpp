@@ -180,3 +180,20 @@ TEST_CASE("a tail rotor that does not converge stops every operation", "[analysi
     CHECK(r.output.find("tail") != std::string::npos);
   }
 }
+
+TEST_CASE("any finite azimuth is an azimuth: 1e308 deg is the angle it is modulo 360", "[analysis][linearize]") {
+  // it made the harmonics' n psi overflow and the model NaN ("internal error" or "not finite")
+  const Case c = load_case("bousman");
+  const Model model = build_model(c);
+  analysis::LinearizeOptions huge;
+  huge.trim = level(0.0);
+  huge.azimuth_deg = 1e308;
+  analysis::LinearizeOptions reduced = huge;
+  reduced.azimuth_deg = std::remainder(1e308, 360.0);
+  CHECK(huge.azimuth_rad() == reduced.azimuth_rad());
+  CHECK(std::abs(huge.azimuth_rad()) <= 3.14159265358979323846);
+  const auto a = analysis::linearize(c, model, huge), b = analysis::linearize(c, model, reduced);
+  REQUIRE(a.model.A.allFinite());
+  CHECK(a.model.A == b.model.A);
+  CHECK(*a.azimuth_deg == 1e308);  // reported as given
+}

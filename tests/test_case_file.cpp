@@ -558,3 +558,32 @@ TEST_CASE("the physical ranges hold for parameters built in code, not only for c
   CHECK_NOTHROW(validate(Q, "code", false));
   CHECK_THROWS_WITH(validate(Q, "code", true), Catch::Contains("weight coefficient"));
 }
+
+TEST_CASE("mixer biases and head travel limits are blade-pitch angles within +-90 deg", "[case_file][validation]") {
+  // 1e308 loaded and the trim said CONVERGED with "pedal inf % of travel"
+  require_error(uh60a_text(), {"mixer.genhel.tail_bias_deg=1e308"}, "mixer.genhel.tail_bias_deg", "+-90 deg");
+  require_error(uh60a_text(), {"mixer.genhel.swash_bias_deg=[0.0, 1e308, 0.0]"}, "mixer.genhel.swash_bias_deg[1]",
+                "+-90 deg");
+  const std::string ballin = rotorad::test::read_source_file("cases/uh60a-ballin.toml");
+  require_error(ballin, {"mixer.rigging.head_travel_limits_deg.THETA0=[-1e308, 25.9]"},
+                "mixer.rigging.head_travel_limits_deg.THETA0", "+-90 deg");
+  require_error(ballin, {"mixer.rigging.biases_deg.BIAS_P=-91.0"}, "mixer.rigging.biases_deg.BIAS_P", "+-90 deg");
+  CHECK_NOTHROW(parse_case(ballin, "test.toml", {"mixer.rigging.head_travel_limits_deg.THETA0=[-90.0, 90.0]"}));
+}
+
+TEST_CASE("table breakpoints are angles within +-180 deg, table values finite and bounded, wake bounds within +-pi",
+          "[case_file][validation]") {
+  // a first breakpoint of -1e308 ended as "internal error: MonotoneCubic: breakpoints must increase"
+  require_error(uh60a_text(), {"fuselage.aero.table.abs_beta_deg[0]=-1e308"}, "fuselage.aero.table.abs_beta_deg[0]",
+                "within [0, 180] deg");
+  require_error(uh60a_text(), {"fuselage.aero.table.alpha_deg[0]=-1e308"}, "fuselage.aero.table.alpha_deg[0]",
+                "within [-180, 180] deg");
+  // 1e308 in a table loaded and the trim ended with residual inf and -1 iterations
+  require_error(uh60a_text(), {"fuselage.aero.table.drag_alpha[3]=1e308"}, "fuselage.aero.table.drag_alpha[3]",
+                "within +-1e+06");
+  // +-1e308 wake bounds: "internal error: flat wake: point must be finite"
+  require_error(uh60a_text(), {"tail.wake.alpha_bounds=[-1e308, -0.4, 0.4, 1.4]"}, "tail.wake.alpha_bounds",
+                "within +-pi");
+  require_error(uh60a_text(), {"tail.wake.beta_bounds=[-1.4, -0.4, 0.4, 1e308]"}, "tail.wake.beta_bounds",
+                "within +-pi");
+}

@@ -1,11 +1,17 @@
 // Hostile but realistic command lines: every one ends with a clear message
 // naming the option and exit status 2 (or 1 for a trim that did not converge), never a hang, an
 // internal error or a file left behind.
+#include "io/atomic_file.h"
 #include "tests/support.h"
 
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 using namespace rotorad;
 namespace fs = std::filesystem;
@@ -89,4 +95,95 @@ TEST_CASE("a sweep into a directory that does not exist is refused, not created"
   const fs::path dir = fresh_dir("sweep-out");
   expect_input_error("sweep uh60a --speed 0:50:100 --out " + (dir / "no" / "x.csv").string(), "does not exist");
   CHECK_FALSE(fs::exists(dir / "no"));
+}
+
+TEST_CASE("--out follows links and writes into FIFOs and devices instead of replacing them", "[cli][io][reliability]") {
+  const fs::path d = fresh_dir("out-targets");
+  // a symbolic link: the file behind it gets the result, the link stays a link
+  const fs::path target = d / "target.json", link = d / "link.json";
+  { std::ofstream(target) << "old\n"; }
+  fs::create_symlink(target.filename(), link);  // relative, as users make them
+  write_file_atomically(link.string(), "new\n");
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+  std::string text;
+  std::getline(std::ifstream(target), text);
+  CHECK(text == "new");
+  // a link to a file that does not exist yet: the file is made where the link points
+  const fs::path dangling = d / "dangling.json", missing = d / "missing.json";
+  fs::create_symlink(missing.filename(), dangling);
+  write_file_atomically(dangling.string(), "made\n");
+  CHECK(fs::is_symlink(fs::symlink_status(dangling)));
+  CHECK(fs::is_regular_file(missing));
+  // a FIFO is written into (a reader opened without blocking takes the bytes), not replaced
+  const fs::path fifo = d / "pipe";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  REQUIRE(reader >= 0);
+  write_file_atomically(fifo.string(), "through the pipe\n");
+  char buffer[64] = {};
+  const ssize_t n = read(reader, buffer, sizeof buffer - 1);
+  close(reader);
+  CHECK(std::string(buffer, n > 0 ? static_cast<size_t>(n) : 0) == "through the pipe\n");
+  CHECK(fs::is_fifo(fs::symlink_status(fifo)));
+  // devices are written through too (asked, not written: as root a rename would replace /dev/null)
+  CHECK(output_target("/dev/null").write_through);
+  CHECK(!output_target(target.string()).write_through);
+  // the same from the command line, and no temporary file beside the link
+  const auto r = test::run_cli("trim bousman --speed 0 --out " + link.string());
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+  std::getline(std::ifstream(target), text);
+  CHECK(text == "{");
+  for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().string().find(".tmp") == std::string::npos);
+}
+
+TEST_CASE("one rule for result file names and directories", "[cli][io][reliability]") {
+  const fs::path d = fresh_dir("out-rules");
+  // a name that is only an extension is refused by periodic as by linearize, before any work
+  for (const char* command : {"linearize", "periodic"}) {
+    const auto r = test::run_cli(std::string(command) + " bousman --speed 0 --out " + (d / ".mat").string());
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("must end in") != std::string::npos);
+    CHECK(!fs::exists(d / ".mat"));
+  }
+  // downwash --out into a missing directory is refused, not created (its cache is created)
+  const auto r = test::run_cli("downwash uh60a --out " + (d / "no" / "such" / "tables.json").string());
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("does not exist") != std::string::npos);
+  CHECK(!fs::exists(d / "no"));
+}
+
+TEST_CASE("loadable input that ended as an internal error is a result or names its key or file", "[cli][reliability]") {
+  // a state the model cannot evaluate: the state file is named (was "equation flap_1_eq is not
+  // finite", exit 1, naming neither)
+  const std::string state = test::write_temp_file("huge-rate.json", R"({"values": {"theta_x_dot": 1e300}})");
+  expect_input_error("eval uh60a --state " + state, state);
+  // a tail-rotor tolerance no double can meet: refused at load (eval at rest failed while a trim
+  // passed)
+  expect_input_error("eval uh60a --at-rest --set tail.rotor.tolerance=1e-20", "tail.rotor.tolerance");
+  // a huge azimuth is an azimuth: a result
+  const auto r = test::run_cli("linearize bousman --speed 0 --azimuth 1e308");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("internal error") == std::string::npos);
+}
+
+TEST_CASE("rough edges: hexadecimal numbers, a hold with no effect", "[cli][reliability]") {
+  // "0x10" was read as 16 kt: numbers are decimal
+  expect_input_error("trim uh60a --speed 0x10", "--speed");
+  // a held torque without the rotor-speed equation changed nothing and was accepted
+  expect_input_error("trim uh60a --speed 60 --hold torque=1", "torque");
+}
+
+TEST_CASE("work multipliers are bounded before the work starts", "[cli][reliability]") {
+  // each of these was accepted and ran past any sensible time or memory
+  expect_input_error("periodic uh60a --speed 100 --points 100000", "--points");
+  expect_input_error("periodic uh60a --speed 100 --floquet --floquet-steps 1000000000", "--floquet-steps");
+  expect_input_error("periodic uh60a --speed 100 --harmonics 1000", "--harmonics");
+  expect_input_error("trim uh60a --speed 100 --set trim.azimuth_points=100000000", "trim.azimuth_points");
+  expect_input_error("linearize uh60a --speed 100 --set linearization.azimuth_points=1000000",
+                     "linearization.azimuth_points");
 }

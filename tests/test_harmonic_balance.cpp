@@ -115,3 +115,18 @@ TEST_CASE("a trim's verdict: the solver's claim, the residual at the tolerance a
   CHECK(trim::judge_point(hb, bad, 1e-9).status == trim::TrimStatus::kNonFinite);
   CHECK(trim::judge_point(hb, trim::TrimResult{}, 1e-9).status == trim::TrimStatus::kNoPoint);
 }
+
+TEST_CASE("a trim whose reported numbers are not finite is never converged", "[trim]") {
+  // a mixer bias of 1e308 set in code (the loader refuses it): the residual is fine, the stick
+  // positions are not
+  Case c = load_case("uh60a");
+  c.helicopter.mixer.bias(3) = 1e308;
+  const Model model = build_model(c);
+  const trim::HarmonicBalance hb(model, c.trim, airspeed(100.0 * 1.6878));
+  const trim::TrimRun run = trim::run_trim(hb, {});
+  INFO(run.summary.message);
+  CHECK(run.result.converged);  // the solver's own claim
+  CHECK(!run.summary.numbers_finite);
+  CHECK(run.status == trim::TrimStatus::kNonFinite);
+  CHECK(run.summary.message.find("stick position is not finite") != std::string::npos);
+}

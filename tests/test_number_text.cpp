@@ -11,7 +11,6 @@ using rotorad::parse_number_text;
 TEST_CASE("a number is the whole text", "[number_text]") {
   CHECK(parse_number_text("1.5") == 1.5);
   CHECK(parse_number_text("-2e3") == -2000.0);
-  CHECK(parse_number_text("0x10") == 16.0);  // strtod's hexadecimal, as std::stod reads it
   CHECK_FALSE(parse_number_text(""));
   CHECK_FALSE(parse_number_text("1.5x"));
   CHECK_FALSE(parse_number_text("1.5 "));
@@ -21,4 +20,11 @@ TEST_CASE("a number is the whole text", "[number_text]") {
   REQUIRE(parse_number_text("inf"));
   CHECK(std::isinf(*parse_number_text("inf")));
   CHECK(std::isnan(*parse_number_text("nan")));
+}
+
+TEST_CASE("numbers are decimal: hexadecimal text is not a number", "[number_text]") {
+  CHECK_FALSE(rotorad::parse_number_text("0x10").has_value());  // strtod reads 16
+  CHECK_FALSE(rotorad::parse_number_text("-0X1p4").has_value());
+  CHECK(rotorad::parse_number_text("1e3") == 1000.0);
+  CHECK(rotorad::parse_number_text("10") == 10.0);
 }

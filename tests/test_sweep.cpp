@@ -606,3 +606,43 @@ TEST_CASE("every sweep row records its flight condition with the held inputs", "
   // the settings record (and so the settings hash) keeps the holds as NAME=VALUE
   CHECK(j["settings"]["flight"]["hold"] == nlohmann::json::array({"pitch_0=9"}));
 }
+
+TEST_CASE("a resume refuses converged rows whose numbers are damaged, naming line and column", "[cli][sweep]") {
+  // "16 of 16 points converged", exit 0, was the report for rows holding nan, abc or bytes inside
+  // a number
+  for (const char* ext : {".csv", ".json"}) {
+    const std::string out = temp_path(std::string("sweep-damaged") + ext);
+    REQUIRE(test::run_cli(sweep_args(out)).exit_code == 0);
+    const std::string good = read_text(out);
+    // the first converged row's pitch attitude, replaced
+    const std::string key = std::string(ext) == ".csv" ? "" : "\"pitch_deg\":";
+    for (const char* bad : {"nan", "abc", "1.2x5"}) {
+      std::string text = good;
+      if (std::string(ext) == ".csv") {
+        auto lines = lines_of(good);
+        auto fields = fields_of(lines[1]);
+        const auto header = fields_of(lines[0]);
+        const size_t k = std::find(header.begin(), header.end(), "pitch_deg") - header.begin();
+        REQUIRE(k < fields.size());
+        fields[k] = bad;
+        std::string row;
+        for (size_t i = 0; i < fields.size(); ++i) row += (i ? "," : "") + fields[i];
+        lines[1] = row;
+        text.clear();
+        for (const auto& l : lines) text += l + "\n";
+      } else {
+        const size_t at = text.find(key);
+        REQUIRE(at != std::string::npos);
+        const size_t end = text.find_first_of(",\n}", at + key.size());
+        text.replace(at + key.size(), end - at - key.size(), std::string("\"") + bad + "\"");
+      }
+      write_text(out, text);
+      const auto r = test::run_cli(sweep_args(out));
+      INFO(ext << " " << bad << "\n" << r.output);
+      CHECK(r.exit_code == 2);
+      CHECK(r.output.find("pitch_deg") != std::string::npos);
+      CHECK(r.output.find("damaged") != std::string::npos);
+      CHECK(read_text(out) == text);  // left as it was
+    }
+  }
+}

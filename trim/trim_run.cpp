@@ -35,11 +35,12 @@ TrimRun judge_point(const HarmonicBalance& hb, TrimResult result, double toleran
   const TrimSummary& s = run.summary;
   if (run.result.V.size() != hb.unknowns())
     run.status = TrimStatus::kNoPoint;
-  else if (run.result.converged && s.tail_rotor_converged && s.residual_finite && s.unsatisfied_equations.empty())
+  else if (run.result.converged && s.tail_rotor_converged && s.residual_finite && s.numbers_finite &&
+           s.unsatisfied_equations.empty())
     run.status = TrimStatus::kConverged;
   else if (!s.tail_rotor_converged)
     run.status = TrimStatus::kTailRotorNotConverged;  // the cause, first
-  else if (!s.residual_finite)
+  else if (!s.residual_finite || !s.numbers_finite)
     run.status = TrimStatus::kNonFinite;
   else if (run.result.iteration_limit)
     run.status = TrimStatus::kIterationLimit;

@@ -28,7 +28,7 @@ enum class TrimStatus {
   kIterationLimit,         // the solver stopped at its limit (Ipopt: iterations; hybrid: evaluations)
   kNotConverged,           // the solver stopped elsewhere (no progress, Ipopt's other statuses)
   kTailRotorNotConverged,  // a tail-rotor solve over the revolution did not converge (loads not valid)
-  kNonFinite,              // the residual is not finite at the solver's point
+  kNonFinite,              // the residual, or a reported number, is not finite at the solver's point
   kNoPoint,                // the solver could not start (summary.message says why)
 };
 
@@ -70,7 +70,7 @@ struct EnumNames<trim::TrimStatus> {
        {trim::TrimStatus::kIterationLimit, "iteration limit"},
        {trim::TrimStatus::kNotConverged, "not converged"},
        {trim::TrimStatus::kTailRotorNotConverged, "tail rotor not converged"},
-       {trim::TrimStatus::kNonFinite, "residual not finite"},
+       {trim::TrimStatus::kNonFinite, "not finite"},
        {trim::TrimStatus::kNoPoint, "no point"}}};
 };
 

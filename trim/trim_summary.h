@@ -50,6 +50,9 @@ struct TrimPower {  // revolution averages, case units
 struct TrimSummary {
   bool tail_rotor_converged = true;  // every tail-rotor solve over the revolution
   bool residual_finite = true;
+  // Every number below is finite; the first one that is not is named in message (a result with an
+  // infinite stick position or power is never a good result).
+  bool numbers_finite = true;
   std::string message;
   std::vector<std::pair<std::string, double>> residual_norms;  // per equation group
   std::vector<std::string> unsatisfied_equations;              // |F_i| > tolerance (or not finite)

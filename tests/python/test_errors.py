@@ -106,3 +106,43 @@ def test_bad_starting_point(uh60a):
 def test_an_operation_needs_a_case():
     with pytest.raises(TypeError):
         rotorad.trim("uh60a", speed=100)
+
+
+def test_bare_instances_are_refused_not_a_crash(uh60a):
+    # Case.__new__(Case) made an instance with no value: its first use killed the interpreter
+    for cls in (rotorad.Case, rotorad.Trim, rotorad.LinearModel, rotorad.PeriodicModel, rotorad.Sensitivity):
+        with pytest.raises(TypeError) as e:
+            cls.__new__(cls)
+        assert "made by rotorad's functions" in str(e.value)
+    # the module still makes its own instances
+    assert rotorad.trim(uh60a, speed=100).converged
+
+
+def test_argument_conversion_errors_name_the_argument(uh60a):
+    # "Unable to cast Python instance to C++ type", naming nothing, for integers beyond a C int
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=100, max_iterations=2**70)
+    assert e.value.key == "max_iterations" and "integer" in e.value.reason
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.periodic(uh60a, speed=100, points=10**12)
+    assert e.value.key == "points"
+    # None is not the default: speed=None was a hover
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.trim(uh60a, speed=None)
+    assert e.value.key == "speed" and "None" in e.value.reason
+
+
+def test_work_multipliers_have_bounds_checked_before_the_work(uh60a):
+    # periodic(points=10**8) and sweep(range(0, 10**9)) ran past any sensible time or memory
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.periodic(uh60a, speed=100, points=100000)
+    assert e.value.key == "points" and "3600" in e.value.reason
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.periodic(uh60a, speed=100, floquet=True, floquet_steps=1000000000)
+    assert e.value.key == "floquet_steps"
+    with pytest.raises(rotorad.OptionError) as e:
+        rotorad.sweep(uh60a, range(0, 10**9))
+    assert e.value.key == "speeds" and "10000" in e.value.reason
+    with pytest.raises(rotorad.CaseError) as e:
+        rotorad.load_case("uh60a", {"trim.azimuth_points": 100000000})
+    assert e.value.key == "trim.azimuth_points"
