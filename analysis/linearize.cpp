@@ -186,11 +186,27 @@ EigenvalueForms::EigenvalueForms(const Case& c, const Model& model, const TrimSo
     }
     forms_.push_back(i);
   }
-  const Eigen::Index nf = static_cast<Eigen::Index>(forms_.size());
+  const Eigen::Index n_simple = static_cast<Eigen::Index>(forms_.size());
+  Eigen::Index nf = n_simple;
+  for (Eigen::Index i = 0; i < n; ++i) {  // each semisimple group once, at its first member
+    const size_t si = static_cast<size_t>(i);
+    if (!e.semisimple[si] || e.group[si].front() != i) continue;
+    groups_.push_back({e.group[si], nf});
+    nf += static_cast<Eigen::Index>(e.group[si].size() * e.group[si].size());
+  }
   linear::BilinearForms f{Eigen::MatrixXcd(nf, n), Eigen::MatrixXcd(), Eigen::MatrixXcd(n, nf)};
-  for (Eigen::Index k = 0; k < nf; ++k) {
+  for (Eigen::Index k = 0; k < n_simple; ++k) {
     f.left_A.row(k) = e.left.row(forms_[static_cast<size_t>(k)]);  // (w_i v_i = 1: dlambda_i = w_i dA v_i)
     f.right.col(k) = e.right.col(forms_[static_cast<size_t>(k)]);
+  }
+  for (const GroupForms& g : groups_) {
+    const size_t m = g.members.size();
+    for (size_t r = 0; r < m; ++r)
+      for (size_t col = 0; col < m; ++col) {
+        const Eigen::Index k = g.first_form + static_cast<Eigen::Index>(r * m + col);
+        f.left_A.row(k) = e.left.row(g.members[r]);
+        f.right.col(k) = e.right.col(g.members[col]);
+      }
   }
   // back through the reductions to the unreduced model (pilot inputs touch neither A nor C)
   const linear::StateSpace& full = jacobians_->model();
@@ -212,9 +228,20 @@ EigenvalueForms::EigenvalueForms(const Case& c, const Model& model, const TrimSo
 Eigen::MatrixXcd EigenvalueForms::to_eigenvalues(const Eigen::MatrixXcd& d) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXcd out = Eigen::MatrixXcd::Constant(eigenvalues_, d.cols(), std::complex<double>(nan, nan));
-  for (size_t k = 0; k < forms_.size(); ++k) {  // (body8: two forms per eigenvalue, summed)
-    const Eigen::Index i = static_cast<Eigen::Index>(k);
-    out.row(forms_[k]) = body8_ ? Eigen::RowVectorXcd(d.row(2 * i) + d.row(2 * i + 1)) : Eigen::RowVectorXcd(d.row(i));
+  // (body8: two forms per form of the reduced model, summed)
+  const auto form = [&](Eigen::Index k) {
+    return body8_ ? Eigen::RowVectorXcd(d.row(2 * k) + d.row(2 * k + 1)) : Eigen::RowVectorXcd(d.row(k));
+  };
+  for (size_t k = 0; k < forms_.size(); ++k) out.row(forms_[k]) = form(static_cast<Eigen::Index>(k));
+  for (const GroupForms& g : groups_) {  // each tangent's block W_g dA V_g, and its eigenvalues
+    const Eigen::Index m = static_cast<Eigen::Index>(g.members.size());
+    for (Eigen::Index t = 0; t < d.cols(); ++t) {
+      Eigen::MatrixXcd block(m, m);
+      for (Eigen::Index r = 0; r < m; ++r)
+        for (Eigen::Index col = 0; col < m; ++col) block(r, col) = form(g.first_form + r * m + col)(t);
+      const Eigen::VectorXcd mu = linear::group_derivatives(block);
+      for (Eigen::Index k = 0; k < m; ++k) out(g.members[static_cast<size_t>(k)], t) = mu(k);
+    }
   }
   for (Eigen::Index i = 0; i < eigenvalues_; ++i)
     if (conjugate_of_[static_cast<size_t>(i)] >= 0)

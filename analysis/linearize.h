@@ -118,6 +118,14 @@ class EigenvalueForms {
   Eigen::Index eigenvalues_ = 0;
   bool body8_ = false;
   std::vector<Eigen::Index> forms_, conjugate_of_;  // the eigenvalue of each form; each eigenvalue's conjugate, or -1
+  // A semisimple group of repeated eigenvalues (linear/eigenvalue_derivatives.h): its members and
+  // the first of its m^2 forms w_r dA v_c (row r, column c of the block W_g dA V_g), after the
+  // simple eigenvalues' forms.
+  struct GroupForms {
+    std::vector<Eigen::Index> members;
+    Eigen::Index first_form = 0;
+  };
+  std::vector<GroupForms> groups_;
 };
 
 }  // namespace rotorad::analysis

@@ -67,10 +67,11 @@ void print_eigenvalues(const analysis::SensitivityResult& r, int top) {
     if (l.imag() < 0.0) continue;  // one line per complex pair
     fmt::print("  {:<16} {:>11.5g} {:+.5g}j  frequency {:.5g}, damping ratio {:.4f}\n",
                es.labels[static_cast<size_t>(i)], l.real(), l.imag(), es.frequency(i), es.damping(i));
-    if (!d.simple[static_cast<size_t>(i)]) {
+    if (!d.simple[static_cast<size_t>(i)] && !d.semisimple[static_cast<size_t>(i)]) {
       fmt::print("      no derivative: {}\n", d.reason[static_cast<size_t>(i)]);
       continue;
     }
+    if (d.semisimple[static_cast<size_t>(i)]) fmt::print("      {}\n", d.reason[static_cast<size_t>(i)]);
     std::vector<size_t> order(r.parameters.size());
     std::iota(order.begin(), order.end(), 0);
     const auto weight = [&](size_t k) {

@@ -99,7 +99,12 @@ nlohmann::json sensitivity_json(const analysis::SensitivityResult& r) {
                        {"simple", static_cast<bool>(d.simple[si])},
                        {"condition", finite_or_null(d.condition(i))},
                        {"separation", finite_or_null(d.separation(i))}};
-      if (!d.simple[si]) e["refused"] = d.reason[si];
+      if (d.semisimple[si]) {  // the group's derivatives (linear/eigenvalue_derivatives.h)
+        e["semisimple_group"] = d.group[si];
+        e["note"] = d.reason[si];
+      } else if (!d.simple[si]) {
+        e["refused"] = d.reason[si];
+      }
       nlohmann::json dl = nlohmann::json::array(), dln = nlohmann::json::array(), df = nlohmann::json::array(),
                      dz = nlohmann::json::array();
       for (size_t k = 0; k < r.parameters.size(); ++k) {

@@ -501,10 +501,13 @@ TEST_CASE("UH-60A eigenvalue derivatives as bilinear forms w dA v equal those of
       const Eigen::VectorXcd from_dA = linear::eigenvalue_derivatives(es.decomposition, l.linear_sensitivity->A[k]);
       const Eigen::VectorXcd bilinear = es.d_dp.col(static_cast<Eigen::Index>(k));
       double scale = 0.0;
+      const auto has_derivative = [&](Eigen::Index i) {
+        return es.decomposition.simple[static_cast<size_t>(i)] || es.decomposition.semisimple[static_cast<size_t>(i)];
+      };
       for (Eigen::Index i = 0; i < n; ++i)
-        if (es.decomposition.simple[static_cast<size_t>(i)]) scale = std::max(scale, std::abs(from_dA(i)));
+        if (has_derivative(i)) scale = std::max(scale, std::abs(from_dA(i)));
       for (Eigen::Index i = 0; i < n; ++i) {
-        if (!es.decomposition.simple[static_cast<size_t>(i)]) {
+        if (!has_derivative(i)) {
           CHECK(std::isnan(bilinear(i).real()));
           continue;
         }

@@ -12,6 +12,8 @@
 #include "tests/support.h"
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -102,20 +104,52 @@ TEST_CASE("eigenvalue derivatives of a damped oscillator match the closed form",
   }
 }
 
-TEST_CASE("repeated and defective eigenvalues are refused, not differentiated", "[sensitivity][linear]") {
+TEST_CASE("a defective eigenvalue is refused; a semisimple group has the group's derivatives",
+          "[sensitivity][linear]") {
   Eigen::MatrixXd jordan(2, 2), repeated = Eigen::MatrixXd::Identity(3, 3), dA = Eigen::MatrixXd::Ones(3, 3);
   jordan << -1.0, 1.0, 0.0, -1.0;
   repeated(2, 2) = 2.0;
   const auto ej = linear::eigen_decomposition(jordan);
   CHECK_FALSE(ej.simple[0]);
-  CHECK_FALSE(ej.simple[1]);
+  CHECK_FALSE(ej.semisimple[0]);  // one eigenvector for the double eigenvalue: defective
   CHECK(std::isnan(linear::eigenvalue_derivatives(ej, dA.topLeftCorner(2, 2))(0).real()));
+  CHECK(ej.reason[0].find("defective") != std::string::npos);
   const auto er = linear::eigen_decomposition(repeated);
-  CHECK_FALSE(er.simple[0]);  // 1, 1
-  CHECK_FALSE(er.simple[1]);
+  CHECK_FALSE(er.simple[0]);  // 1, 1: semisimple (two eigenvectors)
+  REQUIRE(er.semisimple[0]);
+  REQUIRE(er.semisimple[1]);
+  CHECK(er.group[0] == std::vector<Eigen::Index>{0, 1});
   REQUIRE(er.simple[2]);  // 2 is simple: its derivative is w^H dA v = 1
-  CHECK(linear::eigenvalue_derivatives(er, dA)(2).real() == Approx(1.0).epsilon(1e-14));
-  CHECK(er.reason[0].find("repeated") != std::string::npos);
+  const Eigen::VectorXcd d = linear::eigenvalue_derivatives(er, dA);
+  CHECK(d(2).real() == Approx(1.0).epsilon(1e-14));
+  // the group along dA: the eigenvalues of dA's top-left block ones(2, 2), 0 and 2, ascending
+  CHECK(std::abs(d(0) - 0.0) < 1e-14);
+  CHECK(std::abs(d(1) - 2.0) < 1e-14);
+  // against the split of the perturbed eigenvalues: 1 + h mu_k + O(h^2)
+  const double h = 1e-7;
+  const auto ep = linear::eigen_decomposition(repeated + h * dA);
+  std::vector<double> split;
+  for (Eigen::Index i = 0; i < 3; ++i)
+    if (std::abs(ep.eigenvalues(i) - 1.0) < 0.1) split.push_back((ep.eigenvalues(i).real() - 1.0) / h);
+  std::sort(split.begin(), split.end());
+  REQUIRE(split.size() == 2);
+  CHECK(split[0] == Approx(d(0).real()).margin(1e-5));
+  CHECK(split[1] == Approx(d(1).real()).margin(1e-5));
+  // a complex semisimple pair group (a rotation block twice): the group's derivatives match the split
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(4, 4), dR(4, 4);
+  R << 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0;
+  dR << 0.3, -0.2, 0.1, 0.5, 0.2, 0.1, -0.4, 0.3, 0.7, -0.1, 0.2, 0.6, -0.3, 0.4, 0.5, -0.2;
+  const auto e4 = linear::eigen_decomposition(R);
+  const Eigen::VectorXcd d4 = linear::eigenvalue_derivatives(e4, dR);
+  const auto e4p = linear::eigen_decomposition(R + h * dR);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    REQUIRE(e4.semisimple[static_cast<size_t>(i)]);
+    // some member of the perturbed split matches each group derivative
+    double best = 1e300;
+    for (Eigen::Index j = 0; j < 4; ++j)
+      best = std::min(best, std::abs((e4p.eigenvalues(j) - e4.eigenvalues(i)) / h - d4(i)));
+    CHECK(best < 1e-5);
+  }
 }
 
 TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)", "[sensitivity][physics]") {
@@ -159,6 +193,40 @@ TEST_CASE("hover flap eigenvalues: d Re(lambda)/d rho = -gamma Omega / (16 rho)"
     INFO("eigenvalue " << ea.decomposition.eigenvalues(i));
     CHECK(ea.d_dp(i, 0).real() / r.omega ==
           Approx(-gamma / (16.0 * rho)).epsilon(ad::has_second_order() ? 1e-11 : 1e-8));
+  }
+}
+
+TEST_CASE("identical blades in the rotating frame: each repeated flap root's group has -gamma Omega / (16 rho)",
+          "[sensitivity][physics]") {
+  // the hover rotor of the test above in rotating coordinates: three identical blades give each
+  // flap eigenvalue three times (semisimple: one eigenvector per blade); every derivative of the
+  // group is d Re(lambda)/d rho = -gamma Omega / (16 rho) (refused as "not differentiable" before)
+  Case c = isolated_rotor(3, kFlap);
+  auto& r = c.helicopter.rotor;
+  r.omega = 27.0;
+  r.aero.drag = {0.0, 0.0, 0.0};
+  r.aero.semichord = 0.02;
+  c.helicopter.environment.air_density = 3.0;
+  const Model model(c.helicopter);
+  const double rho = c.helicopter.environment.air_density;
+  auto p = parameter(c, "environment.air_density", rho,
+                     [](HelicopterParameters& h, double v) { h.environment.air_density = v; });
+  const double I_beta = r.blade_inertia(1, 1) + r.blade_mass * r.blade_cg.x() * r.blade_cg.x();
+  const double gamma = rho * r.aero.lift_slope * 2.0 * r.aero.semichord * std::pow(r.radius, 4) / I_beta;
+  analysis::SensitivityOptions o;
+  o.linearize.frame = linear::Frame::kRotating;
+  for (const bool seeded : {false, true}) {  // differenced dA, and the second-order forms
+    INFO((seeded ? "seeded" : "differenced"));
+    if (seeded) p.coefficient = ad::ModelCoefficient::kAirDensity;
+    const analysis::SensitivityResult s = analysis::sensitivity(c, model, {p}, o);
+    const auto& es = *s.eigenvalue_sensitivity;
+    REQUIRE(es.decomposition.eigenvalues.size() == 6);
+    for (Eigen::Index i = 0; i < 6; ++i) {
+      INFO("eigenvalue " << es.decomposition.eigenvalues(i));
+      REQUIRE(es.decomposition.semisimple[static_cast<size_t>(i)]);
+      CHECK(es.decomposition.group[static_cast<size_t>(i)].size() == 3);
+      CHECK(es.d_dp(i, 0).real() / r.omega == Approx(-gamma / (16.0 * rho)).epsilon(1e-7));
+    }
   }
 }
 
