@@ -91,8 +91,11 @@ void read_mixer(const Table& t, HelicopterParameters& h) {
   }
   const size_t n = m.inputs.size();
   m.travel = to_float_vector(t, "travel_in", n);
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i = 0; i < n; ++i) {
     if (!(m.travel(i) > 0.0)) c.fail(indexed(t.key("travel_in"), i), fmt::format("must be > 0 (got {})", m.travel(i)));
+    if (!(m.travel(i) <= 100.0))  // a stick or pedal travel of 100 in is beyond any cockpit
+      c.fail(indexed(t.key("travel_in"), i), fmt::format("must be within (0, 100] in (got {})", m.travel(i)));
+  }
   // model control names the mixer may drive
   std::vector<std::string> known;
   for (const auto& type : blade_control_type_names())

@@ -76,6 +76,11 @@ void read_tail_rotor(const Table& e, TailRotorInstallation& tr) {
   tr.position = read_station_point(e);
   tr.cant = e.opt_float("cant", 0.0);
   tr.tilt = e.opt_float("tilt", 0.0);
+  // orientation angles: beyond half a turn they name an orientation one within it names (1e308
+  // was accepted and reduced by the sines and cosines to some angle)
+  for (const char* k : {"cant", "tilt"})
+    if (const double v = k[0] == 'c' ? tr.cant : tr.tilt; !(std::abs(v) <= units::kPi))
+      c.fail(e.key(k), fmt::format("must lie within +-pi rad (got {})", v));
   TailRotorParameters& p = tr.rotor;
   p.blade_count = check_int_range(c, e.key("blades"), e.req_int("blades"), 1, 12);
   auto positive = [&](std::string_view k, double& out) {

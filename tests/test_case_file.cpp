@@ -587,3 +587,11 @@ TEST_CASE("table breakpoints are angles within +-180 deg, table values finite an
   require_error(uh60a_text(), {"tail.wake.beta_bounds=[-1.4, -0.4, 0.4, 1e308]"}, "tail.wake.beta_bounds",
                 "within +-pi");
 }
+
+TEST_CASE("tail-rotor orientation angles within +-pi and stick travels within (0, 100] in", "[case_file][validation]") {
+  // both were accepted at 1e308 (the campaign's "results" that were absurd input)
+  require_error(uh60a_text(), {"tail.rotor.cant=1e308"}, "tail.rotor.cant", "within +-pi");
+  require_error(uh60a_text(), {"tail.rotor.tilt=-1e308"}, "tail.rotor.tilt", "within +-pi");
+  require_error(uh60a_text(), {"mixer.travel_in[2]=1e308"}, "mixer.travel_in[2]", "within (0, 100] in");
+  CHECK_NOTHROW(parse_case(uh60a_text(), "test.toml", {"tail.rotor.cant=3.14", "mixer.travel_in[2]=100"}));
+}
