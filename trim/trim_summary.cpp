@@ -186,26 +186,12 @@ TrimSummary summary_of(const HarmonicBalance& hb, const TrimResult& r, double to
   for (const auto& [name, v] : s.harmonics) not_finite(name, v);
   for (const auto& stick : s.pilot_controls) not_finite(stick.name + " stick position", stick.percent);
   for (const auto& [name, v] : s.scheduled_incidence_deg) not_finite(name + " incidence", v);
-  not_finite("roll attitude", s.attitude.roll_deg);
-  not_finite("pitch attitude", s.attitude.pitch_deg);
-  not_finite("yaw attitude", s.attitude.yaw_deg);
+  // the reported outputs (attitude, flow angles, thrusts, powers, C_T, inflow), from the same revolution
+  for (const auto& [name, v] : output_list(model, q)) not_finite(name, v);
   not_finite("airspeed", s.air_data.airspeed);
-  not_finite("angle of attack", s.air_data.angle_of_attack_deg);
-  not_finite("sideslip", s.air_data.sideslip_deg);
   not_finite("advance ratio", s.air_data.advance_ratio);
-  if (s.inflow) {
-    not_finite("lambda_0", s.inflow->lambda_0);
-    not_finite("lambda_1s", s.inflow->lambda_1s);
-    not_finite("lambda_1c", s.inflow->lambda_1c);
-  }
-  not_finite("main-rotor thrust", p.main_rotor_thrust);
   not_finite("main-rotor torque", p.main_rotor_torque);
-  not_finite("main-rotor power", p.main_rotor);
-  not_finite("tail-rotor thrust", p.tail_rotor_thrust);
   not_finite("tail-rotor torque", p.tail_rotor_torque);
-  not_finite("tail-rotor power", p.tail_rotor);
-  not_finite("total power", p.total);
-  not_finite("thrust coefficient", p.thrust_coefficient);
   return s;
 }
 
